@@ -1,0 +1,319 @@
+//! Where texel `(level, x, y)` lives in the one storage buffer.
+//!
+//! Level geometry (SPEC section 4): level `k` of a `w x h` base is
+//! `max(1, w >> k) x max(1, h >> k)`, and there are `floor(log2(max(w, h))) + 1`
+//! levels. Levels are stored one after another, level 0 first, each padded to
+//! whole tiles.
+//!
+//! Two layouts implement [`Layout`]:
+//! * [`Linear`]: each level row-major, no padding. The baseline.
+//! * [`Tiled`] (= [`TiledN<3>`]): each level cut into 8x8-texel tiles stored
+//!   row-major, texels inside a tile in Morton (Z) order. A bilinear footprint
+//!   then touches one tile (rarely two or four) instead of two rows that are a
+//!   whole level-width apart, and the 64 texels of a tile are 256 contiguous
+//!   bytes for RGBA8: a rotated or minified walk stays in few cache lines. The
+//!   tile size was picked by measurement (BENCHMARKS.md, "Tile size").
+
+use crate::error::Error;
+
+/// The largest width or height supported (17 levels).
+pub const MAX_DIMENSION: u32 = 1 << 16;
+
+/// The most levels a chain can have (`log2(MAX_DIMENSION) + 1`).
+pub const MAX_LEVELS: usize = 17;
+
+/// One mip level's size and place in the buffer.
+///
+/// ```
+/// use mipfilter::{Geometry, Linear};
+/// let geometry = Geometry::new::<Linear>(5, 3).unwrap();
+/// let level = geometry.level(1).unwrap();
+/// assert_eq!((level.width, level.height, level.offset), (2, 1, 15));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Level {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Index of the level's first texel in the buffer.
+    pub offset: usize,
+    /// Layout-defined row pitch: texels per row for `Linear`, tiles per tile-row
+    /// for `Tiled`.
+    pub pitch: u32,
+}
+
+/// How the texels of a level are ordered in memory.
+///
+/// The texture and the filters are generic over it; the results do not depend
+/// on it (SPEC section 8, item 9), only the speed does.
+///
+/// ```
+/// use mipfilter::{Layout, Linear, Tiled, Level};
+/// let level = Level { width: 16, height: 16, offset: 0, pitch: Tiled::pitch(16) };
+/// assert_eq!(Tiled::texel_index(&level, 1, 1), 3);   // Morton: (1,1) is the 4th texel
+/// assert_eq!(Tiled::texel_index(&level, 8, 0), 64);  // the second tile
+/// let level = Level { pitch: Linear::pitch(16), ..level };
+/// assert_eq!(Linear::texel_index(&level, 1, 1), 17);
+/// ```
+pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
+    /// Log2 of the tile edge in texels (0 for row-major).
+    const TILE_LOG2: u32;
+
+    /// The pitch of a level `width` texels wide.
+    #[must_use]
+    fn pitch(width: u32) -> u32 {
+        pitch_of(width, Self::TILE_LOG2)
+    }
+
+    /// Index in the buffer of texel `(x, y)` of `level`; `x < width`, `y < height`.
+    #[must_use]
+    fn texel_index(level: &Level, x: u32, y: u32) -> usize;
+}
+
+/// Row-major levels, no padding: the baseline layout.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Linear;
+
+/// Tiles of `2^TILE_LOG2` texels square, row-major; Morton order inside a tile.
+/// Use the [`Tiled`] alias unless you are measuring tile sizes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct TiledN<const TILE_LOG2: u32>;
+
+/// The default layout: 8x8 Morton tiles.
+pub type Tiled = TiledN<3>;
+
+/// Tiles across a level (texels across for tile log2 0).
+const fn pitch_of(width: u32, tile_log2: u32) -> u32 {
+    let tile = 1u32 << tile_log2;
+    width.div_ceil(tile)
+}
+
+/// Texels a level occupies in a layout with tiles of `2^tile_log2`, padding included.
+const fn padded_level_len(width: u32, height: u32, tile_log2: u32) -> u64 {
+    let tile = 1u64 << tile_log2;
+    let tiles_x = (width as u64).div_ceil(tile);
+    let tiles_y = (height as u64).div_ceil(tile);
+    tiles_x * tiles_y * tile * tile
+}
+
+/// Number of levels of a `width x height` chain: `floor(log2(max)) + 1`.
+///
+/// ```
+/// assert_eq!(mipfilter::level_count(256, 256), 9);
+/// assert_eq!(mipfilter::level_count(5, 3), 3);
+/// assert_eq!(mipfilter::level_count(1, 1), 1);
+/// ```
+#[must_use]
+pub const fn level_count(width: u32, height: u32) -> usize {
+    let largest = if width > height { width } else { height };
+    if largest == 0 { 0 } else { (32 - largest.leading_zeros()) as usize }
+}
+
+/// Size of level `level` of a `width x height` chain.
+///
+/// ```
+/// assert_eq!(mipfilter::level_size(5, 3, 1), (2, 1));
+/// assert_eq!(mipfilter::level_size(5, 3, 2), (1, 1));
+/// ```
+#[must_use]
+pub const fn level_size(width: u32, height: u32, level: usize) -> (u32, u32) {
+    let shift = if level > 31 { 31 } else { level as u32 };
+    let w = width >> shift;
+    let h = height >> shift;
+    (if w == 0 { 1 } else { w }, if h == 0 { 1 } else { h })
+}
+
+/// Validate a size: both dimensions in `1..=MAX_DIMENSION`.
+pub(crate) const fn check_size(width: u32, height: u32) -> Result<(), Error> {
+    if width == 0 || height == 0 {
+        Err(Error::ZeroDimension { width, height })
+    } else if width > MAX_DIMENSION || height > MAX_DIMENSION {
+        Err(Error::TooLarge { width, height, max: MAX_DIMENSION })
+    } else {
+        Ok(())
+    }
+}
+
+/// Texels the whole chain needs in a layout with tiles of `2^tile_log2`.
+const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Error> {
+    if let Err(e) = check_size(width, height) {
+        return Err(e);
+    }
+    let mut total = 0u64;
+    let mut level = 0;
+    let count = level_count(width, height);
+    while level < count {
+        let (w, h) = level_size(width, height, level);
+        total += padded_level_len(w, h, tile_log2);
+        level += 1;
+    }
+    // total < 2^36 here, so u64 holds it; usize may not (32-bit targets).
+    if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok(total as usize) }
+}
+
+const fn len_or_zero(result: Result<usize, Error>) -> usize {
+    match result {
+        Ok(len) => len,
+        Err(_) => 0,
+    }
+}
+
+impl Linear {
+    /// Texels a `width x height` chain needs in this layout; 0 for a size the
+    /// crate rejects (see [`Linear::try_required_len`] for the reason).
+    ///
+    /// ```
+    /// use mipfilter::Linear;
+    /// const LEN: usize = Linear::required_len(4, 4);
+    /// assert_eq!(LEN, 16 + 4 + 1);
+    /// ```
+    #[must_use]
+    pub const fn required_len(width: u32, height: u32) -> usize {
+        len_or_zero(chain_len(width, height, 0))
+    }
+
+    /// Like [`Linear::required_len`], with the reason a size is rejected.
+    ///
+    /// ```
+    /// use mipfilter::{Error, Linear};
+    /// assert_eq!(Linear::try_required_len(0, 4), Err(Error::ZeroDimension { width: 0, height: 4 }));
+    /// ```
+    pub const fn try_required_len(width: u32, height: u32) -> Result<usize, Error> {
+        chain_len(width, height, 0)
+    }
+}
+
+impl<const TILE_LOG2: u32> TiledN<TILE_LOG2> {
+    /// Texels a `width x height` chain needs in this layout (levels padded to
+    /// whole tiles); 0 for a size the crate rejects.
+    ///
+    /// ```
+    /// use mipfilter::Tiled;
+    /// const LEN: usize = Tiled::required_len(16, 16);
+    /// assert_eq!(LEN, 256 + 64 + 64 + 64 + 64); // 16, then 8, 4, 2, 1 each one tile
+    /// ```
+    #[must_use]
+    pub const fn required_len(width: u32, height: u32) -> usize {
+        len_or_zero(chain_len(width, height, TILE_LOG2))
+    }
+
+    /// Like [`TiledN::required_len`], with the reason a size is rejected.
+    ///
+    /// ```
+    /// use mipfilter::{Error, Tiled};
+    /// assert!(matches!(Tiled::try_required_len(70_000, 4), Err(Error::TooLarge { .. })));
+    /// ```
+    pub const fn try_required_len(width: u32, height: u32) -> Result<usize, Error> {
+        chain_len(width, height, TILE_LOG2)
+    }
+}
+
+impl Layout for Linear {
+    const TILE_LOG2: u32 = 0;
+    #[inline(always)]
+    fn texel_index(level: &Level, x: u32, y: u32) -> usize {
+        level.offset + y as usize * level.pitch as usize + x as usize
+    }
+}
+
+/// `MORTON_SPREAD[v]` has the bits of `v` (4 bits) spread to the even positions.
+const MORTON_SPREAD: [u32; 16] = {
+    let mut table = [0u32; 16];
+    let mut v = 0;
+    while v < 16 {
+        table[v] = ((v & 1) | ((v & 2) << 1) | ((v & 4) << 2) | ((v & 8) << 3)) as u32;
+        v += 1;
+    }
+    table
+};
+
+/// Morton index of `(x, y)` inside a tile (x in the even bits, y in the odd).
+#[inline(always)]
+pub(crate) fn morton(x: u32, y: u32) -> u32 {
+    MORTON_SPREAD[(x & 15) as usize] | (MORTON_SPREAD[(y & 15) as usize] << 1)
+}
+
+impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
+    // Tiles up to 16x16 (the Morton table's reach); larger fail to compile.
+    const TILE_LOG2: u32 = {
+        assert!(TILE_LOG2 <= 4, "tiles larger than 16x16 are not supported");
+        TILE_LOG2
+    };
+    #[inline(always)]
+    fn texel_index(level: &Level, x: u32, y: u32) -> usize {
+        let log2 = <Self as Layout>::TILE_LOG2;
+        let mask = (1u32 << log2) - 1;
+        let tile = (y >> log2) as usize * level.pitch as usize + (x >> log2) as usize;
+        level.offset + (tile << (2 * log2)) + morton(x & mask, y & mask) as usize
+    }
+}
+
+/// The geometry of a whole chain in one layout: every level's size and offset.
+///
+/// ```
+/// use mipfilter::{Geometry, Tiled};
+/// let geometry = Geometry::new::<Tiled>(256, 256).unwrap();
+/// assert_eq!(geometry.level_count(), 9);
+/// assert_eq!(geometry.len(), Tiled::required_len(256, 256));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Geometry {
+    levels: [Level; MAX_LEVELS],
+    count: usize,
+    len: usize,
+}
+
+impl Geometry {
+    /// The chain of a `width x height` base in layout `L`.
+    pub fn new<L: Layout>(width: u32, height: u32) -> Result<Self, Error> {
+        let len = chain_len(width, height, L::TILE_LOG2)?;
+        let count = level_count(width, height);
+        let mut levels = [Level::default(); MAX_LEVELS];
+        let mut offset = 0usize;
+        for (k, slot) in levels.iter_mut().enumerate().take(count) {
+            let (w, h) = level_size(width, height, k);
+            *slot = Level { width: w, height: h, offset, pitch: L::pitch(w) };
+            // Fits: the sum of all levels is `len`, which fits usize.
+            offset += padded_level_len(w, h, L::TILE_LOG2) as usize;
+        }
+        Ok(Geometry { levels, count, len })
+    }
+
+    /// Number of levels.
+    #[inline]
+    #[must_use]
+    pub fn level_count(&self) -> usize {
+        self.count
+    }
+
+    /// Texels the whole chain occupies.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::len_without_is_empty)] // a chain always has at least one texel
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Level `k`, if it exists.
+    #[inline]
+    #[must_use]
+    pub fn level(&self, k: usize) -> Option<&Level> {
+        self.levels[..self.count].get(k)
+    }
+
+    /// Level `k` clamped to the last one (the filters' rule for LODs past the end).
+    #[inline]
+    #[must_use]
+    pub fn level_clamped(&self, k: usize) -> &Level {
+        // count >= 1 for every constructed geometry, so the index is in bounds.
+        &self.levels[k.min(self.count.saturating_sub(1)).min(MAX_LEVELS - 1)]
+    }
+
+    /// All levels, level 0 first.
+    #[inline]
+    #[must_use]
+    pub fn levels(&self) -> &[Level] {
+        &self.levels[..self.count]
+    }
+}

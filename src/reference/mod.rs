@@ -1,0 +1,235 @@
+//! The executable specification: one plain scalar function per filter,
+//! written to be read beside SPEC.md, section by section.
+//!
+//! Every fast path in [`kernel`](crate::kernel) is held to these functions by
+//! property tests (SPEC section 8, item 8). They are public so users can check
+//! their own expectations against them; they are slower than the kernels.
+//!
+//! ```
+//! use mipfilter::{reference, BuildOptions, R32F, Sampler, Texture, Linear};
+//! let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+//! let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+//! let texture = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+//! // The middle of the texture: all four texels weighted 1/4.
+//! assert_eq!(reference::sample(&Sampler::BILINEAR, &texture, 0.5, 0.5)[0], 1.5);
+//! ```
+
+mod ewa;
+
+pub use ewa::ewa;
+
+use crate::layout::{Layout, Level};
+use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
+use crate::sampler::{Anisotropy, Filter, Sampler};
+use crate::texel::Texel;
+use crate::texture::Texture;
+use crate::wrap::texel_space;
+
+/// Texel `(i, j)` of `level` after wrapping (SPEC section 2): the border colour
+/// where `ClampToBorder` sends a tap outside.
+#[inline]
+#[must_use]
+pub fn wrapped_texel<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    level: &Level,
+    i: i32,
+    j: i32,
+) -> [f32; 4] {
+    let (wrap_u, wrap_v) = sampler.wrap();
+    match (wrap_u.apply(i, level.width), wrap_v.apply(j, level.height)) {
+        (Some(x), Some(y)) => texture.fetch(level, x, y).to_linear(),
+        _ => sampler.border(),
+    }
+}
+
+/// `a + t (b - a)`, kept inside `[min(a, b), max(a, b)]` so rounding can
+/// never leave the convex hull (SPEC 8 item 2) and `a == b` gives `a` exactly.
+#[inline]
+#[must_use]
+pub fn lerp(a: f32, b: f32, t: f32) -> f32 {
+    (a + t * (b - a)).max(a.min(b)).min(a.max(b))
+}
+
+/// Channel-wise [`lerp`].
+#[inline]
+#[must_use]
+pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
+    [lerp(a[0], b[0], t), lerp(a[1], b[1], t), lerp(a[2], b[2], t), lerp(a[3], b[3], t)]
+}
+
+/// Nearest on one level (SPEC section 1): texel `(floor(u W), floor(v H))`, wrapped.
+#[must_use]
+pub fn nearest<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    level: usize,
+    u: f32,
+    v: f32,
+) -> [f32; 4] {
+    let level = texture.geometry().level_clamped(level);
+    // texel_space clamps to ±2^24, so the casts to i32 are exact.
+    let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32;
+    let j = libm::floorf(texel_space(v, level.height, 0.0)) as i32;
+    wrapped_texel(sampler, texture, level, i, j)
+}
+
+/// Bilinear on one level at texel-space `(x, y)`, where texel `(i, j)`'s value
+/// sits at the integer point `(i, j)` (SPEC section 3):
+///
+/// ```text
+/// i0 = floor(x), a = x - i0        j0 = floor(y), b = y - j0
+/// I = (1-a)(1-b) T[i0,j0] + a(1-b) T[i0+1,j0] + (1-a) b T[i0,j0+1] + a b T[i0+1,j0+1]
+/// ```
+///
+/// **Correction to the lecture notes**: the notes give the texel containing
+/// the point (their Q) the weight `frac u * frac v` and the diagonally
+/// opposite one (T) `(1 - frac u)(1 - frac v)`. That is reversed: each weight
+/// belongs to the texel diagonally opposite the one the notes name. At their
+/// point (2.65, 2.23) the weights are Q = (2,2): 0.35 * 0.77,
+/// R = (3,2): 0.65 * 0.77, S = (2,3): 0.35 * 0.23, T = (3,3): 0.65 * 0.23.
+///
+/// Computed as two lerps along x and one along y, which is the same sum.
+#[must_use]
+pub fn bilinear_texel_space<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    level: usize,
+    x: f32,
+    y: f32,
+) -> [f32; 4] {
+    let level = texture.geometry().level_clamped(level);
+    let limit = crate::wrap::COORD_LIMIT;
+    let x = if x.is_nan() { 0.0 } else { x.max(-limit).min(limit) };
+    let y = if y.is_nan() { 0.0 } else { y.max(-limit).min(limit) };
+    let (x0, y0) = (libm::floorf(x), libm::floorf(y));
+    let (a, b) = (x - x0, y - y0);
+    // |x0|, |y0| <= 2^24: exact in i32, and + 1 cannot overflow.
+    let (i0, j0) = (x0 as i32, y0 as i32);
+    let texel = |i, j| wrapped_texel(sampler, texture, level, i, j);
+    let top = lerp4(texel(i0, j0), texel(i0 + 1, j0), a);
+    let bottom = lerp4(texel(i0, j0 + 1), texel(i0 + 1, j0 + 1), a);
+    lerp4(top, bottom, b)
+}
+
+/// Bilinear on one level at normalised `(u, v)`: texel space `x = u W - 0.5`,
+/// `y = v H - 0.5` (SPEC section 1), then [`bilinear_texel_space`].
+#[must_use]
+pub fn bilinear<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    level: usize,
+    u: f32,
+    v: f32,
+) -> [f32; 4] {
+    let info = texture.geometry().level_clamped(level);
+    let x = texel_space(u, info.width, 0.5);
+    let y = texel_space(v, info.height, 0.5);
+    bilinear_texel_space(sampler, texture, level, x, y)
+}
+
+/// One level with the given filter.
+#[inline]
+#[must_use]
+pub fn filter_level<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    filter: Filter,
+    level: usize,
+    u: f32,
+    v: f32,
+) -> [f32; 4] {
+    match filter {
+        Filter::Nearest => nearest(sampler, texture, level, u, v),
+        Filter::Linear => bilinear(sampler, texture, level, u, v),
+    }
+}
+
+/// Filter at a lambda already biased and clamped (SPEC sections 5 and 6):
+/// magnification below or at 0; otherwise the mip mode picks one level or
+/// blends two by `f = lambda - floor(lambda)` (trilinear, with linear filters).
+#[must_use]
+pub fn sample_at_lambda<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    lambda: f32,
+) -> [f32; 4] {
+    let choice = LevelChoice::new(sampler, lambda, texture.level_count());
+    let first = filter_level(sampler, texture, choice.filter, choice.level, u, v);
+    if choice.next_weight == 0.0 {
+        return first;
+    }
+    let second = filter_level(sampler, texture, choice.filter, choice.level + 1, u, v);
+    lerp4(first, second, choice.next_weight)
+}
+
+/// The notes' `(u, v, d)` query: filter at LOD `lod` (bias and clamps applied;
+/// NaN reads as the coarsest allowed level).
+#[must_use]
+pub fn sample_lod<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    lod: f32,
+) -> [f32; 4] {
+    sample_at_lambda(sampler, texture, u, v, sampler.clamp_lambda(lod))
+}
+
+/// Filter at LOD 0: level 0 unless a bias or `min_lod` says otherwise.
+#[must_use]
+pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
+    sample_lod(sampler, texture, u, v, 0.0)
+}
+
+/// The anisotropic filter of SPEC section 7 for a plan: `N` taps at the
+/// plan's lambda along its major axis, averaged with weights `1/N`, the result
+/// kept inside the taps' range.
+#[must_use]
+pub fn anisotropic_taps<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    plan: &AnisotropicPlan,
+) -> [f32; 4] {
+    if plan.taps <= 1 {
+        return sample_at_lambda(sampler, texture, u, v, plan.lambda);
+    }
+    let mut sum = [0.0f32; 4];
+    let mut low = [f32::INFINITY; 4];
+    let mut high = [f32::NEG_INFINITY; 4];
+    for k in 0..plan.taps {
+        let t = tap_fraction(k, plan.taps);
+        let tap = sample_at_lambda(sampler, texture, u + t * plan.major[0], v + t * plan.major[1], plan.lambda);
+        for c in 0..4 {
+            sum[c] += tap[c];
+            low[c] = low[c].min(tap[c]);
+            high[c] = high[c].max(tap[c]);
+        }
+    }
+    let inv = 1.0 / plan.taps as f32;
+    core::array::from_fn(|c| (sum[c] * inv).max(low[c]).min(high[c]))
+}
+
+/// Filter with LOD (and anisotropy) from the screen-space derivatives
+/// `ddx = (du/dx, dv/dx)`, `ddy = (du/dy, dv/dy)`: SPEC section 5 when
+/// `max_anisotropy` is 1, section 7 above it, EWA when the sampler asks.
+#[must_use]
+pub fn sample_grad<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+) -> [f32; 4] {
+    if sampler.anisotropy() == Anisotropy::Ewa {
+        return ewa(sampler, texture, u, v, ddx, ddy);
+    }
+    // With max_anisotropy 1 the plan is one tap at log2(P_max): SPEC section 5.
+    let plan = anisotropic_plan(sampler, ddx, ddy, texture.width(), texture.height(), texture.level_count());
+    anisotropic_taps(sampler, texture, u, v, &plan)
+}

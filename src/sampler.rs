@@ -1,0 +1,486 @@
+//! `Sampler`: a small `Copy` description of how to filter, and the public
+//! sampling entry points.
+
+use crate::wrap::Wrap;
+
+/// Filter within one level.
+///
+/// ```
+/// assert_ne!(mipfilter::Filter::Nearest, mipfilter::Filter::Linear);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Filter {
+    /// The texel containing the point.
+    Nearest,
+    /// Bilinear: the four nearest texels, weighted (SPEC section 3).
+    #[default]
+    Linear,
+}
+
+/// How levels are chosen and combined when minifying (GL's mip modes).
+///
+/// ```
+/// assert_eq!(mipfilter::MipMode::default(), mipfilter::MipMode::Linear);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum MipMode {
+    /// No mipmapping: level 0 always.
+    None,
+    /// The one nearest level (`ceil(lambda + 0.5) - 1`, Vulkan's rounding).
+    Nearest,
+    /// Blend the two nearest levels by the fraction of lambda: with
+    /// `Filter::Linear` this is trilinear.
+    #[default]
+    Linear,
+}
+
+/// What `sample_grad` does with an anisotropic footprint.
+///
+/// ```
+/// use mipfilter::{Anisotropy, Sampler};
+/// let s = Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa);
+/// assert_eq!(s.anisotropy(), Anisotropy::Ewa);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Anisotropy {
+    /// Vulkan's formulation (SPEC section 7): `N` trilinear taps along the
+    /// major axis, `N` adapting to the footprint up to `max_anisotropy`.
+    #[default]
+    Footprint,
+    /// Elliptical weighted average (Heckbert 1989, as in pbrt): a Gaussian
+    /// over the footprint ellipse on the two nearest levels. Slower, smoother.
+    Ewa,
+}
+
+/// How to filter a texture: filters, mip mode, wrap per axis, border colour,
+/// anisotropy and LOD controls. Small and `Copy`; build one with the presets
+/// and the `with_*` methods, which sanitise every value (NaN settings become
+/// the defaults, out-of-range ones are clamped), so any `Sampler` is valid.
+///
+/// ```
+/// use mipfilter::{Sampler, Wrap, Filter};
+/// let sampler = Sampler::TRILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::Repeat).with_lod_bias(-0.5);
+/// assert_eq!(sampler.wrap(), (Wrap::ClampToEdge, Wrap::Repeat));
+/// assert_eq!(sampler.min_filter(), Filter::Linear);
+/// assert_eq!(sampler.lod_bias(), -0.5);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampler {
+    mag_filter: Filter,
+    min_filter: Filter,
+    mip_mode: MipMode,
+    wrap_u: Wrap,
+    wrap_v: Wrap,
+    border: [f32; 4],
+    max_anisotropy: f32,
+    anisotropy: Anisotropy,
+    lod_bias: f32,
+    min_lod: f32,
+    max_lod: f32,
+}
+
+/// The largest LOD bias and |LOD clamp| accepted (Vulkan's `maxSamplerLodBias`
+/// is typically 15; levels never exceed 17).
+pub const MAX_LOD: f32 = 1000.0;
+
+/// The largest magnitude of a border colour channel; keeps `0 * border` finite.
+pub const MAX_BORDER: f32 = 1.0e18;
+
+impl Default for Sampler {
+    fn default() -> Self {
+        Sampler::TRILINEAR
+    }
+}
+
+/// `x` if it is not NaN, else `fallback`, then clamped to `[lo, hi]`.
+#[inline]
+fn sanitize(x: f32, fallback: f32, lo: f32, hi: f32) -> f32 {
+    if x.is_nan() { fallback } else { x.max(lo).min(hi) }
+}
+
+impl Sampler {
+    /// Nearest within level 0, no mipmapping, repeat.
+    pub const NEAREST: Sampler = Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::None);
+    /// Bilinear within level 0, no mipmapping, repeat.
+    pub const BILINEAR: Sampler = Sampler::new(Filter::Linear, Filter::Linear, MipMode::None);
+    /// Trilinear: bilinear within levels, blended between the two nearest.
+    pub const TRILINEAR: Sampler = Sampler::new(Filter::Linear, Filter::Linear, MipMode::Linear);
+
+    /// A sampler with these filters, repeat on both axes, transparent black
+    /// border, no anisotropy, no bias, LOD unclamped (`[0, MAX_LOD]`).
+    ///
+    /// ```
+    /// use mipfilter::{Filter, MipMode, Sampler};
+    /// const S: Sampler = Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Nearest);
+    /// assert_eq!(S.mip_mode(), MipMode::Nearest);
+    /// ```
+    #[must_use]
+    pub const fn new(mag_filter: Filter, min_filter: Filter, mip_mode: MipMode) -> Self {
+        Sampler {
+            mag_filter,
+            min_filter,
+            mip_mode,
+            wrap_u: Wrap::Repeat,
+            wrap_v: Wrap::Repeat,
+            border: [0.0; 4],
+            max_anisotropy: 1.0,
+            anisotropy: Anisotropy::Footprint,
+            lod_bias: 0.0,
+            min_lod: 0.0,
+            max_lod: MAX_LOD,
+        }
+    }
+
+    /// Trilinear with anisotropic filtering up to `max_anisotropy` (1 to 16).
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::anisotropic(32.0).max_anisotropy(), 16.0);
+    /// ```
+    #[must_use]
+    pub fn anisotropic(max_anisotropy: f32) -> Self {
+        Sampler::TRILINEAR.with_max_anisotropy(max_anisotropy)
+    }
+
+    /// Set the magnification and minification filters.
+    ///
+    /// ```
+    /// use mipfilter::{Filter, Sampler};
+    /// let s = Sampler::TRILINEAR.with_filters(Filter::Nearest, Filter::Linear);
+    /// assert_eq!(s.mag_filter(), Filter::Nearest);
+    /// ```
+    #[must_use]
+    pub fn with_filters(mut self, mag_filter: Filter, min_filter: Filter) -> Self {
+        self.mag_filter = mag_filter;
+        self.min_filter = min_filter;
+        self
+    }
+
+    /// Set the mip mode.
+    ///
+    /// ```
+    /// use mipfilter::{MipMode, Sampler};
+    /// assert_eq!(Sampler::BILINEAR.with_mip_mode(MipMode::Nearest).mip_mode(), MipMode::Nearest);
+    /// ```
+    #[must_use]
+    pub fn with_mip_mode(mut self, mip_mode: MipMode) -> Self {
+        self.mip_mode = mip_mode;
+        self
+    }
+
+    /// Set the wrap mode of each axis.
+    ///
+    /// ```
+    /// use mipfilter::{Sampler, Wrap};
+    /// assert_eq!(Sampler::BILINEAR.with_wrap(Wrap::ClampToBorder, Wrap::Repeat).wrap().0, Wrap::ClampToBorder);
+    /// ```
+    #[must_use]
+    pub fn with_wrap(mut self, wrap_u: Wrap, wrap_v: Wrap) -> Self {
+        self.wrap_u = wrap_u;
+        self.wrap_v = wrap_v;
+        self
+    }
+
+    /// Set the border colour (linear RGBA) read under `ClampToBorder`. NaN
+    /// channels become 0; magnitudes are clamped to [`MAX_BORDER`].
+    ///
+    /// ```
+    /// let s = mipfilter::Sampler::BILINEAR.with_border([1.0, f32::NAN, 0.0, 1.0]);
+    /// assert_eq!(s.border(), [1.0, 0.0, 0.0, 1.0]);
+    /// ```
+    #[must_use]
+    pub fn with_border(mut self, border: [f32; 4]) -> Self {
+        self.border = border.map(|c| sanitize(c, 0.0, -MAX_BORDER, MAX_BORDER));
+        self
+    }
+
+    /// Set the maximum anisotropy, clamped to `[1, 16]` (NaN gives 1).
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_max_anisotropy(f32::NAN).max_anisotropy(), 1.0);
+    /// ```
+    #[must_use]
+    pub fn with_max_anisotropy(mut self, max_anisotropy: f32) -> Self {
+        self.max_anisotropy = sanitize(max_anisotropy, 1.0, 1.0, 16.0);
+        self
+    }
+
+    /// Choose the anisotropic method.
+    ///
+    /// ```
+    /// use mipfilter::{Anisotropy, Sampler};
+    /// assert_eq!(Sampler::TRILINEAR.with_anisotropy(Anisotropy::Ewa).anisotropy(), Anisotropy::Ewa);
+    /// ```
+    #[must_use]
+    pub fn with_anisotropy(mut self, anisotropy: Anisotropy) -> Self {
+        self.anisotropy = anisotropy;
+        self
+    }
+
+    /// Set the LOD bias, clamped to `±MAX_LOD` (NaN gives 0).
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_lod_bias(1.5).lod_bias(), 1.5);
+    /// ```
+    #[must_use]
+    pub fn with_lod_bias(mut self, lod_bias: f32) -> Self {
+        self.lod_bias = sanitize(lod_bias, 0.0, -MAX_LOD, MAX_LOD);
+        self
+    }
+
+    /// Set the LOD clamp range. NaN bounds take the defaults (0 and `MAX_LOD`);
+    /// a `max_lod` below `min_lod` is raised to it.
+    ///
+    /// ```
+    /// let s = mipfilter::Sampler::TRILINEAR.with_lod_range(2.0, 1.0);
+    /// assert_eq!((s.min_lod(), s.max_lod()), (2.0, 2.0));
+    /// ```
+    #[must_use]
+    pub fn with_lod_range(mut self, min_lod: f32, max_lod: f32) -> Self {
+        self.min_lod = sanitize(min_lod, 0.0, -MAX_LOD, MAX_LOD);
+        self.max_lod = sanitize(max_lod, MAX_LOD, -MAX_LOD, MAX_LOD).max(self.min_lod);
+        self
+    }
+
+    /// The magnification filter.
+    #[inline]
+    #[must_use]
+    pub fn mag_filter(&self) -> Filter {
+        self.mag_filter
+    }
+    /// The minification filter.
+    #[inline]
+    #[must_use]
+    pub fn min_filter(&self) -> Filter {
+        self.min_filter
+    }
+    /// The mip mode.
+    #[inline]
+    #[must_use]
+    pub fn mip_mode(&self) -> MipMode {
+        self.mip_mode
+    }
+    /// The wrap modes `(u, v)`.
+    #[inline]
+    #[must_use]
+    pub fn wrap(&self) -> (Wrap, Wrap) {
+        (self.wrap_u, self.wrap_v)
+    }
+    /// The border colour.
+    #[inline]
+    #[must_use]
+    pub fn border(&self) -> [f32; 4] {
+        self.border
+    }
+    /// The maximum anisotropy (1 to 16).
+    #[inline]
+    #[must_use]
+    pub fn max_anisotropy(&self) -> f32 {
+        self.max_anisotropy
+    }
+    /// The anisotropic method.
+    #[inline]
+    #[must_use]
+    pub fn anisotropy(&self) -> Anisotropy {
+        self.anisotropy
+    }
+    /// The LOD bias.
+    #[inline]
+    #[must_use]
+    pub fn lod_bias(&self) -> f32 {
+        self.lod_bias
+    }
+    /// The lower LOD clamp.
+    #[inline]
+    #[must_use]
+    pub fn min_lod(&self) -> f32 {
+        self.min_lod
+    }
+    /// The upper LOD clamp.
+    #[inline]
+    #[must_use]
+    pub fn max_lod(&self) -> f32 {
+        self.max_lod
+    }
+
+    /// Whether minification reads levels other than 0.
+    #[inline]
+    #[must_use]
+    pub fn uses_mips(&self) -> bool {
+        self.mip_mode != MipMode::None
+    }
+
+    /// SPEC section 5: `clamp(lambda + bias, min_lod, max_lod)`; a NaN lambda
+    /// reads as +infinity (the coarsest allowed level).
+    ///
+    /// ```
+    /// let s = mipfilter::Sampler::TRILINEAR.with_lod_bias(1.0).with_lod_range(0.0, 4.0);
+    /// assert_eq!(s.clamp_lambda(2.0), 3.0);
+    /// assert_eq!(s.clamp_lambda(f32::NAN), 4.0);
+    /// assert_eq!(s.clamp_lambda(f32::NEG_INFINITY), 0.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn clamp_lambda(&self, lambda: f32) -> f32 {
+        let lambda = if lambda.is_nan() { f32::INFINITY } else { lambda };
+        (lambda + self.lod_bias).max(self.min_lod).min(self.max_lod)
+    }
+}
+
+use crate::layout::Layout;
+use crate::reference;
+use crate::texel::Texel;
+use crate::texture::Texture;
+
+/// Texel-space `x` (texel `i` at `x = i`) to normalised `u` on `size` texels.
+#[inline]
+fn texel_to_normalised(x: f32, size: u32) -> f32 {
+    (x + 0.5) / size as f32
+}
+
+impl Sampler {
+    /// Filter at LOD 0 (level 0 unless a bias or `min_lod` moves it).
+    /// Returns linear RGBA.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled};
+    /// let base = [Rgba8([0, 0, 0, 255]), Rgba8([255, 255, 255, 255])];
+    /// let mut storage = [Rgba8::default(); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<Rgba8>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let grey = Sampler::BILINEAR.sample(&texture, 0.5, 0.5);
+    /// assert_eq!(grey, [0.5, 0.5, 0.5, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
+        self.sample_lod(texture, u, v, 0.0)
+    }
+
+    /// The notes' `(u, v, d)` query: filter at LOD `lod` (bias and clamps apply;
+    /// a NaN LOD reads the coarsest allowed level).
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(2.0), R32F(4.0), R32F(6.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// // LOD 1 is the 1x1 level, the mean 3.0; LOD 0.5 blends it with level 0.
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.25, 0.25, 1.0)[0], 3.0);
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.25, 0.25, 0.5)[0], 1.5);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_lod<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32, lod: f32) -> [f32; 4] {
+        crate::kernel::sample_lod(self, texture, u, v, lod)
+    }
+
+    /// Filter with the LOD, and anisotropy, from screen-space derivatives
+    /// `ddx = (du/dx, dv/dx)` and `ddy = (du/dy, dv/dy)`.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(1.0); 16];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(4, 4)];
+    /// let texture = Texture::<R32F>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
+    /// let value = Sampler::anisotropic(16.0).sample_grad(&texture, 0.3, 0.7, [0.5, 0.0], [0.0, 0.05]);
+    /// assert_eq!(value[0], 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_grad<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: f32,
+        v: f32,
+        ddx: [f32; 2],
+        ddy: [f32; 2],
+    ) -> [f32; 4] {
+        crate::kernel::sample_grad(self, texture, u, v, ddx, ddy)
+    }
+
+    /// [`Sampler::sample`] at level-0 texel-space `(x, y)`: texel `(i, j)`'s
+    /// value sits at the point `(i, j)`, with no half-texel offset.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(10.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::BILINEAR.sample_texel(&texture, 0.25, 0.0)[0], 2.5);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, x: f32, y: f32) -> [f32; 4] {
+        self.sample_texel_lod(texture, x, y, 0.0)
+    }
+
+    /// [`Sampler::sample_lod`] at level-0 texel-space `(x, y)`.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::TRILINEAR.sample_texel_lod(&texture, 0.0, 0.0, 1.0)[0], 5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel_lod<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        x: f32,
+        y: f32,
+        lod: f32,
+    ) -> [f32; 4] {
+        let u = texel_to_normalised(x, texture.width());
+        let v = texel_to_normalised(y, texture.height());
+        self.sample_lod(texture, u, v, lod)
+    }
+
+    /// [`Sampler::sample_grad`] at level-0 texel-space `(x, y)`, derivatives in
+    /// level-0 texels per pixel.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// // A 2-texel footprint is LOD 1: the 1x1 level.
+    /// assert_eq!(Sampler::TRILINEAR.sample_texel_grad(&texture, 0.0, 0.0, [2.0, 0.0], [0.0, 2.0])[0], 5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel_grad<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        x: f32,
+        y: f32,
+        ddx: [f32; 2],
+        ddy: [f32; 2],
+    ) -> [f32; 4] {
+        let (w, h) = (texture.width() as f32, texture.height() as f32);
+        let u = texel_to_normalised(x, texture.width());
+        let v = texel_to_normalised(y, texture.height());
+        self.sample_grad(texture, u, v, [ddx[0] / w, ddx[1] / h], [ddy[0] / w, ddy[1] / h])
+    }
+
+    /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::TRILINEAR;
+    /// assert_eq!(s.reference_lod(&texture, 0.3, 0.5, 0.4), s.sample_lod(&texture, 0.3, 0.5, 0.4));
+    /// ```
+    #[must_use]
+    pub fn reference_lod<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: f32,
+        v: f32,
+        lod: f32,
+    ) -> [f32; 4] {
+        reference::sample_lod(self, texture, u, v, lod)
+    }
+}

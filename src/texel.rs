@@ -1,0 +1,259 @@
+//! Texel formats: how a stored texel decodes to linear RGBA `f32`, and how a
+//! mip level's texel is averaged from the level above.
+//!
+//! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
+//! `[r, 0, 0, 1]`.
+
+use crate::area::{AxisWeights, div_round_ties_even};
+use crate::srgb;
+use bytemuck::{Pod, Zeroable};
+use core::fmt::Debug;
+
+/// How colour and alpha are averaged when mip levels are generated.
+///
+/// ```
+/// use mipfilter::{AlphaMode, BuildOptions};
+/// let options = BuildOptions { alpha: AlphaMode::Straight };
+/// assert_ne!(options, BuildOptions::default());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum AlphaMode {
+    /// Colour is premultiplied by alpha (or there is no alpha): every channel is
+    /// averaged on its own. The default.
+    #[default]
+    Premultiplied,
+    /// Straight (unassociated) alpha: colour is averaged weighted by alpha, so
+    /// fully transparent texels lend no colour; alpha itself is averaged plainly.
+    /// Where all covered texels are transparent, colour is the plain average.
+    Straight,
+}
+
+/// The 3x3 neighbourhood of source texels one destination texel is averaged
+/// from, `taps[row][column]`; only the first `wy.len` rows and `wx.len` columns
+/// are meaningful.
+pub type AreaTaps<T> = [[T; 3]; 3];
+
+/// A texel format.
+///
+/// Implement it to add a format: `to_linear` and `from_linear` are all that is
+/// required; the default `area_average` averages in linear `f32`. The built-in
+/// 8-bit formats override it to round exactly once, to nearest with ties to even.
+///
+/// ```
+/// use mipfilter::{Texel, Rgba8, Rgba8Srgb, R8};
+/// assert_eq!(Rgba8([255, 0, 51, 255]).to_linear(), [1.0, 0.0, 0.2, 1.0]);
+/// assert_eq!(R8(255).to_linear(), [1.0, 0.0, 0.0, 1.0]);
+/// assert!((Rgba8Srgb([188, 188, 188, 255]).to_linear()[0] - 0.5029).abs() < 1e-4);
+/// ```
+pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
+    /// How many channels the format stores (1 or 4); the others are substituted.
+    const CHANNELS: usize;
+
+    /// Decode to linear RGBA.
+    fn to_linear(self) -> [f32; 4];
+
+    /// Encode linear RGBA (rounding to nearest; out-of-range values saturate).
+    fn from_linear(linear: [f32; 4]) -> Self;
+
+    /// The area-weighted average of `taps` (SPEC section 4): weight
+    /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
+    /// `wx.total * wy.total`.
+    #[must_use]
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
+        let linear = taps.map(|row| row.map(Texel::to_linear));
+        Self::from_linear(average_linear(&linear, wx, wy, alpha))
+    }
+}
+
+/// Weighted sum of one channel in a fixed order: each row left to right, then
+/// the rows top to bottom, then one division. The SIMD generation repeats this
+/// order, which is what makes it bit-identical.
+#[inline]
+pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWeights, wy: &AxisWeights) -> f32 {
+    let mut total = 0.0f32;
+    for j in 0..wy.len {
+        let mut row = 0.0f32;
+        for i in 0..wx.len {
+            row += wx.weights[i] as f32 * value(j, i);
+        }
+        total += wy.weights[j] as f32 * row;
+    }
+    total / (wx.total as f32 * wy.total as f32)
+}
+
+/// Weighted sum of one integer channel, exact.
+#[inline]
+fn weighted_sum_u64(value: impl Fn(usize, usize) -> u64, wx: &AxisWeights, wy: &AxisWeights) -> u64 {
+    let mut total = 0u64;
+    for j in 0..wy.len {
+        for i in 0..wx.len {
+            total += u64::from(wx.weights[i]) * u64::from(wy.weights[j]) * value(j, i);
+        }
+    }
+    total
+}
+
+/// Average linear RGBA taps, honouring the alpha mode (alpha in lane 3).
+fn average_linear(taps: &AreaTaps<[f32; 4]>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> [f32; 4] {
+    let plain = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c], wx, wy);
+    let alpha_mean = plain(3);
+    match alpha {
+        AlphaMode::Premultiplied => [plain(0), plain(1), plain(2), alpha_mean],
+        AlphaMode::Straight => {
+            if alpha_mean > 0.0 {
+                let weighted = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c] * taps[j][i][3], wx, wy) / alpha_mean;
+                [weighted(0), weighted(1), weighted(2), alpha_mean]
+            } else {
+                [plain(0), plain(1), plain(2), alpha_mean]
+            }
+        }
+    }
+}
+
+/// `x` in `[0, 1]` to the nearest of 256 steps (NaN to 0).
+#[inline]
+fn unorm8_from_f32(x: f32) -> u8 {
+    // The clamp makes the cast exact: the value is within [0.5, 255.5].
+    (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// Exact area average of 8-bit RGBA channels, rounded once (ties to even).
+/// `colour_is_linear` false means: average colour bytes as they are.
+fn area_average_rgba8(taps: &AreaTaps<[u8; 4]>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> [u8; 4] {
+    let denominator = u64::from(wx.total) * u64::from(wy.total);
+    let sum = |c: usize| weighted_sum_u64(|j, i| u64::from(taps[j][i][c]), wx, wy);
+    let alpha_sum = sum(3);
+    let round = |s: u64, d: u64| div_round_ties_even(s, d) as u8; // s/d <= 255
+    let colour = |c: usize| match alpha {
+        AlphaMode::Straight if alpha_sum > 0 => {
+            let weighted = weighted_sum_u64(|j, i| u64::from(taps[j][i][c]) * u64::from(taps[j][i][3]), wx, wy);
+            round(weighted, alpha_sum)
+        }
+        _ => round(sum(c), denominator),
+    };
+    [colour(0), colour(1), colour(2), round(alpha_sum, denominator)]
+}
+
+macro_rules! pod_texel {
+    ($(#[$doc:meta])* $name:ident($inner:ty)) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+        #[repr(transparent)]
+        pub struct $name(pub $inner);
+    };
+}
+
+pod_texel!(
+    /// 8-bit unsigned normalised RGBA, bytes in R, G, B, A order.
+    Rgba8([u8; 4])
+);
+pod_texel!(
+    /// 8-bit RGBA with sRGB-encoded colour and linear alpha; decodes to linear
+    /// light, and mip levels are averaged in linear light.
+    Rgba8Srgb([u8; 4])
+);
+pod_texel!(
+    /// 8-bit unsigned normalised single channel (reads as `[r, 0, 0, 1]`).
+    R8(u8)
+);
+pod_texel!(
+    /// 32-bit float RGBA.
+    Rgba32F([f32; 4])
+);
+pod_texel!(
+    /// 32-bit float single channel (reads as `[r, 0, 0, 1]`).
+    R32F(f32)
+);
+
+const INV_255: f32 = 1.0 / 255.0;
+
+impl Texel for Rgba8 {
+    const CHANNELS: usize = 4;
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        self.0.map(|c| f32::from(c) * INV_255)
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        Rgba8(linear.map(unorm8_from_f32))
+    }
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
+        Rgba8(area_average_rgba8(&taps.map(|row| row.map(|t| t.0)), wx, wy, alpha))
+    }
+}
+
+impl Texel for Rgba8Srgb {
+    const CHANNELS: usize = 4;
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        let [r, g, b, a] = self.0;
+        [srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a) * INV_255]
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        let [r, g, b, a] = linear;
+        Rgba8Srgb([srgb::encode(r), srgb::encode(g), srgb::encode(b), unorm8_from_f32(a)])
+    }
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
+        // Colour in linear light (f32), weighted by the alpha byte when straight;
+        // alpha is linear already, so it is averaged exactly in integers.
+        let bytes = taps.map(|row| row.map(|t| t.0));
+        let alpha_byte = area_average_rgba8(&bytes, wx, wy, AlphaMode::Premultiplied)[3];
+        let alpha_weight = weighted_mean_f32(|j, i| f32::from(bytes[j][i][3]), wx, wy);
+        let colour = |c: usize| {
+            let linear = match alpha {
+                AlphaMode::Straight if alpha_weight > 0.0 => {
+                    weighted_mean_f32(|j, i| srgb::decode(bytes[j][i][c]) * f32::from(bytes[j][i][3]), wx, wy)
+                        / alpha_weight
+                }
+                _ => weighted_mean_f32(|j, i| srgb::decode(bytes[j][i][c]), wx, wy),
+            };
+            srgb::encode(linear)
+        };
+        Rgba8Srgb([colour(0), colour(1), colour(2), alpha_byte])
+    }
+}
+
+impl Texel for R8 {
+    const CHANNELS: usize = 1;
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        [f32::from(self.0) * INV_255, 0.0, 0.0, 1.0]
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        R8(unorm8_from_f32(linear[0]))
+    }
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, _alpha: AlphaMode) -> Self {
+        let denominator = u64::from(wx.total) * u64::from(wy.total);
+        let sum = weighted_sum_u64(|j, i| u64::from(taps[j][i].0), wx, wy);
+        R8(div_round_ties_even(sum, denominator) as u8) // a mean of bytes fits a byte
+    }
+}
+
+impl Texel for Rgba32F {
+    const CHANNELS: usize = 4;
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        self.0
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        Rgba32F(linear)
+    }
+}
+
+impl Texel for R32F {
+    const CHANNELS: usize = 1;
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        [self.0, 0.0, 0.0, 1.0]
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        R32F(linear[0])
+    }
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, _alpha: AlphaMode) -> Self {
+        R32F(weighted_mean_f32(|j, i| taps[j][i].0, wx, wy))
+    }
+}

@@ -1,0 +1,216 @@
+//! `Texture`: a borrowed buffer holding a whole mip chain, plus its geometry.
+
+use crate::build::{BuildOptions, generate_chain};
+use crate::error::Error;
+use crate::layout::{Geometry, Layout, Level, Tiled};
+use crate::texel::Texel;
+use core::marker::PhantomData;
+
+/// A texture and all its mip levels, in one buffer the caller owns.
+///
+/// Build one from a row-major image with [`Texture::build`], wrap levels made
+/// elsewhere with [`Texture::from_levels`], or write level 0 into the buffer
+/// yourself and call [`Texture::generate_in_place`]. Sample it with a
+/// [`Sampler`](crate::Sampler).
+///
+/// ```
+/// use mipfilter::{BuildOptions, Rgba8, Texture, Tiled};
+/// let base = [Rgba8([255, 0, 0, 255]); 4 * 4];
+/// let mut storage = [Rgba8::default(); Tiled::required_len(4, 4)];
+/// let texture = Texture::<Rgba8>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(texture.level_count(), 3);
+/// ```
+#[derive(Debug)]
+pub struct Texture<'a, T: Texel, L: Layout = Tiled> {
+    texels: &'a [T],
+    geometry: Geometry,
+    layout: PhantomData<L>,
+}
+
+impl<T: Texel, L: Layout> Clone for Texture<'_, T, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Texel, L: Layout> Copy for Texture<'_, T, L> {}
+
+/// Check a row-major base image: stride, and that every row is there.
+fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(), Error> {
+    let width_texels = width as usize;
+    if stride < width_texels {
+        return Err(Error::StrideTooSmall { stride, width });
+    }
+    let needed =
+        stride.checked_mul(height as usize - 1).and_then(|rows| rows.checked_add(width_texels)).unwrap_or(usize::MAX);
+    if base.len() < needed {
+        return Err(Error::BaseTooShort { needed, got: base.len() });
+    }
+    Ok(())
+}
+
+impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
+    /// Geometry checked against a storage length.
+    fn geometry_for(width: u32, height: u32, storage_len: usize) -> Result<Geometry, Error> {
+        let geometry = Geometry::new::<L>(width, height)?;
+        if storage_len < geometry.len() {
+            return Err(Error::StorageTooShort { needed: geometry.len(), got: storage_len });
+        }
+        Ok(geometry)
+    }
+
+    /// Lay a row-major `width x height` base image (rows `stride` texels apart)
+    /// into `storage` and generate every mip level.
+    ///
+    /// `storage` needs [`Tiled::required_len`] (or the layout's) texels; any
+    /// beyond are left alone.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, Texture, Linear};
+    /// let base = [R8(0), R8(255), R8(255), R8(0)];
+    /// let mut storage = [R8(0); Linear::required_len(2, 2)];
+    /// let texture = Texture::<R8, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(texture.texel(1, 0, 0), Some(R8(128))); // 127.5 rounds to even
+    /// ```
+    pub fn build(
+        base: &[T],
+        width: u32,
+        height: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let geometry = Self::geometry_for(width, height, storage.len())?;
+        check_base(base, width, height, stride)?;
+        if let Some(level0) = geometry.level(0) {
+            for y in 0..height {
+                let row_start = y as usize * stride;
+                let row = base.get(row_start..row_start + width as usize).unwrap_or(&[]);
+                for (x, texel) in (0u32..).zip(row) {
+                    if let Some(slot) = storage.get_mut(L::texel_index(level0, x, y)) {
+                        *slot = *texel;
+                    }
+                }
+            }
+        }
+        generate_chain::<T, L>(storage, geometry.levels(), options);
+        Ok(Texture { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Generate levels 1 and below from a level 0 the caller already wrote into
+    /// `storage` in layout `L` (at the indices [`Layout::texel_index`] gives for
+    /// level 0 of [`Geometry::new`]): the fast path when decoding straight
+    /// into the buffer.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Geometry, Layout, R32F, Texture, Tiled};
+    /// let mut storage = vec![R32F(0.0); Tiled::required_len(2, 2)];
+    /// let geometry = Geometry::new::<Tiled>(2, 2).unwrap();
+    /// let level0 = *geometry.level(0).unwrap();
+    /// storage[Tiled::texel_index(&level0, 1, 1)] = R32F(4.0);
+    /// let texture = Texture::<R32F>::generate_in_place(&mut storage, 2, 2, BuildOptions::default()).unwrap();
+    /// assert_eq!(texture.texel(1, 0, 0), Some(R32F(1.0)));
+    /// ```
+    pub fn generate_in_place(
+        storage: &'a mut [T],
+        width: u32,
+        height: u32,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let geometry = Self::geometry_for(width, height, storage.len())?;
+        generate_chain::<T, L>(storage, geometry.levels(), options);
+        Ok(Texture { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Wrap a buffer that already holds every level in layout `L` (mips made
+    /// elsewhere, or a chain built earlier). Nothing is generated.
+    ///
+    /// ```
+    /// use mipfilter::{R8, Texture, Linear};
+    /// let chain = [R8(10), R8(20), R8(30), R8(40), R8(25)]; // 2x2, then 1x1
+    /// let texture = Texture::<R8, Linear>::from_levels(&chain, 2, 2).unwrap();
+    /// assert_eq!(texture.texel(1, 0, 0), Some(R8(25)));
+    /// ```
+    pub fn from_levels(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
+        let geometry = Self::geometry_for(width, height, storage.len())?;
+        Ok(Texture { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Width of level 0.
+    #[inline]
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.geometry.level_clamped(0).width
+    }
+
+    /// Height of level 0.
+    #[inline]
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.geometry.level_clamped(0).height
+    }
+
+    /// Number of mip levels.
+    #[inline]
+    #[must_use]
+    pub fn level_count(&self) -> usize {
+        self.geometry.level_count()
+    }
+
+    /// The chain's geometry.
+    #[inline]
+    #[must_use]
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// The whole buffer, in layout order.
+    #[inline]
+    #[must_use]
+    pub fn texels(&self) -> &'a [T] {
+        self.texels
+    }
+
+    /// Texel `(x, y)` of `level`, if it exists.
+    #[inline]
+    #[must_use]
+    pub fn texel(&self, level: usize, x: u32, y: u32) -> Option<T> {
+        let level = self.geometry.level(level)?;
+        if x >= level.width || y >= level.height {
+            return None;
+        }
+        self.texels.get(L::texel_index(level, x, y)).copied()
+    }
+
+    /// Texel `(x, y)` of a level whose coordinates are already in range; reads
+    /// zero if they are not (never panics).
+    #[inline(always)]
+    pub(crate) fn fetch(&self, level: &Level, x: u32, y: u32) -> T {
+        self.texels.get(L::texel_index(level, x, y)).copied().unwrap_or_else(T::zeroed)
+    }
+
+    /// Copy `level` out as row-major texels (`width * height` of them) into `out`.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, Texture};
+    /// let base = [R8(0), R8(4), R8(8), R8(12)];
+    /// let mut storage = [R8(0); mipfilter::Tiled::required_len(2, 2)];
+    /// let texture = Texture::<R8>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [R8(0); 4];
+    /// texture.read_level(0, &mut out).unwrap();
+    /// assert_eq!(out, base);
+    /// ```
+    pub fn read_level(&self, level: usize, out: &mut [T]) -> Result<(), Error> {
+        let levels = self.level_count();
+        let info = *self.geometry.level(level).ok_or(Error::LevelOutOfRange { level, levels })?;
+        let needed = info.width as usize * info.height as usize;
+        if out.len() < needed {
+            return Err(Error::OutputTooShort { needed, got: out.len() });
+        }
+        for (index, slot) in out.iter_mut().take(needed).enumerate() {
+            // index < width * height <= 2^32, so both fit u32.
+            let (x, y) = ((index % info.width as usize) as u32, (index / info.width as usize) as u32);
+            *slot = self.fetch(&info, x, y);
+        }
+        Ok(())
+    }
+}

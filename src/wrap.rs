@@ -1,0 +1,86 @@
+//! Wrap (address) modes on integer tap indices (SPEC section 2, Vulkan's
+//! definitions), and the clamp that keeps texel coordinates integral-safe.
+
+/// How an integer texel index outside `[0, size)` is brought back, per axis.
+///
+/// ```
+/// use mipfilter::Wrap;
+/// assert_eq!(Wrap::Repeat.apply(-1, 4), Some(3));
+/// assert_eq!(Wrap::MirroredRepeat.apply(4, 4), Some(3));
+/// assert_eq!(Wrap::ClampToEdge.apply(9, 4), Some(3));
+/// assert_eq!(Wrap::ClampToBorder.apply(4, 4), None); // the border colour
+/// assert_eq!(Wrap::MirrorClampToEdge.apply(-9, 4), Some(3));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Wrap {
+    /// The texture tiles: index modulo size.
+    #[default]
+    Repeat,
+    /// The texture tiles, every other copy mirrored.
+    MirroredRepeat,
+    /// Indices outside clamp to the edge texel.
+    ClampToEdge,
+    /// Indices outside read the sampler's border colour.
+    ClampToBorder,
+    /// Mirrored once around 0, then clamped to the edge.
+    MirrorClampToEdge,
+}
+
+/// Texel-space coordinates are clamped to `±COORD_LIMIT` (2^24) before the
+/// integer part is taken. Beyond it an `f32` has no fractional bits left, so
+/// filtering there is already point sampling; the clamp keeps every tap index
+/// (and index + 1) exact in an `i32`. NaN is mapped to 0 before this.
+pub const COORD_LIMIT: f32 = 16_777_216.0;
+
+/// Vulkan's `mirror(a)`: `a` for `a >= 0`, else `-(1 + a)`.
+#[inline(always)]
+fn mirror(i: i32) -> i32 {
+    if i >= 0 { i } else { -(1 + i) }
+}
+
+impl Wrap {
+    /// The in-range index for tap `i` on an axis of `size` texels, or `None`
+    /// where the border colour is read. `size` is at least 1; `|i|` is at most
+    /// `2^24 + 1` in the filters (any `i32` is accepted: no overflow).
+    #[inline]
+    #[must_use]
+    pub fn apply(self, i: i32, size: u32) -> Option<u32> {
+        // size <= MAX_DIMENSION (2^16) in every texture, so it fits an i32;
+        // the clamp keeps a hand-made zero from dividing by zero.
+        let n = size.clamp(1, crate::MAX_DIMENSION) as i32;
+        let index = match self {
+            Wrap::Repeat => i.rem_euclid(n),
+            Wrap::MirroredRepeat => {
+                let t = i.rem_euclid(2 * n);
+                if t >= n { 2 * n - 1 - t } else { t }
+            }
+            Wrap::ClampToEdge => i.clamp(0, n - 1),
+            Wrap::ClampToBorder => {
+                if i < 0 || i >= n {
+                    return None;
+                }
+                i
+            }
+            Wrap::MirrorClampToEdge => mirror(i).clamp(0, n - 1),
+        };
+        // 0 <= index < n, so the cast is exact.
+        Some(index as u32)
+    }
+}
+
+/// `u` in normalised coordinates to texel space on an axis of `size` texels,
+/// `u * size - offset` (offset 0.5 for linear filtering, 0 for nearest), with
+/// NaN read as 0 and the result clamped to `±COORD_LIMIT`.
+///
+/// ```
+/// use mipfilter::wrap::texel_space;
+/// assert_eq!(texel_space(0.5, 4, 0.5), 1.5);
+/// assert_eq!(texel_space(f32::NAN, 4, 0.5), -0.5);
+/// assert_eq!(texel_space(f32::INFINITY, 4, 0.5), mipfilter::wrap::COORD_LIMIT);
+/// ```
+#[inline]
+#[must_use]
+pub fn texel_space(u: f32, size: u32, offset: f32) -> f32 {
+    let u = if u.is_nan() { 0.0 } else { u };
+    (u * size as f32 - offset).max(-COORD_LIMIT).min(COORD_LIMIT)
+}
