@@ -3,6 +3,9 @@
 
 use crate::sampler::{Filter, MipMode, Sampler};
 
+/// Relative rounding noise ignored when the tap count is rounded up.
+const TAP_COUNT_SLACK: f32 = 1.0 / 1_048_576.0;
+
 /// Texel-space footprint of a pixel: the lengths of the two screen-axis
 /// derivative vectors in level-0 texels.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,8 +120,11 @@ pub fn anisotropic_plan(
         (p_max / p_min).min(max_aniso)
     };
     let lambda = sampler.clamp_lambda(log2_rho(p_max / eta));
+    // N = ceil(eta), where eta within rounding noise (2^-20 relative) above an
+    // integer counts as that integer: a rotated isotropic footprint whose two
+    // lengths differ in the last bit costs one tap, not two.
     // eta is in [1, 16]: the cast is exact and N in 1..=16.
-    let mut taps = libm::ceilf(eta) as u32;
+    let mut taps = libm::ceilf(eta - eta * TAP_COUNT_SLACK) as u32;
     let last_level = levels.saturating_sub(1) as f32;
     if lambda >= last_level && sampler.uses_mips() {
         // Every tap would read the 1x1 (or last) level: one tap gives the same.
