@@ -119,12 +119,14 @@ pub fn anisotropic_plan(
     } else {
         (p_max / p_min).min(max_aniso)
     };
-    let lambda = sampler.clamp_lambda(log2_rho(p_max / eta));
     // N = ceil(eta), where eta within rounding noise (2^-20 relative) above an
     // integer counts as that integer: a rotated isotropic footprint whose two
-    // lengths differ in the last bit costs one tap, not two.
+    // lengths differ in the last bit costs one tap, and then eta is 1 too, so
+    // the result is exactly the isotropic (trilinear) one.
     // eta is in [1, 16]: the cast is exact and N in 1..=16.
     let mut taps = libm::ceilf(eta - eta * TAP_COUNT_SLACK) as u32;
+    let eta = if taps <= 1 { 1.0 } else { eta };
+    let lambda = sampler.clamp_lambda(log2_rho(p_max / eta));
     let last_level = levels.saturating_sub(1) as f32;
     if lambda >= last_level && sampler.uses_mips() {
         // Every tap would read the 1x1 (or last) level: one tap gives the same.

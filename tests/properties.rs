@@ -1,0 +1,478 @@
+//! SPEC section 8's properties (1 to 7, 9, 10) as proptest properties over
+//! random sizes (1x1, 1xN, odd, non-square), every format, every wrap mode,
+//! every filter and mip mode, and coordinates, LODs and derivatives that
+//! include far-away values, exact edges, NaN and infinities.
+
+mod common;
+use common::*;
+use mipfilter::*;
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+
+/// Sizes with 1 and small odd values over-represented.
+fn dimension() -> impl Strategy<Value = u32> {
+    prop_oneof![Just(1u32), 1u32..=9, 1u32..=70]
+}
+
+/// Coordinates: mostly ordinary, plus exact edges, far outside, and non-finite.
+fn coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -0.25f32..1.25,
+        1 => -1.0e3f32..1.0e3,
+        1 => prop::sample::select(vec![0.0f32, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e30, -1.0e30, 2.0e7]),
+    ]
+}
+
+fn lod_value() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -2.0f32..10.0,
+        1 => prop::sample::select(vec![0.0f32, 1.0, 2.0, -1.0e6, 1.0e6, f32::NAN, f32::INFINITY, f32::NEG_INFINITY]),
+    ]
+}
+
+/// Derivatives: ordinary, zero, tiny, huge, sheared, NaN.
+fn derivative() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -0.3f32..0.3,
+        1 => prop::sample::select(vec![0.0f32, 1.0e-30, -1.0e-30, 1.0e30, f32::NAN, f32::INFINITY, 5.0]),
+    ]
+}
+
+/// One query: position, LOD and derivatives.
+#[derive(Clone, Copy, Debug)]
+struct Query {
+    u: f32,
+    v: f32,
+    lod: f32,
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+}
+
+fn query() -> impl Strategy<Value = Query> {
+    (coordinate(), coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
+        .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
+}
+
+/// A random sampler: every filter, mip mode, wrap, border, anisotropy, EWA.
+fn sampler() -> impl Strategy<Value = Sampler> {
+    (
+        0u32..48,
+        0usize..5,
+        0usize..5,
+        [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
+        1.0f32..=16.0,
+        -1.0f32..1.0,
+    )
+        .prop_map(|(choice, wu, wv, border, aniso, bias)| {
+            sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias)
+        })
+}
+
+/// Every public sampling entry point for one query.
+fn all_entry_points<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, q: &Query) -> [[f32; 4]; 6] {
+    [
+        s.sample(t, q.u, q.v),
+        s.sample_lod(t, q.u, q.v, q.lod),
+        s.sample_grad(t, q.u, q.v, q.ddx, q.ddy),
+        s.sample_texel(t, q.u * 7.0, q.v * 5.0),
+        s.sample_texel_lod(t, q.u * 7.0, q.v * 5.0, q.lod),
+        s.sample_texel_grad(t, q.u, q.v, q.ddx, q.ddy),
+    ]
+}
+
+/// Run `check::<T, Tiled>` for the format numbered `format`.
+macro_rules! for_format {
+    ($format:expr, $check:ident ( $($arg:expr),* )) => {
+        match $format {
+            0 => $check::<Rgba8>($($arg),*),
+            1 => $check::<Rgba8Srgb>($($arg),*),
+            2 => $check::<R8>($($arg),*),
+            3 => $check::<Rgba32F>($($arg),*),
+            _ => $check::<R32F>($($arg),*),
+        }
+    };
+}
+
+fn config(cases: u32) -> ProptestConfig {
+    // PROPTEST_CASES overrides for longer local runs.
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(cases);
+    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
+}
+
+// ---- Property 1: a constant texture gives the same constant. ----
+
+fn constant_in_constant_out<T: TestTexel>(
+    w: u32,
+    h: u32,
+    value: [f32; 4],
+    s: Sampler,
+    queries: &[Query],
+) -> Result<(), TestCaseError> {
+    let texel = T::from_unit(value);
+    let expected = texel.to_linear();
+    // The border is the same constant, so ClampToBorder keeps it constant too.
+    let s = s.with_border(expected);
+    let mut owned = Owned::<T>::from_fn::<Tiled>(w, h, |_, _| texel);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    for q in queries {
+        for (k, got) in all_entry_points(&s, &texture, q).iter().enumerate() {
+            for c in 0..4 {
+                prop_assert!(
+                    (got[c] - expected[c]).abs() <= 1e-6,
+                    "{} entry {k}: {got:?} vs {expected:?} at {q:?}",
+                    T::NAME
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p1_constant_texture_gives_the_constant(
+        w in dimension(), h in dimension(), format in 0u8..5,
+        value in [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
+        s in sampler(), queries in prop::collection::vec(query(), 8)
+    ) {
+        for_format!(format, constant_in_constant_out(w, h, value, s, &queries))?;
+    }
+}
+
+// ---- Property 2 (and 10): every result is finite and in the convex hull. ----
+
+fn results_in_hull<T: TestTexel>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[Query],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let hull = hull(&texture, &s);
+    for q in queries {
+        for (k, got) in all_entry_points(&s, &texture, q).iter().enumerate() {
+            for c in 0..4 {
+                prop_assert!(got[c].is_finite(), "{} entry {k}: not finite {got:?} at {q:?}", T::NAME);
+                prop_assert!(
+                    got[c] >= hull.0[c] - 1e-6 && got[c] <= hull.1[c] + 1e-6,
+                    "{} entry {k}: {got:?} outside {hull:?} at {q:?} with {s:?}",
+                    T::NAME
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(512))]
+    #[test]
+    fn p2_results_lie_in_the_convex_hull(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 8)
+    ) {
+        for_format!(format, results_in_hull(w, h, seed, s, &queries))?;
+    }
+}
+
+// ---- Property 3: bilinear at a texel centre returns that texel. ----
+
+fn centre_returns_texel<T: TestTexel>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    wrap: usize,
+    picks: &[(u32, u32)],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let s = Sampler::BILINEAR.with_wrap(WRAPS[wrap], WRAPS[(wrap + 2) % 5]);
+    for &(pi, pj) in picks {
+        let (i, j) = (pi % w, pj % h);
+        let expected = texture.texel(0, i, j).unwrap().to_linear();
+        // Texel space: exact.
+        let exact = reference::bilinear_texel_space(&s, &texture, 0, i as f32, j as f32);
+        prop_assert_eq!(exact, expected);
+        // Normalised coordinates: the centre (i + 0.5) / W, within its rounding.
+        let got = s.sample(&texture, (i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32);
+        for c in 0..4 {
+            prop_assert!((got[c] - expected[c]).abs() <= 1e-5, "{got:?} vs {expected:?}");
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p3_bilinear_at_a_texel_centre_is_the_texel(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), wrap in 0usize..5,
+        picks in prop::collection::vec((any::<u32>(), any::<u32>()), 8)
+    ) {
+        for_format!(format, centre_returns_texel(w, h, seed, wrap, &picks))?;
+    }
+}
+
+// ---- Property 4: bilinear reproduces an affine function. ----
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p4_bilinear_reproduces_affine_functions(
+        w in 2u32..=70, h in 2u32..=70,
+        a in -1.0f32..1.0, b in -0.05f32..0.05, c in -0.05f32..0.05,
+        points in prop::collection::vec((0.0f32..=1.0, 0.0f32..=1.0), 16)
+    ) {
+        let f = |x: f32, y: f32| a + b * x + c * y;
+        let mut owned = Owned::<Rgba32F>::from_fn::<Tiled>(w, h, |i, j| {
+            let value = f(i as f32, j as f32);
+            Rgba32F([value, -value, 2.0 * value, 0.5])
+        });
+        let texture = owned.build::<Tiled>(BuildOptions::default());
+        let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+        for (px, py) in points {
+            // An interior point: x in [0, W-1], y in [0, H-1] in texel space.
+            let (x, y) = (px * (w - 1) as f32, py * (h - 1) as f32);
+            let expected = f(x, y);
+            let got = s.sample_texel(&texture, x, y);
+            prop_assert!((got[0] - expected).abs() <= 1e-5, "{got:?} vs {expected} at ({x}, {y})");
+            prop_assert!((got[1] + expected).abs() <= 1e-5);
+            prop_assert!((got[2] - 2.0 * expected).abs() <= 2e-5);
+            prop_assert_eq!(got[3], 0.5);
+        }
+    }
+}
+
+// ---- Property 5: Repeat is invariant to integer shifts. ----
+
+fn repeat_shift_invariant<T: TestTexel>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    mip: u32,
+    points: &[(f32, f32, i32, i32, f32)],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let s = sampler_from(mip * 4 + 3, 0, 0, [0.0; 4], 1.0);
+    for &(u, v, ku, kv, lod) in points {
+        let (shifted_u, shifted_v) = (u + ku as f32, v + kv as f32);
+        // The shift is exact back to u (Sterbenz), so only x = u W - 0.5 rounds differently.
+        let (back_u, back_v) = (shifted_u - ku as f32, shifted_v - kv as f32);
+        let a = s.sample_lod(&texture, back_u, back_v, lod);
+        let b = s.sample_lod(&texture, shifted_u, shifted_v, lod);
+        // Rounding of the texel coordinate: a few ulps of |u| W.
+        let scale = (shifted_u.abs() * w as f32).max(shifted_v.abs() * h as f32).max(1.0);
+        let tolerance = 8.0 * f32::EPSILON * scale + 1e-6;
+        for c in 0..4 {
+            prop_assert!(
+                (a[c] - b[c]).abs() <= tolerance,
+                "{a:?} vs {b:?} (tolerance {tolerance}) at {u} {v} + {ku} {kv}"
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p5_repeat_is_shift_invariant(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), mip in 0u32..3,
+        points in prop::collection::vec((0.0f32..1.0, 0.0f32..1.0, -8i32..8, -8i32..8, -1.0f32..8.0), 8)
+    ) {
+        for_format!(format, repeat_shift_invariant(w, h, seed, mip, &points))?;
+    }
+}
+
+// ---- Property 6: every level keeps the base's mean. ----
+
+fn level_mean<T: Texel, L: Layout>(t: &Texture<'_, T, L>, level: usize) -> [f64; 4] {
+    let info = t.geometry().level(level).unwrap();
+    let mut sum = [0.0f64; 4];
+    for y in 0..info.height {
+        for x in 0..info.width {
+            let c = t.texel(level, x, y).unwrap().to_linear();
+            for k in 0..4 {
+                sum[k] += f64::from(c[k]);
+            }
+        }
+    }
+    let n = f64::from(info.width) * f64::from(info.height);
+    sum.map(|s| s / n)
+}
+
+fn means_are_kept<T: TestTexel>(w: u32, h: u32, seed: u64) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let base = level_mean(&texture, 0);
+    for level in 1..texture.level_count() {
+        let mean = level_mean(&texture, level);
+        // Floats: 1e-5 relative. 8-bit: half a step of rounding per level.
+        // sRGB: half an encoded step per level, which in linear light is at
+        // most 0.5 * 2.4 / 255 (the curve's steepest slope near 1 is ~2.4).
+        let per_level = match T::NAME {
+            "Rgba8" | "R8" => 0.5 / 255.0,
+            "Rgba8Srgb" => 0.5 * 2.4 / 255.0,
+            _ => 0.0,
+        };
+        for c in 0..4 {
+            let tolerance = per_level * level as f64 + 1e-5 * base[c].abs().max(1e-3);
+            prop_assert!(
+                (mean[c] - base[c]).abs() <= tolerance,
+                "{} level {level} channel {c}: {} vs {}",
+                T::NAME,
+                mean[c],
+                base[c]
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p6_every_level_keeps_the_mean(w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>()) {
+        for_format!(format, means_are_kept(w, h, seed))?;
+    }
+}
+
+// ---- Property 7: trilinear at an integer LOD is bilinear on that level;
+// anisotropic with an isotropic footprint is trilinear. ----
+
+fn integer_lod_and_isotropic<T: TestTexel>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    wrap: usize,
+    points: &[(f32, f32, f32)],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let trilinear = Sampler::TRILINEAR.with_wrap(WRAPS[wrap], WRAPS[wrap]);
+    let aniso = trilinear.with_max_anisotropy(16.0);
+    for &(u, v, lod) in points {
+        for level in 0..texture.level_count() {
+            let got = trilinear.sample_lod(&texture, u, v, level as f32);
+            prop_assert_eq!(got, reference::bilinear(&trilinear, &texture, level, u, v));
+        }
+        // An isotropic footprint of 2^lod texels, axis-aligned and rotated.
+        let r = lod.exp2();
+        let (sin, cos) = (0.6f32, 0.8f32);
+        for (ddx, ddy) in [
+            ([r / w as f32, 0.0], [0.0, r / h as f32]),
+            ([r * cos / w as f32, r * sin / h as f32], [-r * sin / w as f32, r * cos / h as f32]),
+        ] {
+            let plan = lod::anisotropic_plan(&aniso, ddx, ddy, w, h, texture.level_count());
+            prop_assert_eq!(plan.taps, 1);
+            prop_assert_eq!(
+                aniso.sample_grad(&texture, u, v, ddx, ddy),
+                trilinear.sample_grad(&texture, u, v, ddx, ddy)
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(192))]
+    #[test]
+    fn p7_integer_lod_is_bilinear_and_isotropic_aniso_is_trilinear(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), wrap in 0usize..5,
+        points in prop::collection::vec((-0.5f32..1.5, -0.5f32..1.5, -1.0f32..8.0), 6)
+    ) {
+        for_format!(format, integer_lod_and_isotropic(w, h, seed, wrap, &points))?;
+    }
+}
+
+// ---- Property 9: Tiled and Linear give bit-identical results. ----
+
+fn layouts_agree<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, queries: &[Query]) -> Result<(), TestCaseError> {
+    let mut tiled = Owned::<T>::random::<Tiled>(w, h, seed);
+    let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
+    let tiled = tiled.build::<Tiled>(BuildOptions::default());
+    let linear = linear.build::<Linear>(BuildOptions::default());
+    for level in 0..tiled.level_count() {
+        let info = tiled.geometry().level(level).unwrap();
+        for y in 0..info.height {
+            for x in 0..info.width {
+                prop_assert_eq!(tiled.texel(level, x, y), linear.texel(level, x, y));
+            }
+        }
+    }
+    for q in queries {
+        let a = all_entry_points(&s, &tiled, q);
+        let b = all_entry_points(&s, &linear, q);
+        prop_assert_eq!(a.map(|r| r.map(f32::to_bits)), b.map(|r| r.map(f32::to_bits)), "{:?}", q);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p9_tiled_and_linear_are_bit_identical(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 8)
+    ) {
+        for_format!(format, layouts_agree(w, h, seed, s, &queries))?;
+    }
+}
+
+// ---- Property 10: bad input has defined results. ----
+
+fn bad_input_defined<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, u: f32, v: f32) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
+    let texture = owned.build::<Tiled>(BuildOptions::default());
+    let bits = |c: [f32; 4]| c.map(f32::to_bits);
+    // A NaN coordinate reads as 0.
+    prop_assert_eq!(bits(s.sample(&texture, f32::NAN, v)), bits(s.sample(&texture, 0.0, v)));
+    prop_assert_eq!(bits(s.sample(&texture, u, f32::NAN)), bits(s.sample(&texture, u, 0.0)));
+    // A NaN or infinite derivative reads the coarsest allowed level; so does a NaN LOD.
+    let coarsest = s.sample_lod(&texture, u, v, f32::INFINITY);
+    for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+        prop_assert_eq!(bits(s.sample_grad(&texture, u, v, [bad, 0.0], [0.0, 0.01])), bits(coarsest));
+        prop_assert_eq!(bits(s.sample_grad(&texture, u, v, [0.01, 0.0], [0.0, bad])), bits(coarsest));
+    }
+    prop_assert_eq!(bits(s.sample_lod(&texture, u, v, f32::NAN)), bits(coarsest));
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+    #[test]
+    fn p10_nan_and_infinity_have_defined_results(
+        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
+        s in sampler(), u in -2.0f32..2.0, v in -2.0f32..2.0
+    ) {
+        for_format!(format, bad_input_defined(w, h, seed, s, u, v))?;
+    }
+
+    #[test]
+    fn p10_invalid_sizes_and_short_buffers_are_errors(
+        w in 0u32..=80, h in 0u32..=80, stride_less in 0usize..3, base_less in 0usize..3, storage_less in 0usize..3
+    ) {
+        let needed = Tiled::try_required_len(w, h);
+        let stride = (w as usize).saturating_sub(stride_less);
+        let base_len = (stride * h as usize).saturating_sub(base_less);
+        let base = vec![R8(0); base_len];
+        let mut storage = vec![R8(0); needed.unwrap_or(0).saturating_sub(storage_less)];
+        let result = Texture::<R8>::build(&base, w, h, stride, &mut storage, BuildOptions::default()).map(|_| ());
+        let expected = if w == 0 || h == 0 {
+            Err(Error::ZeroDimension { width: w, height: h })
+        } else if storage_less > 0 {
+            Err(Error::StorageTooShort { needed: needed.unwrap(), got: storage.len() })
+        } else if stride_less > 0 {
+            Err(Error::StrideTooSmall { stride, width: w })
+        } else if base_less > 0 && base_len < stride * (h as usize - 1) + w as usize {
+            Err(Error::BaseTooShort { needed: stride * (h as usize - 1) + w as usize, got: base_len })
+        } else {
+            Ok(())
+        };
+        prop_assert_eq!(result, expected);
+    }
+}
