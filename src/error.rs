@@ -111,8 +111,5 @@ impl fmt::Display for Error {
     }
 }
 
-#[cfg(feature = "std")]
-extern crate std;
-
-#[cfg(feature = "std")]
-impl std::error::Error for Error {}
+// `core::error::Error` (stable since 1.81) needs no `std` feature.
+impl core::error::Error for Error {}
