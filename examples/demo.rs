@@ -21,13 +21,13 @@ const TEXTURE_REPEAT: f32 = 0.25;
 
 /// The procedural texture: 4-texel checker, plus 1-texel lines every 64 texels.
 fn texel(x: u32, y: u32) -> Rgba8Srgb {
-    if x % 64 == 0 || y % 64 == 0 {
+    if x.is_multiple_of(64) || y.is_multiple_of(64) {
         return Rgba8Srgb([230, 40, 30, 255]);
     }
     if x % 64 == 32 || y % 64 == 32 {
         return Rgba8Srgb([30, 60, 220, 255]);
     }
-    if (x / 4 + y / 4) % 2 == 0 { Rgba8Srgb([245, 245, 235, 255]) } else { Rgba8Srgb([20, 20, 25, 255]) }
+    if (x / 4 + y / 4).is_multiple_of(2) { Rgba8Srgb([245, 245, 235, 255]) } else { Rgba8Srgb([20, 20, 25, 255]) }
 }
 
 /// Texture coordinates and their screen derivatives at a panel pixel, from
@@ -42,7 +42,10 @@ fn ground(px: f32, py: f32) -> Option<([f32; 2], [f32; 2], [f32; 2])> {
     let lateral = (px - PANEL_W as f32 / 2.0) * CAMERA_HEIGHT / below;
     let uv = [lateral * scale, depth * scale];
     let ddx = [CAMERA_HEIGHT / below * scale, 0.0];
-    let ddy = [-(px - PANEL_W as f32 / 2.0) * CAMERA_HEIGHT / (below * below) * scale, -CAMERA_HEIGHT * FOCAL / (below * below) * scale];
+    let ddy = [
+        -(px - PANEL_W as f32 / 2.0) * CAMERA_HEIGHT / (below * below) * scale,
+        -CAMERA_HEIGHT * FOCAL / (below * below) * scale,
+    ];
     Some((uv, ddx, ddy))
 }
 

@@ -211,4 +211,3 @@ fn main() -> ExitCode {
         }
     }
 }
-

@@ -39,7 +39,7 @@ impl AxisWeights {
         if src_len <= 1 {
             // A 1-texel axis stays 1 texel: the texel itself.
             AxisWeights { first: 0, weights: [1, 0, 0], len: 1, total: 1 }
-        } else if src_len % 2 == 0 {
+        } else if src_len.is_multiple_of(2) {
             AxisWeights { first: 2 * i, weights: [1, 1, 0], len: 2, total: 2 }
         } else {
             // src_len = 2m + 1 with m = dst_len.

@@ -71,6 +71,13 @@ pub enum Error {
         /// How many levels the texture has.
         levels: usize,
     },
+    /// The input slices of a batch call have different lengths.
+    LengthMismatch {
+        /// Length of the `u` slice, which the others must match.
+        expected: usize,
+        /// The length of the first slice that differs.
+        got: usize,
+    },
     /// An output slice is shorter than the data to be written into it.
     OutputTooShort {
         /// Elements needed.
@@ -103,6 +110,9 @@ impl fmt::Display for Error {
             }
             Error::LevelOutOfRange { level, levels } => {
                 write!(f, "level {level} asked for, the texture has {levels}")
+            }
+            Error::LengthMismatch { expected, got } => {
+                write!(f, "batch inputs differ in length: {got} where {expected} was expected")
             }
             Error::OutputTooShort { needed, got } => {
                 write!(f, "output holds {got} elements, {needed} are needed")

@@ -15,6 +15,7 @@
 //!   tile size was picked by measurement (BENCHMARKS.md, "Tile size").
 
 use crate::error::Error;
+use wide::i32x4;
 
 /// The largest width or height supported (17 levels).
 pub const MAX_DIMENSION: u32 = 1 << 16;
@@ -69,6 +70,20 @@ pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
     /// Index in the buffer of texel `(x, y)` of `level`; `x < width`, `y < height`.
     #[must_use]
     fn texel_index(level: &Level, x: u32, y: u32) -> usize;
+
+    /// For the SIMD kernels: the index of texel `(x, y)` relative to its level's
+    /// offset, four at a time, each lane with its own level `pitch`. Lanes are
+    /// `u32` values computed with wrapping arithmetic (a level holds at most
+    /// 2^32 texels, so they do not wrap).
+    #[inline]
+    #[must_use]
+    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
+        let (pitch, x, y) = (pitch.to_array(), x.to_array(), y.to_array());
+        i32x4::from(core::array::from_fn::<i32, 4, _>(|lane| {
+            let level = Level { width: u32::MAX, height: u32::MAX, offset: 0, pitch: pitch[lane] as u32 };
+            Self::texel_index(&level, x[lane] as u32, y[lane] as u32) as u32 as i32
+        }))
+    }
 }
 
 /// Row-major levels, no padding: the baseline layout.
@@ -215,6 +230,17 @@ impl Layout for Linear {
     fn texel_index(level: &Level, x: u32, y: u32) -> usize {
         level.offset + y as usize * level.pitch as usize + x as usize
     }
+    #[inline(always)]
+    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
+        y * pitch + x
+    }
+}
+
+/// The low 4 bits of each lane spread to the even bit positions (Morton).
+#[inline(always)]
+fn spread4(v: i32x4) -> i32x4 {
+    let v = (v | (v << 2)) & i32x4::splat(0x33);
+    (v | (v << 1)) & i32x4::splat(0x55)
 }
 
 /// `MORTON_SPREAD[v]` has the bits of `v` (4 bits) spread to the even positions.
@@ -246,6 +272,14 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
         let mask = (1u32 << log2) - 1;
         let tile = (y >> log2) as usize * level.pitch as usize + (x >> log2) as usize;
         level.offset + (tile << (2 * log2)) + morton(x & mask, y & mask) as usize
+    }
+    #[inline(always)]
+    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
+        let log2 = <Self as Layout>::TILE_LOG2;
+        let mask = i32x4::splat((1 << log2) - 1);
+        // x and y are wrapped indices, 0 <= x, y < 2^16: arithmetic shifts are exact.
+        let tile = (y >> log2) * pitch + (x >> log2);
+        (tile << (2 * log2)) | spread4(x & mask) | (spread4(y & mask) << 1)
     }
 }
 

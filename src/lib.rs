@@ -32,7 +32,7 @@
 //! * [`Texture`] borrows the buffer; [`Texture::build`] generates levels with
 //!   an exact area filter (SPEC section 4).
 //! * [`Sampler`] describes filtering and is the entry point for sampling.
-//! * [`reference`] is the executable spec every fast path is tested against.
+//! * [`reference`](mod@reference) is the executable spec every fast path is tested against.
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.
@@ -61,3 +61,8 @@ pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Sampler};
 pub use texel::{AlphaMode, AreaTaps, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::Texture;
 pub use wrap::Wrap;
+
+/// The README's example is compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -174,7 +174,7 @@ impl LevelChoice {
     pub fn new(sampler: &Sampler, lambda: f32, levels: usize) -> Self {
         let last = levels.saturating_sub(1);
         let one = |filter, level| LevelChoice { filter, level, next_weight: 0.0 };
-        if !(lambda > 0.0) {
+        if lambda <= 0.0 || lambda.is_nan() {
             // lambda <= 0 (NaN cannot reach here, but would too): magnification.
             return one(sampler.mag_filter(), 0);
         }

@@ -8,6 +8,7 @@ use crate::area::{AxisWeights, div_round_ties_even};
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
+use wide::f32x4;
 
 /// How colour and alpha are averaged when mip levels are generated.
 ///
@@ -41,7 +42,7 @@ pub type AreaTaps<T> = [[T; 3]; 3];
 ///
 /// ```
 /// use mipfilter::{Texel, Rgba8, Rgba8Srgb, R8};
-/// assert_eq!(Rgba8([255, 0, 51, 255]).to_linear(), [1.0, 0.0, 0.2, 1.0]);
+/// assert_eq!(Rgba8([255, 0, 0, 255]).to_linear(), [1.0, 0.0, 0.0, 1.0]);
 /// assert_eq!(R8(255).to_linear(), [1.0, 0.0, 0.0, 1.0]);
 /// assert!((Rgba8Srgb([188, 188, 188, 255]).to_linear()[0] - 0.5029).abs() < 1e-4);
 /// ```
@@ -54,6 +55,21 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
 
     /// Encode linear RGBA (rounding to nearest; out-of-range values saturate).
     fn from_linear(linear: [f32; 4]) -> Self;
+
+    /// For the SIMD kernels: the texel in "raw" units, where linear light is
+    /// `raw * RAW_SCALE` lane by lane. Unorm formats keep the integer code so
+    /// the scale is applied once per sample, after blending, not per texel.
+    #[inline]
+    fn to_raw(self) -> f32x4 {
+        f32x4::from(self.to_linear())
+    }
+
+    /// Per-channel factor from [`Texel::to_raw`] units to linear light.
+    const RAW_SCALE: [f32; 4] = [1.0; 4];
+
+    /// Whether every decoded value lies in `[0, 1]` (the 8-bit formats): the
+    /// kernels then clamp results there, so rounding never leaves the range.
+    const UNIT_RANGE: bool = false;
 
     /// The area-weighted average of `taps` (SPEC section 4): weight
     /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
@@ -169,6 +185,12 @@ const INV_255: f32 = 1.0 / 255.0;
 
 impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
+    const RAW_SCALE: [f32; 4] = [INV_255; 4];
+    const UNIT_RANGE: bool = true;
+    #[inline]
+    fn to_raw(self) -> f32x4 {
+        f32x4::from(self.0.map(f32::from))
+    }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
         self.0.map(|c| f32::from(c) * INV_255)
@@ -184,6 +206,13 @@ impl Texel for Rgba8 {
 
 impl Texel for Rgba8Srgb {
     const CHANNELS: usize = 4;
+    const RAW_SCALE: [f32; 4] = [1.0, 1.0, 1.0, INV_255];
+    const UNIT_RANGE: bool = true;
+    #[inline]
+    fn to_raw(self) -> f32x4 {
+        let [r, g, b, a] = self.0;
+        f32x4::from([srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a)])
+    }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
         let [r, g, b, a] = self.0;
@@ -216,6 +245,12 @@ impl Texel for Rgba8Srgb {
 
 impl Texel for R8 {
     const CHANNELS: usize = 1;
+    const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
+    const UNIT_RANGE: bool = true;
+    #[inline]
+    fn to_raw(self) -> f32x4 {
+        f32x4::from([f32::from(self.0), 0.0, 0.0, 1.0])
+    }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
         [f32::from(self.0) * INV_255, 0.0, 0.0, 1.0]

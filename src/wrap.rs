@@ -82,5 +82,58 @@ impl Wrap {
 #[must_use]
 pub fn texel_space(u: f32, size: u32, offset: f32) -> f32 {
     let u = if u.is_nan() { 0.0 } else { u };
-    (u * size as f32 - offset).max(-COORD_LIMIT).min(COORD_LIMIT)
+    (u * size as f32 - offset).clamp(-COORD_LIMIT, COORD_LIMIT)
+}
+
+impl Wrap {
+    /// The wrapped indices of the neighbouring taps `i` and `i + 1` (a bilinear
+    /// pair), with one division instead of two; the same values as
+    /// [`Wrap::apply`] on each (a property test holds them together).
+    #[inline]
+    #[must_use]
+    pub(crate) fn apply_pair(self, i: i32, size: u32) -> (Option<u32>, Option<u32>) {
+        let n = size.clamp(1, crate::MAX_DIMENSION) as i32;
+        match self {
+            Wrap::Repeat => {
+                let first = i.rem_euclid(n);
+                let second = if first + 1 == n { 0 } else { first + 1 };
+                // Both are in [0, n): the casts are exact.
+                (Some(first as u32), Some(second as u32))
+            }
+            Wrap::MirroredRepeat => {
+                let t = i.rem_euclid(2 * n);
+                let t1 = if t + 1 == 2 * n { 0 } else { t + 1 };
+                let fold = |t: i32| (if t >= n { 2 * n - 1 - t } else { t }) as u32;
+                (Some(fold(t)), Some(fold(t1)))
+            }
+            _ => (self.apply(i, size), self.apply(i.saturating_add(1), size)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Wrap;
+
+    /// `apply_pair` is a faster spelling of two `apply` calls: check every
+    /// mode on every small size over indices far beyond both edges, and at the
+    /// extremes of the clamped coordinate range.
+    #[test]
+    fn apply_pair_equals_apply_twice() {
+        let modes =
+            [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
+        for mode in modes {
+            for size in [1u32, 2, 3, 4, 5, 7, 8, 13, 64, 65_536] {
+                let far = 1 << 24;
+                let indices = (-200..200).chain([-far - 1, -far, far - 1, far, far + 1]);
+                for i in indices {
+                    assert_eq!(
+                        mode.apply_pair(i, size),
+                        (mode.apply(i, size), mode.apply(i + 1, size)),
+                        "{mode:?} {size} {i}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -357,8 +357,13 @@ fn integer_lod_and_isotropic<T: TestTexel>(
     let aniso = trilinear.with_max_anisotropy(16.0);
     for &(u, v, lod) in points {
         for level in 0..texture.level_count() {
-            let got = trilinear.sample_lod(&texture, u, v, level as f32);
-            prop_assert_eq!(got, reference::bilinear(&trilinear, &texture, level, u, v));
+            let bilinear = reference::bilinear(&trilinear, &texture, level, u, v);
+            // The spec exactly, and the fast path within the kernel tolerance.
+            prop_assert_eq!(reference::sample_lod(&trilinear, &texture, u, v, level as f32), bilinear);
+            let fast = trilinear.sample_lod(&texture, u, v, level as f32);
+            for c in 0..4 {
+                prop_assert!((fast[c] - bilinear[c]).abs() <= 1e-5, "{fast:?} vs {bilinear:?}");
+            }
         }
         // An isotropic footprint of 2^lod texels, axis-aligned and rotated.
         let r = lod.exp2();

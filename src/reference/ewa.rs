@@ -36,6 +36,31 @@ static WEIGHTS: [f32; WEIGHT_TABLE_LEN] = {
 /// reading the whole texture.
 pub const MAX_AXIS_TEXELS: f32 = 64.0;
 
+/// The ellipse's axes in level-0 texels, major first; `None` for a degenerate
+/// footprint (a NaN or infinite derivative, or a zero minor axis).
+pub(crate) struct EwaAxes {
+    major: [f32; 2],
+    minor: [f32; 2],
+    major_len: f32,
+    minor_len: f32,
+}
+
+impl EwaAxes {
+    pub(crate) fn new(ddx: [f32; 2], ddy: [f32; 2], width: u32, height: u32) -> Option<Self> {
+        let (w, h) = (width as f32, height as f32);
+        let (mut major, mut minor) = ([ddx[0] * w, ddx[1] * h], [ddy[0] * w, ddy[1] * h]);
+        let len = |a: [f32; 2]| libm::hypotf(a[0], a[1]);
+        if len(major) < len(minor) {
+            core::mem::swap(&mut major, &mut minor);
+        }
+        let (major_len, minor_len) = (len(major), len(minor));
+        if !(major_len.is_finite() && minor_len.is_finite()) || minor_len == 0.0 {
+            return None;
+        }
+        Some(EwaAxes { major, minor, major_len, minor_len })
+    }
+}
+
 /// EWA at `(u, v)` with derivatives `ddx`, `ddy` (normalised units).
 ///
 /// The eccentricity is limited to `max_anisotropy` by lengthening the minor
@@ -52,27 +77,16 @@ pub fn ewa<T: Texel, L: Layout>(
     ddx: [f32; 2],
     ddy: [f32; 2],
 ) -> [f32; 4] {
-    let (w, h) = (texture.width() as f32, texture.height() as f32);
-    // Axes in level-0 texels, major first.
-    let (mut major, mut minor) = ([ddx[0] * w, ddx[1] * h], [ddy[0] * w, ddy[1] * h]);
-    let len = |a: [f32; 2]| libm::hypotf(a[0], a[1]);
-    if len(major) < len(minor) {
-        core::mem::swap(&mut major, &mut minor);
-    }
-    let (major_len, mut minor_len) = (len(major), len(minor));
-    if !(major_len.is_finite() && minor_len.is_finite()) || minor_len == 0.0 {
+    let Some(EwaAxes { major, mut minor, major_len, mut minor_len }) =
+        EwaAxes::new(ddx, ddy, texture.width(), texture.height())
+    else {
         // NaN, infinite or a line/point footprint: the footprint filter's
         // answer (coarsest level, or the isotropic LOD of the major axis).
-        let plan = crate::lod::anisotropic_plan(
-            &sampler.with_max_anisotropy(1.0),
-            ddx,
-            ddy,
-            texture.width(),
-            texture.height(),
-            texture.level_count(),
-        );
+        let isotropic = sampler.with_max_anisotropy(1.0);
+        let (w, h, count) = (texture.width(), texture.height(), texture.level_count());
+        let plan = crate::lod::anisotropic_plan(&isotropic, ddx, ddy, w, h, count);
         return super::sample_at_lambda(sampler, texture, u, v, plan.lambda);
-    }
+    };
     let max_aniso = sampler.max_anisotropy();
     if minor_len * max_aniso < major_len {
         let scale = major_len / (minor_len * max_aniso);
@@ -155,7 +169,7 @@ fn ewa_level<T: Texel, L: Layout>(
             }
         }
     }
-    if !(weight_sum > 0.0) {
+    if weight_sum <= 0.0 || weight_sum.is_nan() {
         return bilinear(sampler, texture, level, u, v);
     }
     core::array::from_fn(|c| (sum[c] / weight_sum).max(low[c]).min(high[c]))

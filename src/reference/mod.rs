@@ -16,6 +16,7 @@
 
 mod ewa;
 
+pub(crate) use ewa::EwaAxes;
 pub use ewa::ewa;
 
 use crate::layout::{Layout, Level};

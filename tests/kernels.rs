@@ -1,0 +1,227 @@
+//! SPEC section 8, item 8: every fast path (single sample, batch, quad, the
+//! anisotropic gather) equals the scalar reference within 1e-5 on data in
+//! [0, 1], for every format, wrap mode (border too), filter and mip mode, over
+//! coordinates far outside [0, 1], exact edges, NaN and infinities, LODs below
+//! 0 and past the last level, and derivatives zero, tiny, huge, sheared or NaN.
+
+mod common;
+use common::*;
+use mipfilter::*;
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+
+const TOLERANCE: f32 = 1e-5;
+
+fn dimension() -> impl Strategy<Value = u32> {
+    prop_oneof![Just(1u32), 1u32..=9, 1u32..=70]
+}
+
+fn coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -0.25f32..1.25,
+        1 => -1.0e3f32..1.0e3,
+        1 => prop::sample::select(vec![0.0f32, 1.0, -1.0, 0.5, 1.0 - f32::EPSILON, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e30, -1.0e30, 2.0e7]),
+    ]
+}
+
+fn lod_value() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -2.0f32..10.0,
+        1 => prop::sample::select(vec![0.0f32, 0.5, 1.0, 1.5, 2.0, 100.0, -1.0e6, f32::NAN, f32::INFINITY, f32::NEG_INFINITY]),
+    ]
+}
+
+fn derivative() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        6 => -0.3f32..0.3,
+        1 => prop::sample::select(vec![0.0f32, 1.0e-30, -1.0e-30, 1.0e-7, 1.0e30, f32::NAN, f32::INFINITY, 5.0]),
+    ]
+}
+
+fn sampler() -> impl Strategy<Value = Sampler> {
+    (
+        0u32..48,
+        0usize..5,
+        0usize..5,
+        [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
+        1.0f32..=16.0,
+        -1.0f32..1.0,
+        0.0f32..3.0,
+        0.0f32..12.0,
+    )
+        .prop_map(|(choice, wu, wv, border, aniso, bias, min_lod, max_lod)| {
+            sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias).with_lod_range(min_lod, max_lod)
+        })
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Query {
+    u: f32,
+    v: f32,
+    lod: f32,
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+}
+
+fn query() -> impl Strategy<Value = Query> {
+    (coordinate(), coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
+        .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
+}
+
+fn close(fast: [f32; 4], spec: [f32; 4], what: &str, q: &Query) -> Result<(), TestCaseError> {
+    for c in 0..4 {
+        prop_assert!(
+            (fast[c] - spec[c]).abs() <= TOLERANCE,
+            "{what}: channel {c}: fast {fast:?} vs reference {spec:?} at {q:?}"
+        );
+    }
+    Ok(())
+}
+
+fn kernels_match_reference<T: TestTexel, L: Layout>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[Query],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<L>(w, h, seed);
+    let t = owned.build::<L>(BuildOptions::default());
+    // Single samples.
+    for q in queries {
+        close(s.sample(&t, q.u, q.v), reference::sample(&s, &t, q.u, q.v), "sample", q)?;
+        close(s.sample_lod(&t, q.u, q.v, q.lod), reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod", q)?;
+        close(
+            s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy),
+            reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy),
+            "sample_grad",
+            q,
+        )?;
+    }
+    // Batches, with a length that is not a multiple of four.
+    let n = queries.len();
+    let u: Vec<f32> = queries.iter().map(|q| q.u).collect();
+    let v: Vec<f32> = queries.iter().map(|q| q.v).collect();
+    let lod: Vec<f32> = queries.iter().map(|q| q.lod).collect();
+    let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
+    let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
+    let mut out = vec![[f32::NAN; 4]; n];
+    s.sample_batch(&t, &u, &v, &mut out).unwrap();
+    for (q, got) in queries.iter().zip(&out) {
+        close(*got, reference::sample(&s, &t, q.u, q.v), "sample_batch", q)?;
+    }
+    s.sample_lod_batch(&t, &u, &v, &lod, &mut out).unwrap();
+    for (q, got) in queries.iter().zip(&out) {
+        close(*got, reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod_batch", q)?;
+    }
+    s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut out).unwrap();
+    for (q, got) in queries.iter().zip(&out) {
+        close(*got, reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q)?;
+    }
+    // Quads: the four pixels of a quad around each query, one footprint each.
+    for q in queries {
+        let uv = [
+            [q.u, q.v],
+            [q.u + q.ddx[0], q.v + q.ddx[1]],
+            [q.u + q.ddy[0], q.v + q.ddy[1]],
+            [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
+        ];
+        let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
+        let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
+        let quad = s.sample_quad(&t, uv);
+        for k in 0..4 {
+            close(quad[k], reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx, ddy), "sample_quad", q)?;
+        }
+    }
+    // Texel-space variants go through the same kernels.
+    for q in queries {
+        let (x, y) = (q.u * w as f32, q.v * h as f32);
+        let (u, v) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
+        close(s.sample_texel_lod(&t, x, y, q.lod), reference::sample_lod(&s, &t, u, v, q.lod), "sample_texel_lod", q)?;
+    }
+    Ok(())
+}
+
+macro_rules! for_format_and_layout {
+    ($format:expr, $tiled:expr, $check:ident ( $($arg:expr),* )) => {
+        match ($format, $tiled) {
+            (0, true) => $check::<Rgba8, Tiled>($($arg),*),
+            (1, true) => $check::<Rgba8Srgb, Tiled>($($arg),*),
+            (2, true) => $check::<R8, Tiled>($($arg),*),
+            (3, true) => $check::<Rgba32F, Tiled>($($arg),*),
+            (_, true) => $check::<R32F, Tiled>($($arg),*),
+            (0, false) => $check::<Rgba8, Linear>($($arg),*),
+            (1, false) => $check::<Rgba8Srgb, Linear>($($arg),*),
+            (2, false) => $check::<R8, Linear>($($arg),*),
+            (3, false) => $check::<Rgba32F, Linear>($($arg),*),
+            (_, false) => $check::<R32F, Linear>($($arg),*),
+        }
+    };
+}
+
+fn config(cases: u32) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(cases);
+    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
+}
+
+proptest! {
+    #![proptest_config(config(768))]
+    #[test]
+    fn every_fast_path_equals_the_reference(
+        w in dimension(), h in dimension(), format in 0u8..5, tiled in any::<bool>(), seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 1..11)
+    ) {
+        for_format_and_layout!(format, tiled, kernels_match_reference(w, h, seed, s, &queries))?;
+    }
+
+    /// Anisotropic footprints specifically: long, thin, sheared, every ratio up to and past 16.
+    #[test]
+    fn anisotropic_gather_equals_the_reference(
+        w in 1u32..=70, h in 1u32..=70, format in 0u8..5, seed in any::<u64>(), wrap in 0usize..5,
+        max_aniso in 1.0f32..=16.0, u in -1.0f32..2.0, v in -1.0f32..2.0,
+        angle in 0.0f32..std::f32::consts::TAU, length in 0.0f32..3.0, ratio in 1.0f32..40.0, shear in -1.0f32..1.0
+    ) {
+        let s = Sampler::anisotropic(max_aniso).with_wrap(WRAPS[wrap], WRAPS[(wrap + 1) % 5]).with_border([0.2, 0.4, 0.6, 0.8]);
+        let (sin, cos) = angle.sin_cos();
+        let ddx = [cos * length, sin * length];
+        let minor = length / ratio;
+        let ddy = [-sin * minor + shear * ddx[0] * 0.1, cos * minor + shear * ddx[1] * 0.1];
+        let q = Query { u, v, lod: 0.0, ddx, ddy };
+        let check = |fast: [f32; 4], spec: [f32; 4]| close(fast, spec, "anisotropic", &q);
+        match format {
+            0 => { let mut o = Owned::<Rgba8>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
+                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+            1 => { let mut o = Owned::<Rgba8Srgb>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
+                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+            2 => { let mut o = Owned::<R8>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
+                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+            3 => { let mut o = Owned::<Rgba32F>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
+                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+            _ => { let mut o = Owned::<R32F>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
+                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+        }
+    }
+}
+
+#[test]
+fn batch_length_errors() {
+    let mut owned = Owned::<R8>::random::<Tiled>(4, 4, 1);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let mut out = [[0.0; 4]; 2];
+    let s = Sampler::TRILINEAR;
+    assert_eq!(s.sample_batch(&t, &[0.0; 3], &[0.0; 3], &mut out), Err(Error::OutputTooShort { needed: 3, got: 2 }));
+    assert_eq!(s.sample_batch(&t, &[0.0; 2], &[0.0; 1], &mut out), Err(Error::LengthMismatch { expected: 2, got: 1 }));
+    assert_eq!(
+        s.sample_lod_batch(&t, &[0.0; 2], &[0.0; 2], &[0.0; 3], &mut out),
+        Err(Error::LengthMismatch { expected: 2, got: 3 })
+    );
+    assert_eq!(
+        s.sample_grad_batch(&t, &[0.0; 1], &[0.0; 1], &[[0.0; 2]; 1], &[], &mut out),
+        Err(Error::LengthMismatch { expected: 1, got: 0 })
+    );
+    // Empty batches are fine, and a longer output keeps its tail.
+    assert_eq!(s.sample_batch(&t, &[], &[], &mut out), Ok(()));
+    out[1] = [9.0; 4];
+    s.sample_batch(&t, &[0.5], &[0.5], &mut out).unwrap();
+    assert_eq!(out[1], [9.0; 4]);
+}
