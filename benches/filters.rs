@@ -1,1 +1,201 @@
-fn main() {}
+//! Filters: the kernels against the scalar reference and against
+//! `image::imageops::sample_bilinear`, per sample, on a 1024x1024 texture
+//! sampled by a 1024x1024 screen. `scripts/bench-report` turns the results
+//! into BENCHMARKS.md.
+
+mod common;
+
+use common::{Pattern, SCREEN, criterion, noise};
+use criterion::{BenchmarkGroup, Throughput, measurement::WallTime};
+use mipfilter::*;
+use std::hint::black_box;
+
+const SIZE: u32 = 1024;
+
+fn build<T: Texel + Default>(texels: &[T]) -> Vec<T> {
+    let mut storage = vec![T::default(); Tiled::required_len(SIZE, SIZE)];
+    Texture::<T>::build(texels, SIZE, SIZE, SIZE as usize, &mut storage, BuildOptions::default()).unwrap();
+    storage
+}
+
+fn group<'a>(c: &'a mut criterion::Criterion, name: &str, samples: usize) -> BenchmarkGroup<'a, WallTime> {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(samples as u64));
+    g
+}
+
+/// Run a batch entry point over the whole pattern, row by row (a rasteriser's order).
+fn rows(p: &Pattern, out: &mut [[f32; 4]], mut f: impl FnMut(&[f32], &[f32], std::ops::Range<usize>, &mut [[f32; 4]])) {
+    for row in 0..SCREEN {
+        let r = row * SCREEN..(row + 1) * SCREEN;
+        f(&p.u[r.clone()], &p.v[r.clone()], r.clone(), &mut out[r]);
+    }
+}
+
+fn bench_rgba8(c: &mut criterion::Criterion) {
+    let bytes = noise((SIZE * SIZE) as usize, 1);
+    let texels: Vec<Rgba8> = bytes.iter().map(|b| Rgba8(*b)).collect();
+    let storage = build(&texels);
+    let texture = Texture::<Rgba8>::from_levels(&storage, SIZE, SIZE).unwrap();
+    let image = image::RgbaImage::from_raw(SIZE, SIZE, bytes.iter().flatten().copied().collect()).unwrap();
+    let mut out = vec![[0.0f32; 4]; SCREEN * SCREEN];
+    let clamp = Wrap::ClampToEdge;
+    let bilinear = Sampler::BILINEAR.with_wrap(clamp, clamp);
+    let nearest = Sampler::NEAREST.with_wrap(clamp, clamp);
+    let trilinear = Sampler::TRILINEAR.with_wrap(clamp, clamp);
+
+    let rotated = Pattern::rotated_minified(SIZE);
+    let mut g = group(c, "rgba8-rotated-minified", rotated.len());
+    g.bench_function("bilinear-kernel-batch", |b| {
+        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+    });
+    g.bench_function("bilinear-kernel-single", |b| {
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = bilinear.sample(&texture, rotated.u[i], rotated.v[i]);
+            }
+        })
+    });
+    g.bench_function("bilinear-reference", |b| {
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = reference::sample(&bilinear, &texture, rotated.u[i], rotated.v[i]);
+            }
+        })
+    });
+    g.bench_function("bilinear-image-0.25", |b| {
+        b.iter(|| {
+            let mut sum = 0u32;
+            for i in 0..rotated.len() {
+                let p = image::imageops::sample_bilinear(&image, rotated.u[i], rotated.v[i]);
+                sum = sum.wrapping_add(p.map_or(0, |p| u32::from_le_bytes(p.0)));
+            }
+            black_box(sum)
+        })
+    });
+    g.bench_function("nearest-kernel-batch", |b| {
+        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| nearest.sample_batch(&texture, u, v, o).unwrap()))
+    });
+    let lods = vec![1.5f32; SCREEN];
+    g.bench_function("trilinear-kernel-batch", |b| {
+        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| trilinear.sample_lod_batch(&texture, u, v, &lods, o).unwrap()))
+    });
+    g.bench_function("trilinear-kernel-single", |b| {
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = trilinear.sample_lod(&texture, rotated.u[i], rotated.v[i], 1.5);
+            }
+        })
+    });
+    g.bench_function("trilinear-reference", |b| {
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = reference::sample_lod(&trilinear, &texture, rotated.u[i], rotated.v[i], 1.5);
+            }
+        })
+    });
+    // An isotropic footprint through the derivative path: trilinear, and
+    // anisotropic 16x (which must cost one tap here).
+    let aniso = Sampler::anisotropic(16.0).with_wrap(clamp, clamp);
+    for (name, sampler) in [("trilinear-grad-batch", trilinear), ("aniso16-isotropic-grad-batch", aniso)] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                rows(&rotated, &mut out, |u, v, r, o| {
+                    sampler.sample_grad_batch(&texture, u, v, &rotated.ddx[r.clone()], &rotated.ddy[r], o).unwrap()
+                })
+            })
+        });
+    }
+    g.finish();
+
+    let ground = Pattern::ground_plane(SIZE);
+    let mut g = group(c, "rgba8-ground-plane", ground.len());
+    for (name, sampler) in
+        [("trilinear-grad-batch", Sampler::TRILINEAR), ("aniso16-grad-batch", Sampler::anisotropic(16.0))]
+    {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                rows(&ground, &mut out, |u, v, r, o| {
+                    sampler.sample_grad_batch(&texture, u, v, &ground.ddx[r.clone()], &ground.ddy[r], o).unwrap()
+                })
+            })
+        });
+    }
+    g.bench_function("ewa16-grad-single", |b| {
+        let ewa = Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa);
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate().step_by(16) {
+                *o = ewa.sample_grad(&texture, ground.u[i], ground.v[i], ground.ddx[i], ground.ddy[i]);
+            }
+        })
+    });
+    g.bench_function("aniso16-grad-reference", |b| {
+        let s = Sampler::anisotropic(16.0);
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate().step_by(16) {
+                *o = reference::sample_grad(&s, &texture, ground.u[i], ground.v[i], ground.ddx[i], ground.ddy[i]);
+            }
+        })
+    });
+    g.finish();
+
+    let magnified = Pattern::magnified(SIZE);
+    let mut g = group(c, "rgba8-magnified", magnified.len());
+    g.bench_function("bilinear-kernel-batch", |b| {
+        b.iter(|| rows(&magnified, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+    });
+    g.bench_function("nearest-kernel-batch", |b| {
+        b.iter(|| rows(&magnified, &mut out, |u, v, _, o| nearest.sample_batch(&texture, u, v, o).unwrap()))
+    });
+    g.finish();
+    stats(&ground);
+}
+
+fn bench_r8(c: &mut criterion::Criterion) {
+    let texels: Vec<R8> = noise((SIZE * SIZE) as usize, 2).iter().map(|b| R8(b[0])).collect();
+    let storage = build(&texels);
+    let texture = Texture::<R8>::from_levels(&storage, SIZE, SIZE).unwrap();
+    let mut out = vec![[0.0f32; 4]; SCREEN * SCREEN];
+    let clamp = Wrap::ClampToEdge;
+    let bilinear = Sampler::BILINEAR.with_wrap(clamp, clamp);
+    let trilinear = Sampler::TRILINEAR.with_wrap(clamp, clamp);
+    let rotated = Pattern::rotated_minified(SIZE);
+    let mut g = group(c, "r8-rotated-minified", rotated.len());
+    g.bench_function("bilinear-kernel-batch", |b| {
+        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+    });
+    g.bench_function("bilinear-reference", |b| {
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = reference::sample(&bilinear, &texture, rotated.u[i], rotated.v[i]);
+            }
+        })
+    });
+    let lods = vec![1.5f32; SCREEN];
+    g.bench_function("trilinear-kernel-batch", |b| {
+        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| trilinear.sample_lod_batch(&texture, u, v, &lods, o).unwrap()))
+    });
+    g.finish();
+}
+
+/// Mean anisotropic taps per sample on the ground plane, written beside
+/// criterion's results for the report.
+fn stats(ground: &Pattern) {
+    let s = Sampler::anisotropic(16.0);
+    let levels = level_count(SIZE, SIZE);
+    let taps: u64 = (0..ground.len())
+        .map(|i| u64::from(lod::anisotropic_plan(&s, ground.ddx[i], ground.ddy[i], SIZE, SIZE, levels).taps))
+        .sum();
+    let mean = taps as f64 / ground.len() as f64;
+    let dir = std::path::Path::new("target/criterion");
+    if std::fs::create_dir_all(dir).is_ok() {
+        let _ = std::fs::write(dir.join("mipfilter-ground-plane-taps.txt"), format!("{mean:.3}\n"));
+    }
+}
+
+fn main() {
+    let mut c = criterion();
+    bench_rgba8(&mut c);
+    bench_r8(&mut c);
+    c.final_summary();
+}

@@ -67,22 +67,39 @@ pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
         pitch_of(width, Self::TILE_LOG2)
     }
 
-    /// Index in the buffer of texel `(x, y)` of `level`; `x < width`, `y < height`.
+    /// Where column `x` of a level starts, relative to the level's offset.
+    /// A layout's index is additive: `offset + column_offset(x) + row_offset(pitch, y)`,
+    /// which lets a bilinear footprint compute two of each instead of four indices.
     #[must_use]
-    fn texel_index(level: &Level, x: u32, y: u32) -> usize;
+    fn column_offset(x: u32) -> usize;
 
-    /// For the SIMD kernels: the index of texel `(x, y)` relative to its level's
-    /// offset, four at a time, each lane with its own level `pitch`. Lanes are
-    /// `u32` values computed with wrapping arithmetic (a level holds at most
-    /// 2^32 texels, so they do not wrap).
-    #[inline]
+    /// Where row `y` of a level with `pitch` starts, relative to the level's offset.
     #[must_use]
-    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
-        let (pitch, x, y) = (pitch.to_array(), x.to_array(), y.to_array());
-        i32x4::from(core::array::from_fn::<i32, 4, _>(|lane| {
-            let level = Level { width: u32::MAX, height: u32::MAX, offset: 0, pitch: pitch[lane] as u32 };
-            Self::texel_index(&level, x[lane] as u32, y[lane] as u32) as u32 as i32
-        }))
+    fn row_offset(pitch: u32, y: u32) -> usize;
+
+    /// Index in the buffer of texel `(x, y)` of `level`; `x < width`, `y < height`.
+    #[inline(always)]
+    #[must_use]
+    fn texel_index(level: &Level, x: u32, y: u32) -> usize {
+        level.offset + Self::column_offset(x) + Self::row_offset(level.pitch, y)
+    }
+
+    /// [`Layout::column_offset`] of four columns (lanes are `u32` values; a
+    /// level holds at most 2^32 texels, so wrapping arithmetic never wraps).
+    #[inline(always)]
+    #[must_use]
+    fn column_offset4(x: i32x4) -> i32x4 {
+        let [a, b, c, d] = x.to_array().map(|x| Self::column_offset(x as u32) as u32 as i32);
+        i32x4::from([a, b, c, d])
+    }
+
+    /// [`Layout::row_offset`] of four rows, each with its own pitch.
+    #[inline(always)]
+    #[must_use]
+    fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
+        let (p, y) = (pitch.to_array(), y.to_array());
+        let row = |k: usize| Self::row_offset(p[k] as u32, y[k] as u32) as u32 as i32;
+        i32x4::from([row(0), row(1), row(2), row(3)])
     }
 }
 
@@ -227,12 +244,20 @@ impl<const TILE_LOG2: u32> TiledN<TILE_LOG2> {
 impl Layout for Linear {
     const TILE_LOG2: u32 = 0;
     #[inline(always)]
-    fn texel_index(level: &Level, x: u32, y: u32) -> usize {
-        level.offset + y as usize * level.pitch as usize + x as usize
+    fn column_offset(x: u32) -> usize {
+        x as usize
     }
     #[inline(always)]
-    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
-        y * pitch + x
+    fn row_offset(pitch: u32, y: u32) -> usize {
+        y as usize * pitch as usize
+    }
+    #[inline(always)]
+    fn column_offset4(x: i32x4) -> i32x4 {
+        x
+    }
+    #[inline(always)]
+    fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
+        y * pitch
     }
 }
 
@@ -267,19 +292,27 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
         TILE_LOG2
     };
     #[inline(always)]
-    fn texel_index(level: &Level, x: u32, y: u32) -> usize {
+    fn column_offset(x: u32) -> usize {
         let log2 = <Self as Layout>::TILE_LOG2;
         let mask = (1u32 << log2) - 1;
-        let tile = (y >> log2) as usize * level.pitch as usize + (x >> log2) as usize;
-        level.offset + (tile << (2 * log2)) + morton(x & mask, y & mask) as usize
+        (((x >> log2) as usize) << (2 * log2)) + morton(x & mask, 0) as usize
     }
     #[inline(always)]
-    fn local_index4(pitch: i32x4, x: i32x4, y: i32x4) -> i32x4 {
+    fn row_offset(pitch: u32, y: u32) -> usize {
         let log2 = <Self as Layout>::TILE_LOG2;
-        let mask = i32x4::splat((1 << log2) - 1);
-        // x and y are wrapped indices, 0 <= x, y < 2^16: arithmetic shifts are exact.
-        let tile = (y >> log2) * pitch + (x >> log2);
-        (tile << (2 * log2)) | spread4(x & mask) | (spread4(y & mask) << 1)
+        let mask = (1u32 << log2) - 1;
+        (((y >> log2) as usize * pitch as usize) << (2 * log2)) + morton(0, y & mask) as usize
+    }
+    #[inline(always)]
+    fn column_offset4(x: i32x4) -> i32x4 {
+        let log2 = <Self as Layout>::TILE_LOG2;
+        // x is a wrapped index, 0 <= x < 2^16: the arithmetic shift is exact.
+        ((x >> log2) << (2 * log2)) | spread4(x & i32x4::splat((1 << log2) - 1))
+    }
+    #[inline(always)]
+    fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
+        let log2 = <Self as Layout>::TILE_LOG2;
+        (((y >> log2) * pitch) << (2 * log2)) | (spread4(y & i32x4::splat((1 << log2) - 1)) << 1)
     }
 }
 

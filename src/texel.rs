@@ -8,7 +8,7 @@ use crate::area::{AxisWeights, div_round_ties_even};
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
-use wide::f32x4;
+use wide::{f32x4, i32x4};
 
 /// How colour and alpha are averaged when mip levels are generated.
 ///
@@ -62,6 +62,13 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     #[inline]
     fn to_raw(self) -> f32x4 {
         f32x4::from(self.to_linear())
+    }
+
+    /// For the SIMD kernels: four texels in raw units, structure of arrays:
+    /// `[red, green, blue, alpha]`, lane `k` from `texels[k]`.
+    #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+        f32x4::transpose(texels.map(Self::to_raw))
     }
 
     /// Per-channel factor from [`Texel::to_raw`] units to linear light.
@@ -189,7 +196,19 @@ impl Texel for Rgba8 {
     const UNIT_RANGE: bool = true;
     #[inline]
     fn to_raw(self) -> f32x4 {
-        f32x4::from(self.0.map(f32::from))
+        i32x4::from(self.0.map(i32::from)).round_float()
+    }
+    #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+        // One 32-bit word per texel, channels separated with shifts and masks.
+        let words = i32x4::from(texels.map(|t| i32::from_le_bytes(t.0)));
+        let byte = i32x4::splat(0xff);
+        [
+            (words & byte).round_float(),
+            ((words >> 8_i32) & byte).round_float(),
+            ((words >> 16_i32) & byte).round_float(),
+            ((words >> 24_i32) & byte).round_float(),
+        ]
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
@@ -212,6 +231,12 @@ impl Texel for Rgba8Srgb {
     fn to_raw(self) -> f32x4 {
         let [r, g, b, a] = self.0;
         f32x4::from([srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a)])
+    }
+    #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+        let channel = |c: usize| f32x4::from(texels.map(|t| srgb::decode(t.0[c])));
+        let alpha = i32x4::from(texels.map(|t| i32::from(t.0[3]))).round_float();
+        [channel(0), channel(1), channel(2), alpha]
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
@@ -252,6 +277,11 @@ impl Texel for R8 {
         f32x4::from([f32::from(self.0), 0.0, 0.0, 1.0])
     }
     #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+        let red = i32x4::from(texels.map(|t| i32::from(t.0))).round_float();
+        [red, f32x4::ZERO, f32x4::ZERO, f32x4::ONE]
+    }
+    #[inline]
     fn to_linear(self) -> [f32; 4] {
         [f32::from(self.0) * INV_255, 0.0, 0.0, 1.0]
     }
@@ -280,6 +310,10 @@ impl Texel for Rgba32F {
 
 impl Texel for R32F {
     const CHANNELS: usize = 1;
+    #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+        [f32x4::from(texels.map(|t| t.0)), f32x4::ZERO, f32x4::ZERO, f32x4::ONE]
+    }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
         [self.0, 0.0, 0.0, 1.0]

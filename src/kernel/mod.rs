@@ -30,7 +30,7 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
 use single::filter_level1;
-use taps::{Raw4, bilinear4, finish, nearest4};
+use taps::{Raw4, bilinear4, border_of, finish, finish4, nearest4, set_lane};
 use wide::f32x4;
 
 /// One sample at a level choice, raw units.
@@ -77,7 +77,13 @@ pub(crate) fn sample_grad<T: Texel, L: Layout>(
         return ewa1(s, t, u, v, ddx, ddy);
     }
     let plan = plan_for(s, t, ddx, ddy);
-    finish::<T>(planned1(s, t, u, v, &plan))
+    let choice = LevelChoice::new(s, plan.lambda, t.level_count());
+    let raw = if plan.taps <= 1 {
+        filter1(s, t, &choice, u, v)
+    } else {
+        anisotropic_gather(s, t, u, v, &plan, &LanePlan::uniform(s, t, &choice))
+    };
+    finish::<T>(raw)
 }
 
 /// EWA, scalar (the reference's), except that a degenerate footprint takes
@@ -94,71 +100,107 @@ fn ewa1<T: Texel, L: Layout>(
         return reference::ewa(s, t, u, v, ddx, ddy);
     }
     let plan = plan_for(&s.with_max_anisotropy(1.0), t, ddx, ddy);
-    finish::<T>(planned1(s, t, u, v, &plan))
+    finish::<T>(filter1(s, t, &LevelChoice::new(s, plan.lambda, t.level_count()), u, v))
 }
 
-/// One sample following its anisotropic plan, raw units.
-#[inline]
-fn planned1<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, u: f32, v: f32, plan: &AnisotropicPlan) -> f32x4 {
-    let choice = LevelChoice::new(s, plan.lambda, t.level_count());
-    if plan.taps <= 1 { filter1(s, t, &choice, u, v) } else { anisotropic_gather(s, t, u, v, plan, &choice) }
+/// What four lanes read, resolved from their level choices: the levels,
+/// the blend weights of the next levels, and which lanes filter nearest.
+/// Built once per call when every lane shares one choice, else per chunk.
+#[derive(Clone, Copy)]
+struct LanePlan {
+    first: LevelLanes,
+    /// The next levels and their weights, when any lane blends two levels.
+    second: Option<(LevelLanes, f32x4)>,
+    all_nearest: bool,
+    nearest_lanes: f32x4,
+    border: Option<f32x4>,
 }
 
-/// Four samples at four level choices, raw units: nearest or bilinear on the
+impl LanePlan {
+    #[inline]
+    fn new<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, choices: &[LevelChoice; 4]) -> Self {
+        let geometry = t.geometry();
+        let [c0, c1, c2, c3] = choices;
+        let nearest = [c0, c1, c2, c3].map(|c| c.filter == Filter::Nearest);
+        let mask = |n: bool| if n { f32::from_bits(!0) } else { 0.0 };
+        let levels = [c0.level, c1.level, c2.level, c3.level];
+        let weights = [c0.next_weight, c1.next_weight, c2.next_weight, c3.next_weight];
+        let second = (weights != [0.0; 4]).then(|| {
+            let next = [levels[0] + 1, levels[1] + 1, levels[2] + 1, levels[3] + 1];
+            (LevelLanes::gather(geometry, next), f32x4::from(weights))
+        });
+        LanePlan {
+            first: LevelLanes::gather(geometry, levels),
+            second,
+            all_nearest: nearest == [true; 4],
+            nearest_lanes: f32x4::from(nearest.map(mask)),
+            border: border_of::<T>(s),
+        }
+    }
+
+    /// Every lane at one level choice.
+    #[inline]
+    fn uniform<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, choice: &LevelChoice) -> Self {
+        Self::new(s, t, &[*choice; 4])
+    }
+}
+
+/// Four samples following a lane plan, raw units: nearest or bilinear on the
 /// first level of each, blended with the next where its weight is non-zero.
 #[inline]
-fn filter4<T: Texel, L: Layout>(
-    s: &Sampler,
-    t: &Texture<'_, T, L>,
-    choices: &[LevelChoice; 4],
-    u: f32x4,
-    v: f32x4,
-) -> Raw4 {
-    let geometry = t.geometry();
-    let all_nearest = choices.iter().all(|c| c.filter == Filter::Nearest);
-    let nearest_lanes =
-        f32x4::from(choices.map(|c| if c.filter == Filter::Nearest { f32::from_bits(!0) } else { 0.0 }));
-    let level_of = |levels: &LevelLanes| {
-        if all_nearest { nearest4(s, t, levels, u, v) } else { bilinear4(s, t, levels, u, v, nearest_lanes) }
+fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LanePlan, u: f32x4, v: f32x4) -> Raw4 {
+    let level = |levels: &LevelLanes| {
+        if plan.all_nearest {
+            nearest4(s, t, levels, u, v, plan.border)
+        } else {
+            bilinear4(s, t, levels, u, v, plan.nearest_lanes, plan.border)
+        }
     };
-    let first = level_of(&LevelLanes::gather(geometry, choices.map(|c| c.level)));
-    if choices.iter().all(|c| c.next_weight == 0.0) {
+    let first = level(&plan.first);
+    let Some((next, weights)) = &plan.second else {
         return first;
+    };
+    let second = level(next);
+    let mut out = first;
+    for c in 0..4 {
+        out[c] = weights.mul_add(second[c] - first[c], first[c]);
     }
-    let second = level_of(&LevelLanes::gather(geometry, choices.map(|c| c.level + 1)));
-    core::array::from_fn(|k| f32x4::splat(choices[k].next_weight).mul_add(second[k] - first[k], first[k]))
+    out
 }
 
 /// The anisotropic gather (SPEC section 7): the plan's `N` taps along the
-/// major axis, four at a time, all at the plan's level choice; their mean.
+/// major axis, four at a time (lanes = taps), all at the plan's level choice;
+/// their mean, raw units.
 fn anisotropic_gather<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     u: f32,
     v: f32,
     plan: &AnisotropicPlan,
-    choice: &LevelChoice,
+    lanes: &LanePlan,
 ) -> f32x4 {
     let taps = plan.taps;
-    let mut sum = f32x4::ZERO;
+    let mut sum: Raw4 = [f32x4::ZERO; 4];
     let mut first_tap = 0;
     while first_tap < taps {
         // Tap positions exactly as the reference computes them; lanes past the
-        // last tap repeat it and are left out of the sum.
-        let position = |lane: u32, axis: usize| {
+        // last tap repeat it and are masked out of the sum.
+        let position = |lane: u32, start: f32, axis: f32| {
             let k = (first_tap + lane).min(taps - 1);
-            let start = if axis == 0 { u } else { v };
-            start + tap_fraction(k, taps) * plan.major[axis]
+            start + tap_fraction(k, taps) * axis
         };
-        let us = f32x4::from(core::array::from_fn::<f32, 4, _>(|lane| position(lane as u32, 0)));
-        let vs = f32x4::from(core::array::from_fn::<f32, 4, _>(|lane| position(lane as u32, 1)));
-        let raw = filter4(s, t, &[*choice; 4], us, vs);
-        for value in raw.iter().take((taps - first_tap).min(4) as usize) {
-            sum += *value;
+        let us = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, u, plan.major[0])));
+        let vs = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, v, plan.major[1])));
+        let raw = filter4(s, t, lanes, us, vs);
+        let live = taps - first_tap; // lanes 0..live hold taps
+        let keep = f32x4::from([0u32, 1, 2, 3].map(|lane| if lane < live { 1.0 } else { 0.0 }));
+        for c in 0..4 {
+            sum[c] = keep.mul_add(raw[c], sum[c]);
         }
         first_tap += 4;
     }
-    sum * f32x4::splat(1.0 / taps as f32)
+    let inv = 1.0 / taps as f32;
+    f32x4::from(sum.map(|channel| channel.reduce_add() * inv))
 }
 
 /// Where the LODs of a batch come from.
@@ -175,7 +217,11 @@ pub(crate) enum Lods<'a> {
 /// Four lanes of a slice starting at `start`, the last element repeated past its end.
 #[inline(always)]
 fn lanes_of<X: Copy>(slice: &[X], start: usize, fallback: X) -> [X; 4] {
-    core::array::from_fn(|k| slice.get(start + k).or(slice.last()).copied().unwrap_or(fallback))
+    if let Some(&[a, b, c, d]) = slice.get(start..start + 4) {
+        return [a, b, c, d];
+    }
+    let lane = |k: usize| slice.get(start + k).or(slice.last()).copied().unwrap_or(fallback);
+    [lane(0), lane(1), lane(2), lane(3)]
 }
 
 /// The batch entry points: `u`, `v` (and the LOD source) four at a time;
@@ -189,26 +235,55 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
 ) {
     let count = t.level_count();
-    // The level choice of a uniform LOD, computed once for the whole batch.
-    let uniform_lod = if let Lods::Uniform(lod) = lods { lod } else { 0.0 };
-    let uniform = LevelChoice::new(s, s.clamp_lambda(uniform_lod), count);
-    for (chunk, results) in out.chunks_mut(4).enumerate() {
-        let start = chunk * 4;
-        let us = f32x4::from(lanes_of(u, start, 0.0));
-        let vs = f32x4::from(lanes_of(v, start, 0.0));
-        let raw = match lods {
-            Lods::Uniform(_) => filter4(s, t, &[uniform; 4], us, vs),
-            Lods::PerSample(lod) => {
-                let lod = lanes_of(lod, start, 0.0);
-                filter4(s, t, &lod.map(|l| LevelChoice::new(s, s.clamp_lambda(l), count)), us, vs)
-            }
-            Lods::Gradients(ddx, ddy) => {
-                grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
-            }
-        };
-        for (slot, value) in results.iter_mut().zip(raw) {
-            *slot = finish::<T>(value);
+    let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
+    match lods {
+        Lods::Uniform(lod) => {
+            // One level choice for the whole batch: resolved once.
+            let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
+            by_chunks::<T>(out, |start| {
+                let (us, vs) = coordinates(start);
+                filter4(s, t, &plan, us, vs)
+            });
         }
+        Lods::PerSample(lod) => {
+            // Neighbouring chunks often share their LODs: keep the last plan.
+            let mut cached: Option<([u32; 4], LanePlan)> = None;
+            by_chunks::<T>(out, |start| {
+                let (us, vs) = coordinates(start);
+                let lods = lanes_of(lod, start, 0.0);
+                let bits = lods.map(f32::to_bits);
+                let plan = match &cached {
+                    Some((last, plan)) if *last == bits => plan,
+                    _ => {
+                        let choices = lods.map(|l| LevelChoice::new(s, s.clamp_lambda(l), count));
+                        &cached.insert((bits, LanePlan::new(s, t, &choices))).1
+                    }
+                };
+                filter4(s, t, plan, us, vs)
+            })
+        }
+        Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, |start| {
+            let (us, vs) = coordinates(start);
+            grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
+        }),
+    }
+}
+
+/// Fill `out` four samples at a time from `chunk(start)` (raw, channel-major).
+#[inline(always)]
+fn by_chunks<T: Texel>(out: &mut [[f32; 4]], mut chunk: impl FnMut(usize) -> Raw4) {
+    let mut chunks = out.chunks_exact_mut(4);
+    let mut start = 0;
+    for results in &mut chunks {
+        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start)));
+        results.copy_from_slice(&samples);
+        start += 4;
+    }
+    let rest = chunks.into_remainder();
+    if !rest.is_empty() {
+        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start)));
+        let len = rest.len();
+        rest.copy_from_slice(&samples[..len]);
     }
 }
 
@@ -224,18 +299,21 @@ fn grad4<T: Texel, L: Layout>(
 ) -> Raw4 {
     let (ua, va) = (u.to_array(), v.to_array());
     if s.anisotropy() == Anisotropy::Ewa {
-        // Back to raw units: `finish` scales again (and clamps 8-bit formats).
-        return core::array::from_fn(|k| {
-            f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) / f32x4::from(T::RAW_SCALE)
-        });
+        // Back to raw units: `finish4` scales again (and clamps 8-bit formats).
+        let mut raw = [f32x4::ZERO; 4];
+        for k in 0..4 {
+            set_lane(&mut raw, k, f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) / f32x4::from(T::RAW_SCALE));
+        }
+        return raw;
     }
-    let plans: [AnisotropicPlan; 4] = core::array::from_fn(|k| plan_for(s, t, ddx[k], ddy[k]));
+    let plans = [0, 1, 2, 3].map(|k| plan_for(s, t, ddx[k], ddy[k]));
     let count = t.level_count();
     let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
-    let mut raw = filter4(s, t, &choices, u, v);
+    let mut raw = filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
     for k in 0..4 {
         if plans[k].taps > 1 {
-            raw[k] = anisotropic_gather(s, t, ua[k], va[k], &plans[k], &choices[k]);
+            let tap_lanes = LanePlan::uniform(s, t, &choices[k]);
+            set_lane(&mut raw, k, anisotropic_gather(s, t, ua[k], va[k], &plans[k], &tap_lanes));
         }
     }
     raw
@@ -249,5 +327,5 @@ pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L
     let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
     let u = f32x4::from(uv.map(|p| p[0]));
     let v = f32x4::from(uv.map(|p| p[1]));
-    grad4(s, t, u, v, [ddx; 4], [ddy; 4]).map(finish::<T>)
+    finish4::<T>(grad4(s, t, u, v, [ddx; 4], [ddy; 4])).map(|sample| sample.to_array())
 }

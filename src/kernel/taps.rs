@@ -1,16 +1,19 @@
 //! One level, four samples: where the taps are (lane-wise index math) and
-//! what they blend to. Results are in the texel format's raw units
-//! (`Texel::to_raw`); `finish` scales them to linear light once per sample.
+//! what they blend to. Four samples travel as structure of arrays: `Raw4[c]`
+//! holds channel `c` of the four samples, in the texel format's raw units
+//! (`Texel::to_raw_lanes`); `finish4` scales them to linear light, clamps the
+//! 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
 use super::lanes::{LevelLanes, floor_to_int, texel_space4, wrap4};
 use crate::layout::Layout;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
 use crate::texture::Texture;
+use crate::wrap::Wrap;
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 
-/// Four samples' results, one `f32x4` (RGBA, raw units) per sample.
+/// Four samples' results, channel-major: `raw[c]` lane `k` is channel `c` of sample `k`.
 pub(crate) type Raw4 = [f32x4; 4];
 
 /// The border colour in raw units of `T`.
@@ -19,50 +22,89 @@ pub(crate) fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
     f32x4::from(sampler.border()) / f32x4::from(T::RAW_SCALE)
 }
 
-/// Raw units to linear light; 8-bit formats clamped to `[0, 1]` so rounding
-/// in the blend can never leave the range.
+/// Raw units of one sample to linear light; 8-bit formats clamped to `[0, 1]`
+/// so rounding in the blend can never leave the range.
 #[inline(always)]
 pub(crate) fn finish<T: Texel>(raw: f32x4) -> [f32; 4] {
     let linear = raw * f32x4::from(T::RAW_SCALE);
     if T::UNIT_RANGE { linear.max(f32x4::ZERO).min(f32x4::ONE).to_array() } else { linear.to_array() }
 }
 
-/// Buffer indices of one tap of four samples, plus a bit per lane that reads
-/// the border colour instead.
-#[derive(Clone, Copy)]
-struct Tap4 {
-    index: [usize; 4],
-    border: u32,
-}
-
-/// Tap `(i, j)` (integer texel indices per lane) on the lanes' levels.
+/// [`finish`] for four samples: scale, clamp, and transpose to one RGBA each.
 #[inline(always)]
-fn tap4<L: Layout>(sampler: &Sampler, levels: &LevelLanes, i: i32x4, j: i32x4) -> Tap4 {
-    let (wrap_u, wrap_v) = sampler.wrap();
-    let (x, outside_x) = wrap4(wrap_u, i, levels.width, levels.inv_width);
-    let (y, outside_y) = wrap4(wrap_v, j, levels.height, levels.inv_height);
-    let local = L::local_index4(levels.pitch, x, y).to_array();
-    let border = cast::<i32x4, wide::f32x4>(outside_x | outside_y).to_bitmask();
-    // Local indices are u32 values (a level has at most 2^32 texels).
-    let index = core::array::from_fn(|k| levels.offset[k] + local[k] as u32 as usize);
-    Tap4 { index, border }
-}
-
-/// The texel of lane `k` of `tap`, raw: the border colour where wrapping said so.
-#[inline(always)]
-fn fetch<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, tap: &Tap4, k: usize, border: f32x4) -> f32x4 {
-    if tap.border & (1 << k) != 0 {
-        return border;
+pub(crate) fn finish4<T: Texel>(raw: Raw4) -> [f32x4; 4] {
+    let scale = T::RAW_SCALE;
+    let mut channels = [f32x4::ZERO; 4];
+    for c in 0..4 {
+        let linear = raw[c] * f32x4::splat(scale[c]);
+        channels[c] = if T::UNIT_RANGE { linear.max(f32x4::ZERO).min(f32x4::ONE) } else { linear };
     }
-    // In bounds for every texture built or wrapped by the crate: the index is
-    // a wrapped texel of a level inside the checked storage; zero otherwise.
-    texture.texels().get(tap.index[k]).copied().unwrap_or_else(T::zeroed).to_raw()
+    f32x4::transpose(channels)
 }
 
-/// Red channel of lane `k` of `tap` (single-channel formats, no border).
+/// Put one sample's raw RGBA into lane `k` of a `Raw4`.
 #[inline(always)]
-fn fetch_red<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, tap: &Tap4, k: usize) -> f32 {
-    texture.texels().get(tap.index[k]).copied().unwrap_or_else(T::zeroed).to_raw().to_array()[0]
+pub(crate) fn set_lane(raw: &mut Raw4, k: usize, value: f32x4) {
+    let value = value.to_array();
+    for c in 0..4 {
+        raw[c].as_mut_array()[k & 3] = value[c];
+    }
+}
+
+/// The wrapped taps of one axis for four lanes: the layout offset of the
+/// column (or row) and the lanes that read the border instead.
+#[derive(Clone, Copy)]
+struct AxisTaps {
+    offset: i32x4,
+    outside: i32x4,
+}
+
+#[inline(always)]
+fn column_taps<L: Layout>(mode: Wrap, levels: &LevelLanes, i: i32x4) -> AxisTaps {
+    let (x, outside) = wrap4(mode, i, levels.width, levels.inv_width);
+    AxisTaps { offset: L::column_offset4(x), outside }
+}
+
+#[inline(always)]
+fn row_taps<L: Layout>(mode: Wrap, levels: &LevelLanes, j: i32x4) -> AxisTaps {
+    let (y, outside) = wrap4(mode, j, levels.height, levels.inv_height);
+    AxisTaps { offset: L::row_offset4(levels.pitch, y), outside }
+}
+
+/// The raw texels at column `x`, row `y` of the lanes' levels, channel-major;
+/// lanes outside the texture (ClampToBorder) read `border`.
+#[inline(always)]
+fn fetch4<T: Texel, L: Layout>(
+    texture: &Texture<'_, T, L>,
+    levels: &LevelLanes,
+    x: &AxisTaps,
+    y: &AxisTaps,
+    border: Option<f32x4>,
+) -> Raw4 {
+    // Local offsets are u32 values (a level holds at most 2^32 texels).
+    let local = (x.offset + y.offset).to_array();
+    let texels = texture.texels();
+    let texel = |k: usize| {
+        // In bounds for every texture the crate builds or wraps (a wrapped
+        // texel of a level inside the checked storage); zero otherwise.
+        texels.get(levels.offset[k] + local[k] as u32 as usize).copied().unwrap_or_else(T::zeroed)
+    };
+    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]);
+    match border {
+        None => raw,
+        Some(border) => {
+            let outside: f32x4 = cast(x.outside | y.outside);
+            let colour = border.to_array();
+            [0, 1, 2, 3].map(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
+        }
+    }
+}
+
+/// The border colour in raw units if either wrap mode can read it.
+#[inline(always)]
+pub(crate) fn border_of<T: Texel>(sampler: &Sampler) -> Option<f32x4> {
+    let (wrap_u, wrap_v) = sampler.wrap();
+    (wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler))
 }
 
 /// Nearest on the lanes' levels (SPEC section 1): texel `floor(u W), floor(v H)`.
@@ -73,12 +115,14 @@ pub(crate) fn nearest4<T: Texel, L: Layout>(
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,
+    border: Option<f32x4>,
 ) -> Raw4 {
+    let (wrap_u, wrap_v) = sampler.wrap();
     let i = floor_to_int(texel_space4(u, levels.width_f, f32x4::ZERO));
     let j = floor_to_int(texel_space4(v, levels.height_f, f32x4::ZERO));
-    let tap = tap4::<L>(sampler, levels, i, j);
-    let border = raw_border::<T>(sampler);
-    core::array::from_fn(|k| fetch(texture, &tap, k, border))
+    let x = column_taps::<L>(wrap_u, levels, i);
+    let y = row_taps::<L>(wrap_v, levels, j);
+    fetch4(texture, levels, &x, &y, border)
 }
 
 /// Bilinear on the lanes' levels (SPEC section 3). Lanes set in `nearest`
@@ -92,7 +136,9 @@ pub(crate) fn bilinear4<T: Texel, L: Layout>(
     u: f32x4,
     v: f32x4,
     nearest: f32x4,
+    border: Option<f32x4>,
 ) -> Raw4 {
+    let (wrap_u, wrap_v) = sampler.wrap();
     let offset = nearest.select(f32x4::ZERO, f32x4::splat(0.5));
     let x = texel_space4(u, levels.width_f, offset);
     let y = texel_space4(v, levels.height_f, offset);
@@ -100,31 +146,21 @@ pub(crate) fn bilinear4<T: Texel, L: Layout>(
     // Fractions exactly as the reference: x - floor(x).
     let a = nearest.select(f32x4::ZERO, x - i0.round_float());
     let b = nearest.select(f32x4::ZERO, y - j0.round_float());
-    let (i1, j1) = (i0 + i32x4::ONE, j0 + i32x4::ONE);
-    let taps = [
-        tap4::<L>(sampler, levels, i0, j0),
-        tap4::<L>(sampler, levels, i1, j0),
-        tap4::<L>(sampler, levels, i0, j1),
-        tap4::<L>(sampler, levels, i1, j1),
-    ];
-    let (a, b) = (a.to_array(), b.to_array());
-    let any_border = taps.iter().any(|t| t.border != 0);
-    if T::CHANNELS == 1 && !any_border {
-        // Single channel: blend the four samples lane-wise (structure of arrays).
-        let corner = |c: usize| f32x4::from(core::array::from_fn::<f32, 4, _>(|k| fetch_red(texture, &taps[c], k)));
-        let (a4, b4) = (f32x4::from(a), f32x4::from(b));
-        let top = a4.mul_add(corner(1) - corner(0), corner(0));
-        let bottom = a4.mul_add(corner(3) - corner(2), corner(2));
-        let red = b4.mul_add(bottom - top, top).to_array();
-        return red.map(|r| f32x4::from([r, 0.0, 0.0, 1.0]));
+    let x0 = column_taps::<L>(wrap_u, levels, i0);
+    let x1 = column_taps::<L>(wrap_u, levels, i0 + i32x4::ONE);
+    let y0 = row_taps::<L>(wrap_v, levels, j0);
+    let y1 = row_taps::<L>(wrap_v, levels, j0 + i32x4::ONE);
+    let t00 = fetch4(texture, levels, &x0, &y0, border);
+    let t10 = fetch4(texture, levels, &x1, &y0, border);
+    let t01 = fetch4(texture, levels, &x0, &y1, border);
+    let t11 = fetch4(texture, levels, &x1, &y1, border);
+    // Single-channel formats without a border keep their constant channels.
+    let blended = if T::CHANNELS == 1 && border.is_none() { 1 } else { 4 };
+    let mut out = t00;
+    for c in 0..blended {
+        let top = a.mul_add(t10[c] - t00[c], t00[c]);
+        let bottom = a.mul_add(t11[c] - t01[c], t01[c]);
+        out[c] = b.mul_add(bottom - top, top);
     }
-    let border = raw_border::<T>(sampler);
-    core::array::from_fn(|k| {
-        let texel = |c: usize| fetch(texture, &taps[c], k, border);
-        let (t00, t10, t01, t11) = (texel(0), texel(1), texel(2), texel(3));
-        let (ak, bk) = (f32x4::splat(a[k]), f32x4::splat(b[k]));
-        let top = ak.mul_add(t10 - t00, t00);
-        let bottom = ak.mul_add(t11 - t01, t01);
-        bk.mul_add(bottom - top, top)
-    })
+    out
 }

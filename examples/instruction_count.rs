@@ -1,0 +1,62 @@
+//! A fixed sampling workload for instruction counting:
+//! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
+//! runs N samples of the rotated-minified pattern on a 1024x1024 RGBA8
+//! texture (FILTER: nearest, bilinear, trilinear, aniso16). Running it for two
+//! N and dividing the difference by the difference of N gives instructions per
+//! sample without the set-up (`scripts/instruction-counts` does exactly that).
+
+use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled, Wrap};
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let filter = args.next().unwrap_or_else(|| "bilinear".into());
+    let n: usize = args.next().and_then(|n| n.parse().ok()).unwrap_or(65_536);
+    const SIZE: u32 = 1024;
+    let mut state = 1u32;
+    let base: Vec<Rgba8> = (0..SIZE * SIZE)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            Rgba8(state.to_le_bytes())
+        })
+        .collect();
+    let mut storage = vec![Rgba8::default(); Tiled::required_len(SIZE, SIZE)];
+    let texture =
+        Texture::<Rgba8>::build(&base, SIZE, SIZE, SIZE as usize, &mut storage, BuildOptions::default()).unwrap();
+    // The rotated-minified pattern: 30 degrees, 2 texels per pixel, rows of 1024.
+    let (sin, cos) = 30f32.to_radians().sin_cos();
+    let scale = 2.0 / SIZE as f32;
+    let clamp = Wrap::ClampToEdge;
+    let sampler = match filter.as_str() {
+        "nearest" => Sampler::NEAREST,
+        "trilinear" => Sampler::TRILINEAR,
+        "aniso16" => Sampler::anisotropic(16.0),
+        _ => Sampler::BILINEAR,
+    }
+    .with_wrap(clamp, clamp);
+    let mut u = vec![0.0f32; 1024];
+    let mut v = vec![0.0f32; 1024];
+    let lod = vec![1.5f32; 1024];
+    let mut out = vec![[0.0f32; 4]; 1024];
+    let mut checksum = 0.0f32;
+    let mut done = 0;
+    let mut row = 0;
+    while done < n {
+        let len = (n - done).min(1024);
+        for x in 0..len {
+            let (dx, dy) = (x as f32 - 512.0, (row % 1024) as f32 - 512.0);
+            u[x] = (0.5 + (cos * dx - sin * dy) * scale).rem_euclid(1.0);
+            v[x] = (0.5 + (sin * dx + cos * dy) * scale).rem_euclid(1.0);
+        }
+        match filter.as_str() {
+            "trilinear" => sampler.sample_lod_batch(&texture, &u[..len], &v[..len], &lod[..len], &mut out[..len]),
+            _ => sampler.sample_batch(&texture, &u[..len], &v[..len], &mut out[..len]),
+        }
+        .unwrap();
+        checksum += out[..len].iter().map(|c| c[0]).sum::<f32>();
+        done += len;
+        row += 1;
+    }
+    println!("{filter} {n} samples, checksum {checksum}");
+}
