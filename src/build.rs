@@ -66,6 +66,95 @@ pub(crate) fn generate_chain<T: Texel, L: Layout>(storage: &mut [T], levels: &[L
         // includes all of `src`) is read-only while `dst` is written.
         let split = dst.offset.min(storage.len());
         let (before, after) = storage.split_at_mut(split);
+        let even = src.width >= 2 && src.height >= 2 && src.width.is_multiple_of(2) && src.height.is_multiple_of(2);
+        if even && L::MORTON_TILES {
+            generate_level_morton::<T, L>(before, src, after, dst, options);
+        } else if even {
+            generate_level_2x2::<T, L>(before, src, after, dst, dst.offset, options);
+        } else {
+            generate_level_scalar::<T, L>(before, src, after, dst, dst.offset, options);
+        }
+    }
+}
+
+/// The 2x2 box for Morton tiles, straight through memory: the footprints of
+/// one quadrant of a destination tile are the consecutive groups of four
+/// texels of one source tile, in the same order. Padding texels of partial
+/// tiles are averaged too (harmlessly: they are never sampled).
+fn generate_level_morton<T: Texel, L: Layout>(
+    src_texels: &[T],
+    src: &Level,
+    dst_texels: &mut [T],
+    dst: &Level,
+    options: BuildOptions,
+) {
+    let tile_log2 = L::TILE_LOG2;
+    let tile_len = 1usize << (2 * tile_log2);
+    let quadrant_len = tile_len / 4;
+    let tile = 1u32 << tile_log2;
+    let (src_tiles_x, src_tiles_y) = (src.pitch as usize, src.height.div_ceil(tile) as usize);
+    let (dst_tiles_x, dst_tiles_y) = (dst.pitch as usize, dst.height.div_ceil(tile) as usize);
+    for ty in 0..dst_tiles_y {
+        for tx in 0..dst_tiles_x {
+            let dst_tile = (ty * dst_tiles_x + tx) * tile_len;
+            for quadrant in 0..4 {
+                let (sx, sy) = (2 * tx + (quadrant & 1), 2 * ty + (quadrant >> 1));
+                if sx >= src_tiles_x || sy >= src_tiles_y {
+                    continue; // beyond the source: this quadrant is all padding
+                }
+                let src_start = src.offset + (sy * src_tiles_x + sx) * tile_len;
+                let dst_start = dst_tile + quadrant * quadrant_len;
+                let source = src_texels.get(src_start..src_start + tile_len);
+                let target = dst_texels.get_mut(dst_start..dst_start + quadrant_len);
+                if let (Some(source), Some(target)) = (source, target) {
+                    T::box_2x2(source, target, options.alpha);
+                }
+            }
+        }
+    }
+}
+
+/// The 2x2 box for any layout: footprints gathered through the layout into a
+/// small buffer, averaged a batch at a time, scattered back.
+fn generate_level_2x2<T: Texel, L: Layout>(
+    src_texels: &[T],
+    src: &Level,
+    dst_texels: &mut [T],
+    dst: &Level,
+    dst_base: usize,
+    options: BuildOptions,
+) {
+    const BATCH: usize = 16;
+    let zero = T::zeroed();
+    let read = |x: u32, y: u32| src_texels.get(L::texel_index(src, x, y)).copied().unwrap_or(zero);
+    for y in 0..dst.height {
+        let mut x0 = 0;
+        while x0 < dst.width {
+            let count = (dst.width - x0).min(BATCH as u32) as usize;
+            let mut groups = [zero; 4 * BATCH];
+            for (k, group) in groups.chunks_exact_mut(4).take(count).enumerate() {
+                let (sx, sy) = (2 * (x0 + k as u32), 2 * y);
+                group.copy_from_slice(&[read(sx, sy), read(sx + 1, sy), read(sx, sy + 1), read(sx + 1, sy + 1)]);
+            }
+            let mut averaged = [zero; BATCH];
+            T::box_2x2(&groups[..4 * count], &mut averaged[..count], options.alpha);
+            for (k, value) in averaged.iter().take(count).enumerate() {
+                if let Some(slot) = dst_texels.get_mut(L::texel_index(dst, x0 + k as u32, y) - dst_base) {
+                    *slot = *value;
+                }
+            }
+            x0 += count as u32;
+        }
+    }
+}
+
+/// The whole chain with the scalar generation only (the definition the fast
+/// paths are held to).
+pub(crate) fn generate_chain_scalar<T: Texel, L: Layout>(storage: &mut [T], levels: &[Level], options: BuildOptions) {
+    for pair in levels.windows(2) {
+        let (src, dst) = (&pair[0], &pair[1]);
+        let split = dst.offset.min(storage.len());
+        let (before, after) = storage.split_at_mut(split);
         generate_level_scalar::<T, L>(before, src, after, dst, dst.offset, options);
     }
 }

@@ -61,6 +61,11 @@ pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
     /// Log2 of the tile edge in texels (0 for row-major).
     const TILE_LOG2: u32;
 
+    /// Whether levels are whole tiles stored one after another, row-major,
+    /// texels inside a tile in Morton order. Mip generation then reads each
+    /// 2x2 footprint as four consecutive texels.
+    const MORTON_TILES: bool = false;
+
     /// The pitch of a level `width` texels wide.
     #[must_use]
     fn pitch(width: u32) -> u32 {
@@ -291,6 +296,7 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
         assert!(TILE_LOG2 <= 4, "tiles larger than 16x16 are not supported");
         TILE_LOG2
     };
+    const MORTON_TILES: bool = TILE_LOG2 >= 1;
     #[inline(always)]
     fn column_offset(x: u32) -> usize {
         let log2 = <Self as Layout>::TILE_LOG2;

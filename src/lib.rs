@@ -41,6 +41,7 @@
 #![warn(missing_docs)]
 
 mod area;
+mod box_filter;
 mod build;
 mod error;
 pub mod kernel;

@@ -5,6 +5,7 @@
 //! `[r, 0, 0, 1]`.
 
 use crate::area::{AxisWeights, div_round_ties_even};
+use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
@@ -78,6 +79,16 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     /// kernels then clamp results there, so rounding never leaves the range.
     const UNIT_RANGE: bool = false;
 
+    /// The 2x2 box of mip generation for many destination texels at once:
+    /// `dst[k]` is the average of `src[4k..4k + 4]`, the texels `(0,0)`,
+    /// `(1,0)`, `(0,1)`, `(1,1)` of its footprint (the order a Morton tile
+    /// stores them in). Must equal [`Texel::area_average`] with weights
+    /// `[1, 1]` on both axes bit for bit; the default calls it. The built-in
+    /// formats override it with `wide` code (a property test holds them equal).
+    fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+        box_2x2_by_area_average(src, dst, alpha);
+    }
+
     /// The area-weighted average of `taps` (SPEC section 4): weight
     /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
     /// `wx.total * wy.total`.
@@ -88,18 +99,33 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     }
 }
 
+/// [`Texel::box_2x2`] through [`Texel::area_average`]: the definition.
+fn box_2x2_by_area_average<T: Texel>(src: &[T], dst: &mut [T], alpha: AlphaMode) {
+    let pair = AxisWeights::new(2, 1, 0);
+    for (out, group) in dst.iter_mut().zip(src.chunks_exact(4)) {
+        // The third row and column are unused (weight length 2).
+        let taps = [[group[0], group[1], group[1]], [group[2], group[3], group[3]], [group[2], group[3], group[3]]];
+        *out = T::area_average(&taps, &pair, &pair, alpha);
+    }
+}
+
 /// Weighted sum of one channel in a fixed order: each row left to right, then
 /// the rows top to bottom, then one division. The SIMD generation repeats this
 /// order, which is what makes it bit-identical.
 #[inline]
 pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWeights, wy: &AxisWeights) -> f32 {
-    let mut total = 0.0f32;
-    for j in 0..wy.len {
-        let mut row = 0.0f32;
-        for i in 0..wx.len {
-            row += wx.weights[i] as f32 * value(j, i);
+    // Each sum starts from its first term (not from 0.0, which would turn a
+    // -0.0 into +0.0), so a 2x2 box is exactly ((a + b) + (c + d)) / 4.
+    let row = |j: usize| {
+        let mut sum = wx.weights[0] as f32 * value(j, 0);
+        for i in 1..wx.len {
+            sum += wx.weights[i] as f32 * value(j, i);
         }
-        total += wy.weights[j] as f32 * row;
+        sum
+    };
+    let mut total = wy.weights[0] as f32 * row(0);
+    for j in 1..wy.len {
+        total += wy.weights[j] as f32 * row(j);
     }
     total / (wx.total as f32 * wy.total as f32)
 }
@@ -221,6 +247,12 @@ impl Texel for Rgba8 {
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
         Rgba8(area_average_rgba8(&taps.map(|row| row.map(|t| t.0)), wx, wy, alpha))
     }
+    fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+        match alpha {
+            AlphaMode::Premultiplied => box_filter::rgba8(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst)),
+            AlphaMode::Straight => box_2x2_by_area_average(src, dst, alpha),
+        }
+    }
 }
 
 impl Texel for Rgba8Srgb {
@@ -294,6 +326,9 @@ impl Texel for R8 {
         let sum = weighted_sum_u64(|j, i| u64::from(taps[j][i].0), wx, wy);
         R8(div_round_ties_even(sum, denominator) as u8) // a mean of bytes fits a byte
     }
+    fn box_2x2(src: &[Self], dst: &mut [Self], _alpha: AlphaMode) {
+        box_filter::r8(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst));
+    }
 }
 
 impl Texel for Rgba32F {
@@ -305,6 +340,12 @@ impl Texel for Rgba32F {
     #[inline]
     fn from_linear(linear: [f32; 4]) -> Self {
         Rgba32F(linear)
+    }
+    fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+        match alpha {
+            AlphaMode::Premultiplied => box_filter::rgba32f(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst)),
+            AlphaMode::Straight => box_2x2_by_area_average(src, dst, alpha),
+        }
     }
 }
 
@@ -324,5 +365,8 @@ impl Texel for R32F {
     }
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, _alpha: AlphaMode) -> Self {
         R32F(weighted_mean_f32(|j, i| taps[j][i].0, wx, wy))
+    }
+    fn box_2x2(src: &[Self], dst: &mut [Self], _alpha: AlphaMode) {
+        box_filter::r32f(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst));
     }
 }

@@ -158,3 +158,83 @@ fn every_format_builds_every_odd_and_non_square_chain_in_both_layouts() {
         }
     }
 }
+
+mod fast_generation {
+    use super::common::*;
+    use mipfilter::*;
+    use proptest::prelude::*;
+
+    /// The fast generation (Texture::build) and the scalar definition
+    /// (reference::generate_levels) give bit-identical texels on every level.
+    fn fast_equals_scalar<T: TestTexel, L: Layout>(
+        w: u32,
+        h: u32,
+        seed: u64,
+        alpha: AlphaMode,
+    ) -> Result<(), TestCaseError> {
+        let mut owned = Owned::<T>::random::<L>(w, h, seed);
+        let options = BuildOptions { alpha };
+        let fast = owned.build::<L>(options);
+        let geometry = *fast.geometry();
+        let mut scalar = vec![T::default(); geometry.len()];
+        let level0 = geometry.level(0).unwrap();
+        for y in 0..h {
+            for x in 0..w {
+                scalar[L::texel_index(level0, x, y)] = fast.texel(0, x, y).unwrap();
+            }
+        }
+        reference::generate_levels::<T, L>(&mut scalar, w, h, options).unwrap();
+        let spec = Texture::<T, L>::from_levels(&scalar, w, h).unwrap();
+        for (k, level) in geometry.levels().iter().enumerate() {
+            for y in 0..level.height {
+                for x in 0..level.width {
+                    let (a, b) = (fast.texel(k, x, y).unwrap(), spec.texel(k, x, y).unwrap());
+                    prop_assert!(
+                        bytemuck::bytes_of(&a) == bytemuck::bytes_of(&b),
+                        "{} {w}x{h} level {k} ({x},{y}): {a:?} vs {b:?}",
+                        T::NAME
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn sizes() -> impl Strategy<Value = (u32, u32)> {
+        prop_oneof![(1u32..=9, 1u32..=9), (1u32..=80, 1u32..=80), (60u32..=140, 1u32..=4)]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(256), failure_persistence: None, ..ProptestConfig::default() })]
+        #[test]
+        fn fast_generation_is_bit_identical_to_scalar((w, h) in sizes(), format in 0u8..5, tiled in any::<bool>(), straight in any::<bool>(), seed in any::<u64>()) {
+            let alpha = if straight { AlphaMode::Straight } else { AlphaMode::Premultiplied };
+            match (format, tiled) {
+                (0, true) => fast_equals_scalar::<Rgba8, Tiled>(w, h, seed, alpha)?,
+                (1, true) => fast_equals_scalar::<Rgba8Srgb, Tiled>(w, h, seed, alpha)?,
+                (2, true) => fast_equals_scalar::<R8, Tiled>(w, h, seed, alpha)?,
+                (3, true) => fast_equals_scalar::<Rgba32F, Tiled>(w, h, seed, alpha)?,
+                (_, true) => fast_equals_scalar::<R32F, Tiled>(w, h, seed, alpha)?,
+                (0, false) => fast_equals_scalar::<Rgba8, Linear>(w, h, seed, alpha)?,
+                (1, false) => fast_equals_scalar::<Rgba8Srgb, Linear>(w, h, seed, alpha)?,
+                (2, false) => fast_equals_scalar::<R8, Linear>(w, h, seed, alpha)?,
+                (3, false) => fast_equals_scalar::<Rgba32F, Linear>(w, h, seed, alpha)?,
+                (_, false) => fast_equals_scalar::<R32F, Linear>(w, h, seed, alpha)?,
+            }
+        }
+    }
+
+    /// Negative zeros and exact ties survive the fast path unchanged.
+    #[test]
+    fn float_signs_and_byte_ties_match() {
+        let mut owned = Owned::<R32F>::from_fn::<Tiled>(4, 4, |x, _| R32F(if x % 2 == 0 { -0.0 } else { -0.0 }));
+        let texture = owned.build::<Tiled>(BuildOptions::default());
+        assert_eq!(texture.texel(1, 0, 0).unwrap().0.to_bits(), (-0.0f32).to_bits());
+        let mut owned = Owned::<Rgba8>::from_fn::<Tiled>(2, 2, |x, y| {
+            Rgba8(if (x + y) % 2 == 0 { [1, 3, 255, 0] } else { [0, 2, 0, 1] })
+        });
+        let texture = owned.build::<Tiled>(BuildOptions::default());
+        // Sums 2, 10, 510, 2 -> 0.5, 2.5, 127.5, 0.5 -> 0, 2, 128, 0 (ties to even).
+        assert_eq!(texture.texel(1, 0, 0), Some(Rgba8([0, 2, 128, 0])));
+    }
+}

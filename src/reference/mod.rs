@@ -19,7 +19,9 @@ mod ewa;
 pub(crate) use ewa::EwaAxes;
 pub use ewa::ewa;
 
-use crate::layout::{Layout, Level};
+use crate::build::BuildOptions;
+use crate::error::Error;
+use crate::layout::{Geometry, Layout, Level};
 use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
 use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
@@ -233,4 +235,29 @@ pub fn sample_grad<T: Texel, L: Layout>(
     // With max_anisotropy 1 the plan is one tap at log2(P_max): SPEC section 5.
     let plan = anisotropic_plan(sampler, ddx, ddy, texture.width(), texture.height(), texture.level_count());
     anisotropic_taps(sampler, texture, u, v, &plan)
+}
+
+/// Mip generation as the spec states it (SPEC section 4), one texel at a time
+/// through [`Texel::area_average`]: generate levels 1 and below of `storage`
+/// (level 0 already in place, layout `L`). [`Texture::build`] and
+/// [`Texture::generate_in_place`] produce the same texels, faster.
+///
+/// ```
+/// use mipfilter::{reference, BuildOptions, Linear, R8, Texture};
+/// let mut chain = [R8(0), R8(255), R8(255), R8(0), R8(0)];
+/// reference::generate_levels::<R8, Linear>(&mut chain, 2, 2, BuildOptions::default()).unwrap();
+/// assert_eq!(chain[4], R8(128)); // 127.5, ties to even
+/// ```
+pub fn generate_levels<T: Texel, L: Layout>(
+    storage: &mut [T],
+    width: u32,
+    height: u32,
+    options: BuildOptions,
+) -> Result<(), Error> {
+    let geometry = Geometry::new::<L>(width, height)?;
+    if storage.len() < geometry.len() {
+        return Err(Error::StorageTooShort { needed: geometry.len(), got: storage.len() });
+    }
+    crate::build::generate_chain_scalar::<T, L>(storage, geometry.levels(), options);
+    Ok(())
 }
