@@ -14,39 +14,75 @@ fn quarter_ties_even_u16_pairs(s: u32x4) -> u32x4 {
     ((s + ones + ((s >> 2_u32) & ones)) >> 2_u32) & u32x4::splat(0x00ff_00ff)
 }
 
-/// Four groups of four RGBA8 texels (16 words, group `g` = words `4g..4g+4`)
-/// to the four averaged texels.
+/// Four groups of four RGBA8 texels (group `g` = `groups[g]`, texel k in
+/// lane k, as little-endian words) to the four averaged texels.
 #[inline(always)]
-fn rgba8_groups(words: [u32; 16]) -> [u32; 4] {
-    let group =
-        |g: usize| f32x4::from_bits(u32x4::from([words[4 * g], words[4 * g + 1], words[4 * g + 2], words[4 * g + 3]]));
+fn rgba8_groups(groups: [u32x4; 4]) -> u32x4 {
     // After the transpose, vector k holds texel k of every group.
-    let [t0, t1, t2, t3] = f32x4::transpose([group(0), group(1), group(2), group(3)]).map(f32x4::to_bits);
+    let [t0, t1, t2, t3] = f32x4::transpose(groups.map(f32x4::from_bits)).map(f32x4::to_bits);
     let even = u32x4::splat(0x00ff_00ff);
     // Red and blue (even bytes) and green and alpha (odd bytes) in 16-bit halves.
     let low = (t0 & even) + (t1 & even) + (t2 & even) + (t3 & even);
     let high = ((t0 >> 8_u32) & even) + ((t1 >> 8_u32) & even) + ((t2 >> 8_u32) & even) + ((t3 >> 8_u32) & even);
-    (quarter_ties_even_u16_pairs(low) | (quarter_ties_even_u16_pairs(high) << 8_u32)).to_array()
+    quarter_ties_even_u16_pairs(low) | (quarter_ties_even_u16_pairs(high) << 8_u32)
 }
 
-/// RGBA8 (unorm bytes as little-endian words): `dst[k]` from `src[4k..4k+4]`.
+/// Four little-endian words from a slice of at least four.
+#[inline(always)]
+fn words4(words: &[u32]) -> u32x4 {
+    match words {
+        [a, b, c, d, ..] => u32x4::from([*a, *b, *c, *d]),
+        _ => u32x4::ZERO,
+    }
+}
+
+/// RGBA8 (unorm bytes): `dst[k]` from `src[4k..4k+4]`.
 pub(crate) fn rgba8(src: &[[u8; 4]], dst: &mut [[u8; 4]]) {
-    let mut dst_chunks = dst.chunks_exact_mut(4);
-    let mut src_chunks = src.chunks_exact(16);
-    for (out, group) in (&mut dst_chunks).zip(&mut src_chunks) {
-        let words: [u32; 16] = core::array::from_fn(|k| u32::from_le_bytes(group[k]));
-        for (slot, word) in out.iter_mut().zip(rgba8_groups(words)) {
+    // Aligned buffers (the usual case) are read and written as whole words.
+    if let (Ok(src_words), Ok(dst_words)) =
+        (bytemuck::try_cast_slice::<[u8; 4], u32>(src), bytemuck::try_cast_slice_mut::<[u8; 4], u32>(dst))
+    {
+        let mut out = dst_words.chunks_exact_mut(4);
+        let mut groups = src_words.chunks_exact(16);
+        for (out, group) in (&mut out).zip(&mut groups) {
+            // Both chunk lengths are exact (16 and 4), so the conversions succeed.
+            if let (Ok(group), Ok(out)) = (<&[u32; 16]>::try_from(group), <&mut [u32; 4]>::try_from(out)) {
+                *out = rgba8_groups(bytemuck::cast::<[u32; 16], [u32x4; 4]>(*group)).to_array();
+            }
+        }
+        if !groups.remainder().is_empty() {
+            rgba8_tail(groups.remainder().iter().copied(), out.into_remainder());
+        }
+        return;
+    }
+    let mut out = dst.chunks_exact_mut(4);
+    let mut groups = src.chunks_exact(16);
+    for (out, group) in (&mut out).zip(&mut groups) {
+        let mut words = [0u32; 16];
+        for (word, texel) in words.iter_mut().zip(group) {
+            *word = u32::from_le_bytes(*texel);
+        }
+        let averaged = rgba8_groups([words4(&words), words4(&words[4..]), words4(&words[8..]), words4(&words[12..])]);
+        for (slot, word) in out.iter_mut().zip(averaged.to_array()) {
             *slot = word.to_le_bytes();
         }
     }
-    // The last (fewer than four) destination texels.
-    let rest = src_chunks.remainder();
-    let mut words = [0u32; 16];
-    for (slot, texel) in words.iter_mut().zip(rest) {
-        *slot = u32::from_le_bytes(*texel);
-    }
-    for (slot, word) in dst_chunks.into_remainder().iter_mut().zip(rgba8_groups(words)) {
+    let mut tail = [0u32; 4];
+    rgba8_tail(groups.remainder().iter().map(|t| u32::from_le_bytes(*t)), &mut tail);
+    for (slot, word) in out.into_remainder().iter_mut().zip(tail) {
         *slot = word.to_le_bytes();
+    }
+}
+
+/// The last (fewer than four) destination texels, from up to 15 source words.
+fn rgba8_tail(source: impl Iterator<Item = u32>, out: &mut [u32]) {
+    let mut words = [0u32; 16];
+    for (slot, word) in words.iter_mut().zip(source) {
+        *slot = word;
+    }
+    let averaged = rgba8_groups([words4(&words), words4(&words[4..]), words4(&words[8..]), words4(&words[12..])]);
+    for (slot, word) in out.iter_mut().zip(averaged.to_array()) {
+        *slot = word;
     }
 }
 

@@ -97,15 +97,18 @@ fn generate_level_morton<T: Texel, L: Layout>(
     for ty in 0..dst_tiles_y {
         for tx in 0..dst_tiles_x {
             let dst_tile = (ty * dst_tiles_x + tx) * tile_len;
-            for quadrant in 0..4 {
-                let (sx, sy) = (2 * tx + (quadrant & 1), 2 * ty + (quadrant >> 1));
-                if sx >= src_tiles_x || sy >= src_tiles_y {
-                    continue; // beyond the source: this quadrant is all padding
+            // Quadrants 0 and 1 (2 and 3) of a destination tile are adjacent,
+            // and so are their source tiles: one call covers both.
+            for half in 0..2 {
+                let (sx, sy) = (2 * tx, 2 * ty + half);
+                if sy >= src_tiles_y {
+                    continue; // beyond the source: all padding
                 }
+                let tiles = if sx + 1 < src_tiles_x { 2 } else { 1 };
                 let src_start = src.offset + (sy * src_tiles_x + sx) * tile_len;
-                let dst_start = dst_tile + quadrant * quadrant_len;
-                let source = src_texels.get(src_start..src_start + tile_len);
-                let target = dst_texels.get_mut(dst_start..dst_start + quadrant_len);
+                let dst_start = dst_tile + 2 * half * quadrant_len;
+                let source = src_texels.get(src_start..src_start + tiles * tile_len);
+                let target = dst_texels.get_mut(dst_start..dst_start + tiles * quadrant_len);
                 if let (Some(source), Some(target)) = (source, target) {
                     T::box_2x2(source, target, options.alpha);
                 }

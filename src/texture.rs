@@ -48,6 +48,77 @@ fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(
     Ok(())
 }
 
+/// Copy a row-major image (rows `stride` texels apart) into `level` of
+/// `storage` in layout `L`. Morton tiles are filled one tile at a time, each
+/// of its rows as pairs of texels (x = 2k, 2k + 1 are neighbours in Morton
+/// order), so the writes sweep each tile's bytes once, in order.
+fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [T], level: &Level) {
+    let (width, height) = (level.width as usize, level.height as usize);
+    let row = |y: usize| base.get(y * stride..y * stride + width);
+    if !L::MORTON_TILES {
+        for y in 0..height {
+            let (Some(row), row_base) = (row(y), level.offset + L::row_offset(level.pitch, y as u32)) else { return };
+            for (x, texel) in (0u32..).zip(row) {
+                if let Some(slot) = storage.get_mut(row_base + L::column_offset(x)) {
+                    *slot = *texel;
+                }
+            }
+        }
+        return;
+    }
+    let tile = 1usize << L::TILE_LOG2;
+    for tile_y in (0..height).step_by(tile) {
+        for tile_x in (0..width).step_by(tile) {
+            let tile_base = level.offset + L::row_offset(level.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
+            if L::TILE_LOG2 == 3 && tile_x + 8 <= width && tile_y + 8 <= height {
+                // A whole 8x8 tile: fixed-size arrays, constant Morton offsets.
+                if let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 64).map(<&mut [T; 64]>::try_from) {
+                    fill_tile_8x8(dst, |r| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + 8)));
+                    continue;
+                }
+            }
+            for y in tile_y..(tile_y + tile).min(height) {
+                let Some(row) = row(y) else { return };
+                // Within the tile: the row's Morton bits (the tile's own offset removed).
+                let row_in_tile =
+                    tile_base + L::row_offset(level.pitch, y as u32) - L::row_offset(level.pitch, tile_y as u32);
+                let end = (tile_x + tile).min(width);
+                let segment = row.get(tile_x..end).unwrap_or(&[]);
+                let mut pairs = segment.chunks_exact(2);
+                for (k, pair) in (&mut pairs).enumerate() {
+                    let at = row_in_tile + L::column_offset(2 * k as u32);
+                    if let Some(slot) = storage.get_mut(at..at + 2) {
+                        slot.copy_from_slice(pair);
+                    }
+                }
+                if let [last] = pairs.remainder() {
+                    if let Some(slot) = storage.get_mut(row_in_tile + L::column_offset((end - tile_x - 1) as u32)) {
+                        *slot = *last;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Morton offsets in an 8x8 tile: of row `r` (y bits), and of the texel pairs
+/// `x = 2k, 2k + 1` of a row (x bits).
+const MORTON8_ROW: [usize; 8] = [0, 2, 8, 10, 32, 34, 40, 42];
+const MORTON8_PAIR: [usize; 4] = [0, 4, 16, 20];
+
+/// Fill one whole 8x8 Morton tile from eight 8-texel row segments.
+#[inline(always)]
+fn fill_tile_8x8<'b, T: Texel>(dst: &mut [T; 64], row: impl Fn(usize) -> Option<&'b [T]>) {
+    for (r, &row_offset) in MORTON8_ROW.iter().enumerate() {
+        let Some(Ok(src)) = row(r).map(<&[T; 8]>::try_from) else { continue };
+        for (k, &pair_offset) in MORTON8_PAIR.iter().enumerate() {
+            // row_offset + pair_offset + 1 <= 42 + 20 + 1 < 64, 2k + 1 < 8.
+            dst[row_offset + pair_offset] = src[2 * k];
+            dst[row_offset + pair_offset + 1] = src[2 * k + 1];
+        }
+    }
+}
+
 impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// Geometry checked against a storage length.
     fn geometry_for(width: u32, height: u32, storage_len: usize) -> Result<Geometry, Error> {
@@ -82,15 +153,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
         let geometry = Self::geometry_for(width, height, storage.len())?;
         check_base(base, width, height, stride)?;
         if let Some(level0) = geometry.level(0) {
-            for y in 0..height {
-                let row_start = y as usize * stride;
-                let row = base.get(row_start..row_start + width as usize).unwrap_or(&[]);
-                for (x, texel) in (0u32..).zip(row) {
-                    if let Some(slot) = storage.get_mut(L::texel_index(level0, x, y)) {
-                        *slot = *texel;
-                    }
-                }
-            }
+            lay_out_level::<T, L>(base, stride, storage, level0);
         }
         generate_chain::<T, L>(storage, geometry.levels(), options);
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
