@@ -40,6 +40,27 @@ fn main() {
         BuildOptions::default(),
     )
     .unwrap();
+    // The tile-size candidates beside the default 8x8.
+    let mut tiled4_storage = vec![Rgba8::default(); TiledN::<2>::required_len(SIZE, SIZE)];
+    let tiled4 = Texture::<Rgba8, TiledN<2>>::build(
+        &texels,
+        SIZE,
+        SIZE,
+        SIZE as usize,
+        &mut tiled4_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let mut tiled16_storage = vec![Rgba8::default(); TiledN::<4>::required_len(SIZE, SIZE)];
+    let tiled16 = Texture::<Rgba8, TiledN<4>>::build(
+        &texels,
+        SIZE,
+        SIZE,
+        SIZE as usize,
+        &mut tiled16_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
     let mut out = vec![[0.0f32; 4]; SCREEN * SCREEN];
     for (pattern, ground) in [
         (Pattern::magnified(SIZE), false),
@@ -51,6 +72,8 @@ fn main() {
         g.throughput(Throughput::Elements(pattern.len() as u64));
         g.bench_function("tiled", |b| b.iter(|| run(&tiled, &pattern, ground, &mut out)));
         g.bench_function("linear", |b| b.iter(|| run(&linear, &pattern, ground, &mut out)));
+        g.bench_function("tiled-4x4", |b| b.iter(|| run(&tiled4, &pattern, ground, &mut out)));
+        g.bench_function("tiled-16x16", |b| b.iter(|| run(&tiled16, &pattern, ground, &mut out)));
         g.finish();
     }
     c.final_summary();

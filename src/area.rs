@@ -50,7 +50,8 @@ impl AxisWeights {
 }
 
 /// `numerator / denominator` rounded to nearest, ties to even (SPEC section 4:
-/// the one rounding rule that does not drift). `denominator` must be non-zero.
+/// the one rounding rule that does not drift). A zero `denominator` gives 0
+/// (no panic: it is only reachable with hand-made weights).
 ///
 /// ```
 /// use mipfilter::div_round_ties_even;
@@ -61,8 +62,14 @@ impl AxisWeights {
 #[inline]
 #[must_use]
 pub const fn div_round_ties_even(numerator: u64, denominator: u64) -> u64 {
+    if denominator == 0 {
+        return 0;
+    }
     let q = numerator / denominator;
     let r = numerator % denominator;
-    let twice = 2 * r;
-    if twice > denominator || (twice == denominator && q % 2 == 1) { q + 1 } else { q }
+    // r < denominator, so 2r cannot overflow unless denominator > 2^63; then
+    // compare without doubling.
+    let above_half = r > denominator - r;
+    let at_half = r == denominator - r;
+    if above_half || (at_half && q % 2 == 1) { q + 1 } else { q }
 }

@@ -34,6 +34,34 @@
 //! * [`Sampler`] describes filtering and is the entry point for sampling.
 //! * [`reference`](mod@reference) is the executable spec every fast path is tested against.
 //!
+//! ## Bad input
+//!
+//! Nothing reachable through the public API panics. Construction reports a typed
+//! [`Error`]; sampling has a defined, finite result for every input (SPEC.md
+//! section 8, item 10). Each row has a test in `tests/bad_input.rs`.
+//!
+//! | input | what it gets |
+//! |---|---|
+//! | width or height 0 | `Error::ZeroDimension { width, height }` |
+//! | width or height > `MAX_DIMENSION` (65536) | `Error::TooLarge { width, height, max }`; `required_len` returns 0 |
+//! | a chain that does not fit `usize` (32-bit targets only) | `Error::SizeOverflow { width, height }` |
+//! | storage shorter than `required_len` | `Error::StorageTooShort { needed, got }` |
+//! | row stride < width | `Error::StrideTooSmall { stride, width }` |
+//! | base image shorter than `stride * (height - 1) + width` | `Error::BaseTooShort { needed, got }` |
+//! | `read_level` of a level that does not exist / into a short slice | `Error::LevelOutOfRange { level, levels }` / `Error::OutputTooShort { needed, got }` |
+//! | batch slices of different lengths / a short output | `Error::LengthMismatch { expected, got }` / `Error::OutputTooShort { needed, got }` |
+//! | NaN `u` or `v` | reads as 0 |
+//! | infinite or huge `u`, `v` (beyond 2^24 texels) | clamped to ±2^24 texels, then wrapped as usual (the edge under clamp modes, the border under `ClampToBorder`) |
+//! | NaN, +infinite or huge LOD | the coarsest allowed level (`max_lod`, then the last level) |
+//! | -infinite or very negative LOD | `min_lod` (magnification when that is ≤ 0) |
+//! | NaN or infinite derivative | the coarsest allowed level, one tap |
+//! | zero, tiny or subnormal derivatives | magnification: the mag filter on level 0 |
+//! | huge finite derivatives (a footprint larger than the texture) | the coarsest level, one tap (never N taps of the 1x1 level) |
+//! | a footprint more anisotropic than `max_anisotropy` | `max_anisotropy` taps, LOD `log2(P_max / max_anisotropy)` |
+//! | NaN sampler settings | the defaults: bias 0, `max_anisotropy` 1, LOD range `[0, MAX_LOD]`, border channel 0 |
+//! | out-of-range sampler settings | clamped: anisotropy to [1, 16], bias and LODs to ±`MAX_LOD`, border to ±`MAX_BORDER`; `max_lod < min_lod` is raised to `min_lod` |
+//! | NaN or infinite texels in a float texture | data, not coordinates: they propagate wherever they have weight |
+//!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.
 #![no_std]

@@ -116,15 +116,17 @@ fn box_2x2_by_area_average<T: Texel>(src: &[T], dst: &mut [T], alpha: AlphaMode)
 pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWeights, wy: &AxisWeights) -> f32 {
     // Each sum starts from its first term (not from 0.0, which would turn a
     // -0.0 into +0.0), so a 2x2 box is exactly ((a + b) + (c + d)) / 4.
+    // `len` is at most 3 for weights the crate makes; `min` keeps hand-made
+    // ones in the arrays' bounds.
     let row = |j: usize| {
         let mut sum = wx.weights[0] as f32 * value(j, 0);
-        for i in 1..wx.len {
+        for i in 1..wx.len.min(3) {
             sum += wx.weights[i] as f32 * value(j, i);
         }
         sum
     };
     let mut total = wy.weights[0] as f32 * row(0);
-    for j in 1..wy.len {
+    for j in 1..wy.len.min(3) {
         total += wy.weights[j] as f32 * row(j);
     }
     total / (wx.total as f32 * wy.total as f32)
@@ -134,9 +136,11 @@ pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWe
 #[inline]
 fn weighted_sum_u64(value: impl Fn(usize, usize) -> u64, wx: &AxisWeights, wy: &AxisWeights) -> u64 {
     let mut total = 0u64;
-    for j in 0..wy.len {
-        for i in 0..wx.len {
-            total += u64::from(wx.weights[i]) * u64::from(wy.weights[j]) * value(j, i);
+    for (j, &weight_y) in wy.weights.iter().enumerate().take(wy.len) {
+        for (i, &weight_x) in wx.weights.iter().enumerate().take(wx.len) {
+            // Crate-made weights keep this far below 2^64; wrapping keeps
+            // hand-made ones from panicking in debug builds.
+            total = total.wrapping_add(u64::from(weight_x).wrapping_mul(u64::from(weight_y)).wrapping_mul(value(j, i)));
         }
     }
     total

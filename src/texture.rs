@@ -91,10 +91,10 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
                         slot.copy_from_slice(pair);
                     }
                 }
-                if let [last] = pairs.remainder() {
-                    if let Some(slot) = storage.get_mut(row_in_tile + L::column_offset((end - tile_x - 1) as u32)) {
-                        *slot = *last;
-                    }
+                if let ([last], Some(slot)) =
+                    (pairs.remainder(), storage.get_mut(row_in_tile + L::column_offset((end - tile_x - 1) as u32)))
+                {
+                    *slot = *last;
                 }
             }
         }

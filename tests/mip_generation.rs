@@ -227,7 +227,7 @@ mod fast_generation {
     /// Negative zeros and exact ties survive the fast path unchanged.
     #[test]
     fn float_signs_and_byte_ties_match() {
-        let mut owned = Owned::<R32F>::from_fn::<Tiled>(4, 4, |x, _| R32F(if x % 2 == 0 { -0.0 } else { -0.0 }));
+        let mut owned = Owned::<R32F>::from_fn::<Tiled>(4, 4, |_, _| R32F(-0.0));
         let texture = owned.build::<Tiled>(BuildOptions::default());
         assert_eq!(texture.texel(1, 0, 0).unwrap().0.to_bits(), (-0.0f32).to_bits());
         let mut owned = Owned::<Rgba8>::from_fn::<Tiled>(2, 2, |x, y| {

@@ -30,7 +30,7 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
 use single::filter_level1;
-use taps::{Raw4, bilinear4, border_of, finish, finish4, nearest4, set_lane};
+use taps::{Bounds, Raw4, bilinear4, border_of, finish, finish4, nearest4, set_lane};
 use wide::f32x4;
 
 /// One sample at a level choice, raw units.
@@ -54,7 +54,7 @@ pub(crate) fn sample_lod<T: Texel, L: Layout>(
     lod: f32,
 ) -> [f32; 4] {
     let choice = LevelChoice::new(s, s.clamp_lambda(lod), t.level_count());
-    finish::<T>(filter1(s, t, &choice, u, v))
+    finish::<T>(filter1(s, t, &choice, u, v), Bounds::of::<T>(s))
 }
 
 /// The anisotropic plan of derivatives on `t`.
@@ -83,7 +83,7 @@ pub(crate) fn sample_grad<T: Texel, L: Layout>(
     } else {
         anisotropic_gather(s, t, u, v, &plan, &LanePlan::uniform(s, t, &choice))
     };
-    finish::<T>(raw)
+    finish::<T>(raw, Bounds::of::<T>(s))
 }
 
 /// EWA, scalar (the reference's), except that a degenerate footprint takes
@@ -100,7 +100,7 @@ fn ewa1<T: Texel, L: Layout>(
         return reference::ewa(s, t, u, v, ddx, ddy);
     }
     let plan = plan_for(&s.with_max_anisotropy(1.0), t, ddx, ddy);
-    finish::<T>(filter1(s, t, &LevelChoice::new(s, plan.lambda, t.level_count()), u, v))
+    finish::<T>(filter1(s, t, &LevelChoice::new(s, plan.lambda, t.level_count()), u, v), Bounds::of::<T>(s))
 }
 
 /// What four lanes read, resolved from their level choices: the levels,
@@ -235,12 +235,13 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
 ) {
     let count = t.level_count();
+    let bounds = Bounds::of::<T>(s);
     let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
     match lods {
         Lods::Uniform(lod) => {
             // One level choice for the whole batch: resolved once.
             let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
-            by_chunks::<T>(out, |start| {
+            by_chunks::<T>(out, bounds, |start| {
                 let (us, vs) = coordinates(start);
                 filter4(s, t, &plan, us, vs)
             });
@@ -248,7 +249,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
         Lods::PerSample(lod) => {
             // Neighbouring chunks often share their LODs: keep the last plan.
             let mut cached: Option<([u32; 4], LanePlan)> = None;
-            by_chunks::<T>(out, |start| {
+            by_chunks::<T>(out, bounds, |start| {
                 let (us, vs) = coordinates(start);
                 let lods = lanes_of(lod, start, 0.0);
                 let bits = lods.map(f32::to_bits);
@@ -262,7 +263,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                 filter4(s, t, plan, us, vs)
             })
         }
-        Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, |start| {
+        Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, bounds, |start| {
             let (us, vs) = coordinates(start);
             grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
         }),
@@ -271,17 +272,17 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
 
 /// Fill `out` four samples at a time from `chunk(start)` (raw, channel-major).
 #[inline(always)]
-fn by_chunks<T: Texel>(out: &mut [[f32; 4]], mut chunk: impl FnMut(usize) -> Raw4) {
+fn by_chunks<T: Texel>(out: &mut [[f32; 4]], bounds: Bounds, mut chunk: impl FnMut(usize) -> Raw4) {
     let mut chunks = out.chunks_exact_mut(4);
     let mut start = 0;
     for results in &mut chunks {
-        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start)));
+        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start), bounds));
         results.copy_from_slice(&samples);
         start += 4;
     }
     let rest = chunks.into_remainder();
     if !rest.is_empty() {
-        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start)));
+        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start), bounds));
         let len = rest.len();
         rest.copy_from_slice(&samples[..len]);
     }
@@ -327,5 +328,5 @@ pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L
     let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
     let u = f32x4::from(uv.map(|p| p[0]));
     let v = f32x4::from(uv.map(|p| p[1]));
-    finish4::<T>(grad4(s, t, u, v, [ddx; 4], [ddy; 4])).map(|sample| sample.to_array())
+    finish4::<T>(grad4(s, t, u, v, [ddx; 4], [ddy; 4]), Bounds::of::<T>(s)).map(|sample| sample.to_array())
 }

@@ -22,22 +22,56 @@ pub(crate) fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
     f32x4::from(sampler.border()) / f32x4::from(T::RAW_SCALE)
 }
 
-/// Raw units of one sample to linear light; 8-bit formats clamped to `[0, 1]`
-/// so rounding in the blend can never leave the range.
+/// Where results may lie: for the 8-bit formats, `[0, 1]` widened to the
+/// border colour when a wrap mode can read it (the convex hull of anything
+/// the filters can touch). Clamping there keeps blend rounding from ever
+/// leaving it; other formats are not clamped.
+#[derive(Clone, Copy)]
+pub(crate) struct Bounds(Option<(f32x4, f32x4)>);
+
+impl Bounds {
+    #[inline(always)]
+    pub(crate) fn of<T: Texel>(sampler: &Sampler) -> Self {
+        if !T::UNIT_RANGE {
+            return Bounds(None);
+        }
+        let (wrap_u, wrap_v) = sampler.wrap();
+        let (low, high) = (f32x4::ZERO, f32x4::ONE);
+        if wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder {
+            let border = f32x4::from(sampler.border());
+            return Bounds(Some((low.min(border), high.max(border))));
+        }
+        Bounds(Some((low, high)))
+    }
+
+    /// Channel `c`'s bounds, splatted.
+    #[inline(always)]
+    fn channel(&self, c: usize) -> Option<(f32x4, f32x4)> {
+        self.0.map(|(low, high)| (f32x4::splat(low.as_array()[c & 3]), f32x4::splat(high.as_array()[c & 3])))
+    }
+}
+
+/// Raw units of one sample to linear light, within `bounds`.
 #[inline(always)]
-pub(crate) fn finish<T: Texel>(raw: f32x4) -> [f32; 4] {
+pub(crate) fn finish<T: Texel>(raw: f32x4, bounds: Bounds) -> [f32; 4] {
     let linear = raw * f32x4::from(T::RAW_SCALE);
-    if T::UNIT_RANGE { linear.max(f32x4::ZERO).min(f32x4::ONE).to_array() } else { linear.to_array() }
+    match bounds.0 {
+        Some((low, high)) => linear.max(low).min(high).to_array(),
+        None => linear.to_array(),
+    }
 }
 
 /// [`finish`] for four samples: scale, clamp, and transpose to one RGBA each.
 #[inline(always)]
-pub(crate) fn finish4<T: Texel>(raw: Raw4) -> [f32x4; 4] {
+pub(crate) fn finish4<T: Texel>(raw: Raw4, bounds: Bounds) -> [f32x4; 4] {
     let scale = T::RAW_SCALE;
     let mut channels = [f32x4::ZERO; 4];
     for c in 0..4 {
         let linear = raw[c] * f32x4::splat(scale[c]);
-        channels[c] = if T::UNIT_RANGE { linear.max(f32x4::ZERO).min(f32x4::ONE) } else { linear };
+        channels[c] = match bounds.channel(c) {
+            Some((low, high)) => linear.max(low).min(high),
+            None => linear,
+        };
     }
     f32x4::transpose(channels)
 }

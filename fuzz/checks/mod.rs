@@ -1,0 +1,357 @@
+//! The checks behind the fuzz targets, shared with `tests/fuzz_corpus.rs`,
+//! which replays the committed corpus through them on every `cargo test`.
+//! Arbitrary bytes become structured input through `arbitrary`; each check
+//! asserts (a panic is a finding), it does not only run the code.
+#![allow(dead_code)]
+
+use arbitrary::{Arbitrary, Unstructured};
+use mipfilter::*;
+
+/// Largest storage the construction check allocates (texels).
+const STORAGE_CAP: usize = 1 << 18;
+
+#[derive(Arbitrary, Debug)]
+struct ConstructionInput {
+    format: u8,
+    tiled: bool,
+    /// When false, sizes are folded into 0..130 (buildable); when true they
+    /// are taken whole (zero, huge, past MAX_DIMENSION).
+    raw_sizes: bool,
+    width: u32,
+    height: u32,
+    stride_delta: i8,
+    base_delta: i16,
+    storage_delta: i16,
+    straight_alpha: bool,
+    level: u8,
+    texel_bytes: Vec<u8>,
+}
+
+/// What a constructor must answer, computed independently of the crate's code.
+fn expected_error(
+    w: u32,
+    h: u32,
+    needed: Option<usize>,
+    storage: usize,
+    base: Option<(usize, usize)>,
+) -> Option<Error> {
+    if w == 0 || h == 0 {
+        return Some(Error::ZeroDimension { width: w, height: h });
+    }
+    if w > MAX_DIMENSION || h > MAX_DIMENSION {
+        return Some(Error::TooLarge { width: w, height: h, max: MAX_DIMENSION });
+    }
+    let needed = needed?;
+    if storage < needed {
+        return Some(Error::StorageTooShort { needed, got: storage });
+    }
+    let (stride, base) = base?;
+    if stride < w as usize {
+        return Some(Error::StrideTooSmall { stride, width: w });
+    }
+    let base_needed = stride.saturating_mul(h as usize - 1).saturating_add(w as usize);
+    if base < base_needed {
+        return Some(Error::BaseTooShort { needed: base_needed, got: base });
+    }
+    None
+}
+
+/// The chain's texel count by the SPEC's formula (level k is
+/// max(1, w >> k) x max(1, h >> k), padded to whole tiles of `tile`).
+fn chain_len(w: u32, h: u32, tile: u64) -> usize {
+    let levels = 32 - w.max(h).leading_zeros();
+    (0..levels)
+        .map(|k| {
+            let (lw, lh) = (u64::from((w >> k).max(1)), u64::from((h >> k).max(1)));
+            (lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile) as usize
+        })
+        .sum()
+}
+
+fn texels_from<T: Texel>(bytes: &[u8], len: usize) -> Vec<T> {
+    let size = core::mem::size_of::<T>();
+    (0..len)
+        .map(|k| {
+            let mut raw = vec![0u8; size];
+            for (i, b) in raw.iter_mut().enumerate() {
+                *b = bytes.get((k * size + i) % bytes.len().max(1)).copied().unwrap_or(0);
+            }
+            bytemuck::pod_read_unaligned(&raw)
+        })
+        .collect()
+}
+
+fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
+    let (w, h) = if input.raw_sizes { (input.width, input.height) } else { (input.width % 130, input.height % 130) };
+    let needed = (w > 0 && h > 0 && w <= MAX_DIMENSION && h <= MAX_DIMENSION).then(|| chain_len(w, h, tile));
+    let stride = (i64::from(w) + i64::from(input.stride_delta)).max(0) as usize;
+    let base_len = if h == 0 || w > 4096 || h > 4096 {
+        0
+    } else {
+        ((stride * (h as usize).saturating_sub(1) + w as usize) as i64 + i64::from(input.base_delta)).max(0) as usize
+    }
+    .min(STORAGE_CAP);
+    let storage_len =
+        (needed.unwrap_or(16) as i64 + i64::from(input.storage_delta)).clamp(0, STORAGE_CAP as i64) as usize;
+    let base: Vec<T> = texels_from(&input.texel_bytes, base_len);
+    let mut storage: Vec<T> = vec![T::zeroed(); storage_len];
+    let options =
+        BuildOptions { alpha: if input.straight_alpha { AlphaMode::Straight } else { AlphaMode::Premultiplied } };
+    let expected = expected_error(w, h, needed, storage_len, Some((stride, base_len)));
+    // required_len agrees with the formula.
+    match L::TILE_LOG2 {
+        0 => assert_eq!(Linear::required_len(w, h), needed.unwrap_or(0)),
+        _ => assert_eq!(
+            Tiled::required_len(w, h),
+            if tile == 8 { needed.unwrap_or(0) } else { Tiled::required_len(w, h) }
+        ),
+    }
+    let built = Texture::<T, L>::build(&base, w, h, stride, &mut storage, options).map(|t| t.texels().to_vec());
+    match (&built, expected) {
+        (Err(e), Some(x)) => assert_eq!(*e, x, "build error"),
+        (Ok(_), None) => {}
+        (got, want) => panic!("build gave {:?}, expected {want:?}", got.as_ref().map(|_| "Ok")),
+    }
+    // Wrapping existing levels: only the size and the storage length matter.
+    let wrap_expected = expected_error(w, h, needed, storage_len, None);
+    let wrapped = Texture::<T, L>::from_levels(&storage, w, h).map(|_| ());
+    assert_eq!(wrapped.err(), wrap_expected, "from_levels");
+    let mut again = storage.clone();
+    let in_place = Texture::<T, L>::generate_in_place(&mut again, w, h, options).map(|t| t.texels().to_vec());
+    assert_eq!(in_place.as_ref().err().copied(), wrap_expected, "generate_in_place");
+    if let (Ok(built), Ok(regenerated)) = (&built, &in_place) {
+        // Generating again from the same level 0 reproduces the chain.
+        assert!(bytemuck::cast_slice::<T, u8>(built) == bytemuck::cast_slice::<T, u8>(regenerated));
+        let texture = Texture::<T, L>::from_levels(built, w, h).expect("valid chain");
+        let level = usize::from(input.level) % (texture.level_count() + 1);
+        let (lw, lh) = level_size(w, h, level);
+        let mut out = vec![T::zeroed(); (lw * lh) as usize];
+        let read = texture.read_level(level, &mut out);
+        if level >= texture.level_count() {
+            assert_eq!(read, Err(Error::LevelOutOfRange { level, levels: texture.level_count() }));
+        } else {
+            assert_eq!(read, Ok(()));
+            if level == 0 {
+                for y in 0..h as usize {
+                    for x in 0..w as usize {
+                        assert!(
+                            bytemuck::bytes_of(&out[y * w as usize + x]) == bytemuck::bytes_of(&base[y * stride + x])
+                        );
+                    }
+                }
+            }
+            if !out.is_empty() {
+                let short = texture.read_level(level, &mut out[1..]);
+                assert_eq!(short, Err(Error::OutputTooShort { needed: out.len(), got: out.len() - 1 }));
+            }
+        }
+    }
+}
+
+/// Fuzz target `construction`.
+pub fn check_construction(data: &[u8]) {
+    let Ok(input) = ConstructionInput::arbitrary(&mut Unstructured::new(data)) else { return };
+    match (input.format % 5, input.tiled) {
+        (0, true) => construct::<Rgba8, Tiled>(&input, 8),
+        (1, true) => construct::<Rgba8Srgb, Tiled>(&input, 8),
+        (2, true) => construct::<R8, Tiled>(&input, 8),
+        (3, true) => construct::<Rgba32F, Tiled>(&input, 8),
+        (_, true) => construct::<R32F, Tiled>(&input, 8),
+        (0, false) => construct::<Rgba8, Linear>(&input, 1),
+        (1, false) => construct::<Rgba8Srgb, Linear>(&input, 1),
+        (2, false) => construct::<R8, Linear>(&input, 1),
+        (3, false) => construct::<Rgba32F, Linear>(&input, 1),
+        (_, false) => construct::<R32F, Linear>(&input, 1),
+    }
+}
+
+#[derive(Arbitrary, Debug, Clone, Copy)]
+struct Query {
+    u: f32,
+    v: f32,
+    lod: f32,
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+}
+
+#[derive(Arbitrary, Debug)]
+struct SamplingInput {
+    format: u8,
+    tiled: bool,
+    width: u8,
+    height: u8,
+    texel_bytes: Vec<u8>,
+    mag_nearest: bool,
+    min_nearest: bool,
+    mip: u8,
+    wrap_u: u8,
+    wrap_v: u8,
+    border: [f32; 4],
+    max_anisotropy: f32,
+    ewa: bool,
+    lod_bias: f32,
+    min_lod: f32,
+    max_lod: f32,
+    queries: Vec<Query>,
+}
+
+const WRAPS: [Wrap; 5] =
+    [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
+
+/// A texel from bytes with its values in [0, 1] (SPEC 8 item 8's data range).
+trait UnitTexel: Texel {
+    fn from_bytes(bytes: [u8; 4]) -> Self;
+}
+impl UnitTexel for Rgba8 {
+    fn from_bytes(b: [u8; 4]) -> Self {
+        Rgba8(b)
+    }
+}
+impl UnitTexel for Rgba8Srgb {
+    fn from_bytes(b: [u8; 4]) -> Self {
+        Rgba8Srgb(b)
+    }
+}
+impl UnitTexel for R8 {
+    fn from_bytes(b: [u8; 4]) -> Self {
+        R8(b[0])
+    }
+}
+impl UnitTexel for Rgba32F {
+    fn from_bytes(b: [u8; 4]) -> Self {
+        Rgba32F(b.map(|c| f32::from(c) / 255.0))
+    }
+}
+impl UnitTexel for R32F {
+    fn from_bytes(b: [u8; 4]) -> Self {
+        R32F(f32::from(b[0]) / 255.0)
+    }
+}
+
+fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
+    let (w, h) = (1 + u32::from(input.width % 24), 1 + u32::from(input.height % 24));
+    let bytes = &input.texel_bytes;
+    let base: Vec<T> = (0..(w * h) as usize)
+        .map(|k| {
+            T::from_bytes(core::array::from_fn(|c| bytes.get((4 * k + c) % bytes.len().max(1)).copied().unwrap_or(0)))
+        })
+        .collect();
+    let mut storage = vec![T::zeroed(); Geometry::new::<L>(w, h).expect("valid size").len()];
+    let texture =
+        Texture::<T, L>::build(&base, w, h, w as usize, &mut storage, BuildOptions::default()).expect("valid");
+    let filter = |nearest: bool| if nearest { Filter::Nearest } else { Filter::Linear };
+    let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][usize::from(input.mip % 3)];
+    let sampler = Sampler::new(filter(input.mag_nearest), filter(input.min_nearest), mip)
+        .with_wrap(WRAPS[usize::from(input.wrap_u % 5)], WRAPS[usize::from(input.wrap_v % 5)])
+        .with_border(input.border)
+        .with_max_anisotropy(input.max_anisotropy)
+        .with_anisotropy(if input.ewa { Anisotropy::Ewa } else { Anisotropy::Footprint })
+        .with_lod_bias(input.lod_bias)
+        .with_lod_range(input.min_lod, input.max_lod);
+    // The convex hull: every texel of every level, plus a reachable border.
+    let (mut low, mut high) = ([f32::INFINITY; 4], [f32::NEG_INFINITY; 4]);
+    let mut widen = |c: [f32; 4]| {
+        for k in 0..4 {
+            low[k] = low[k].min(c[k]);
+            high[k] = high[k].max(c[k]);
+        }
+    };
+    for (k, level) in texture.geometry().levels().iter().enumerate() {
+        for y in 0..level.height {
+            for x in 0..level.width {
+                widen(texture.texel(k, x, y).expect("in range").to_linear());
+            }
+        }
+    }
+    let (wu, wv) = sampler.wrap();
+    if wu == Wrap::ClampToBorder || wv == Wrap::ClampToBorder {
+        widen(sampler.border());
+    }
+    let scale = (0..4).map(|k| low[k].abs().max(high[k].abs())).fold(1.0f32, f32::max);
+    let tolerance = 1e-5 * scale;
+    let check = |fast: [f32; 4], spec: [f32; 4], what: &str, q: &Query| {
+        for k in 0..4 {
+            assert!(fast[k].is_finite(), "{what}: not finite {fast:?} at {q:?}");
+            assert!(
+                fast[k] >= low[k] - tolerance && fast[k] <= high[k] + tolerance,
+                "{what}: {fast:?} outside hull at {q:?}"
+            );
+            assert!(
+                (fast[k] - spec[k]).abs() <= tolerance,
+                "{what}: fast {fast:?} vs reference {spec:?} at {q:?} with {sampler:?}"
+            );
+        }
+    };
+    let queries = &input.queries[..input.queries.len().min(24)];
+    for q in queries {
+        let (s, t) = (&sampler, &texture);
+        check(s.sample(t, q.u, q.v), reference::sample(s, t, q.u, q.v), "sample", q);
+        check(s.sample_lod(t, q.u, q.v, q.lod), reference::sample_lod(s, t, q.u, q.v, q.lod), "sample_lod", q);
+        check(
+            s.sample_grad(t, q.u, q.v, q.ddx, q.ddy),
+            reference::sample_grad(s, t, q.u, q.v, q.ddx, q.ddy),
+            "sample_grad",
+            q,
+        );
+        let (x, y) = (q.u, q.v);
+        let (u, v) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
+        check(s.sample_texel(t, x, y), reference::sample(s, t, u, v), "sample_texel", q);
+        check(s.sample_texel_lod(t, x, y, q.lod), reference::sample_lod(s, t, u, v, q.lod), "sample_texel_lod", q);
+        let (dx, dy) = ([q.ddx[0] / w as f32, q.ddx[1] / h as f32], [q.ddy[0] / w as f32, q.ddy[1] / h as f32]);
+        check(
+            s.sample_texel_grad(t, x, y, q.ddx, q.ddy),
+            reference::sample_grad(s, t, u, v, dx, dy),
+            "sample_texel_grad",
+            q,
+        );
+    }
+    let u: Vec<f32> = queries.iter().map(|q| q.u).collect();
+    let v: Vec<f32> = queries.iter().map(|q| q.v).collect();
+    let lod: Vec<f32> = queries.iter().map(|q| q.lod).collect();
+    let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
+    let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
+    let mut out = vec![[0.0f32; 4]; queries.len()];
+    sampler.sample_batch(&texture, &u, &v, &mut out).expect("lengths match");
+    for (q, got) in queries.iter().zip(&out) {
+        check(*got, reference::sample(&sampler, &texture, q.u, q.v), "sample_batch", q);
+    }
+    sampler.sample_lod_batch(&texture, &u, &v, &lod, &mut out).expect("lengths match");
+    for (q, got) in queries.iter().zip(&out) {
+        check(*got, reference::sample_lod(&sampler, &texture, q.u, q.v, q.lod), "sample_lod_batch", q);
+    }
+    sampler.sample_grad_batch(&texture, &u, &v, &ddx, &ddy, &mut out).expect("lengths match");
+    for (q, got) in queries.iter().zip(&out) {
+        check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
+    }
+    for quad in queries.chunks_exact(4) {
+        let uv = [0, 1, 2, 3].map(|k| [quad[k].u, quad[k].v]);
+        let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
+        let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
+        let got = sampler.sample_quad(&texture, uv);
+        for k in 0..4 {
+            check(
+                got[k],
+                reference::sample_grad(&sampler, &texture, uv[k][0], uv[k][1], ddx, ddy),
+                "sample_quad",
+                &quad[k],
+            );
+        }
+    }
+}
+
+/// Fuzz target `sampling`.
+pub fn check_sampling(data: &[u8]) {
+    let Ok(input) = SamplingInput::arbitrary(&mut Unstructured::new(data)) else { return };
+    match (input.format % 5, input.tiled) {
+        (0, true) => sample_all::<Rgba8, Tiled>(&input),
+        (1, true) => sample_all::<Rgba8Srgb, Tiled>(&input),
+        (2, true) => sample_all::<R8, Tiled>(&input),
+        (3, true) => sample_all::<Rgba32F, Tiled>(&input),
+        (_, true) => sample_all::<R32F, Tiled>(&input),
+        (0, false) => sample_all::<Rgba8, Linear>(&input),
+        (1, false) => sample_all::<Rgba8Srgb, Linear>(&input),
+        (2, false) => sample_all::<R8, Linear>(&input),
+        (3, false) => sample_all::<Rgba32F, Linear>(&input),
+        (_, false) => sample_all::<R32F, Linear>(&input),
+    }
+}

@@ -1,0 +1,44 @@
+//! The fuzz targets' checks, run over the committed corpus on every
+//! `cargo test` (no libFuzzer needed): `fuzz/corpus/<target>/*`.
+
+#[path = "../fuzz/checks/mod.rs"]
+mod checks;
+
+use std::path::Path;
+
+fn replay(target: &str, check: fn(&[u8])) -> usize {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus").join(target);
+    let mut count = 0;
+    let mut entries: Vec<_> =
+        std::fs::read_dir(&dir).expect("corpus directory").map(|e| e.expect("entry").path()).collect();
+    entries.sort();
+    for path in entries {
+        let data = std::fs::read(&path).expect("corpus file");
+        let outcome = std::panic::catch_unwind(|| check(&data));
+        assert!(outcome.is_ok(), "{target}: {} fails", path.display());
+        count += 1;
+    }
+    count
+}
+
+#[test]
+fn construction_corpus_passes_its_checks() {
+    let count = replay("construction", checks::check_construction);
+    assert!(count >= 10, "only {count} construction inputs");
+}
+
+#[test]
+fn sampling_corpus_passes_its_checks() {
+    let count = replay("sampling", checks::check_sampling);
+    assert!(count >= 10, "only {count} sampling inputs");
+}
+
+/// The checks can fail: a hand-made input whose expected error the check
+/// derives independently still passes, and a corrupted expectation would not.
+#[test]
+fn checks_accept_hand_made_inputs() {
+    // All-zero bytes: format 0, zero sizes, and so on.
+    checks::check_construction(&[0; 64]);
+    checks::check_sampling(&[0; 256]);
+    checks::check_sampling(&[0xff; 256]);
+}

@@ -1,0 +1,95 @@
+//! A bare-metal binary that calls every public constructor and sampling entry
+//! point of mipfilter on static buffers. It has no global allocator and no
+//! `alloc` crate: if anything reachable from these calls allocated, it would
+//! fail to link. Built for `thumbv7em-none-eabihf` by `.ci/run`.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use core::panic::PanicInfo;
+use mipfilter::{
+    Anisotropy, BuildOptions, Filter, Linear, MipMode, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Sampler, Texel, Texture, Tiled,
+    Wrap, reference,
+};
+
+const W: u32 = 13;
+const H: u32 = 7;
+
+fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 4]; 4]) -> f32 {
+    let mut sum = 0.0;
+    let samplers = [
+        Sampler::NEAREST,
+        Sampler::BILINEAR.with_wrap(Wrap::ClampToBorder, Wrap::MirrorClampToEdge).with_border([1.0; 4]),
+        Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest).with_lod_range(0.5, 3.0),
+        Sampler::anisotropic(16.0).with_lod_bias(-0.5),
+        Sampler::anisotropic(4.0).with_anisotropy(Anisotropy::Ewa),
+    ];
+    let u = black_box([0.1f32, 0.7, f32::NAN, 3.0]);
+    let v = black_box([0.2f32, 0.4, 0.5, -1.0e30]);
+    let lod = black_box([0.0f32, 1.5, 7.0, f32::NAN]);
+    let ddx = black_box([[0.1f32, 0.0], [0.02, 0.01], [0.0; 2], [f32::INFINITY, 0.0]]);
+    let ddy = black_box([[0.0f32, 0.3], [0.0, 0.02], [0.0; 2], [0.0, 1.0]]);
+    if let Ok(texture) = Texture::<T>::build(base, W, H, W as usize, storage, BuildOptions::default()) {
+        let mut level = [T::default(); (W * H) as usize];
+        sum += f32::from(u8::from(texture.read_level(1, &mut level).is_ok()));
+        for s in samplers {
+            for k in 0..4 {
+                sum += s.sample(&texture, u[k], v[k])[0];
+                sum += s.sample_lod(&texture, u[k], v[k], lod[k])[0];
+                sum += s.sample_grad(&texture, u[k], v[k], ddx[k], ddy[k])[0];
+                sum += s.sample_texel(&texture, u[k], v[k])[0];
+                sum += s.sample_texel_lod(&texture, u[k], v[k], lod[k])[0];
+                sum += s.sample_texel_grad(&texture, u[k], v[k], ddx[k], ddy[k])[0];
+                sum += reference::sample_grad(&s, &texture, u[k], v[k], ddx[k], ddy[k])[0];
+                sum += reference::sample_lod(&s, &texture, u[k], v[k], lod[k])[0];
+            }
+            let _ = s.sample_batch(&texture, &u, &v, out);
+            let _ = s.sample_lod_batch(&texture, &u, &v, &lod, out);
+            let _ = s.sample_grad_batch(&texture, &u, &v, &ddx, &ddy, out);
+            sum += out[3][0] + s.sample_quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.2], [0.2, 0.2]])[0][0];
+        }
+    }
+    if let Ok(texture) = Texture::<T>::generate_in_place(storage, W, H, BuildOptions::default()) {
+        sum += Sampler::TRILINEAR.sample(&texture, 0.5, 0.5)[0];
+    }
+    if let Ok(texture) = Texture::<T, Tiled>::from_levels(storage, W, H) {
+        sum += Sampler::TRILINEAR.sample(&texture, 0.5, 0.5)[0];
+    }
+    sum += f32::from(u8::from(reference::generate_levels::<T, Tiled>(storage, W, H, BuildOptions::default()).is_ok()));
+    sum
+}
+
+
+/// The entry point the linker keeps; everything it calls is linked.
+#[unsafe(no_mangle)]
+pub extern "C" fn _start() -> ! {
+    let mut out = [[0.0f32; 4]; 4];
+    let base = black_box([Rgba8([9, 8, 7, 6]); (W * H) as usize]);
+    let mut storage = [Rgba8([0; 4]); Tiled::required_len(W, H)];
+    let mut sum = exercise(&base, &mut storage, &mut out);
+    let base = black_box([Rgba8Srgb([9, 8, 7, 6]); (W * H) as usize]);
+    let mut storage = [Rgba8Srgb([0; 4]); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    let base = black_box([R8(9); (W * H) as usize]);
+    let mut storage = [R8(0); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    let base = black_box([Rgba32F([0.5; 4]); (W * H) as usize]);
+    let mut storage = [Rgba32F([0.0; 4]); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    let base = black_box([R32F(0.5); (W * H) as usize]);
+    let mut storage = [R32F(0.0); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    // The row-major layout too.
+    let base = black_box([R8(3); 16]);
+    let mut storage = [R8(0); Linear::required_len(4, 4)];
+    if let Ok(texture) = Texture::<R8, Linear>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()) {
+        sum += Sampler::anisotropic(16.0).sample_grad(&texture, 0.5, 0.5, [1.0, 0.0], [0.0, 0.1])[0];
+    }
+    black_box(sum);
+    loop {}
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    loop {}
+}
