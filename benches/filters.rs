@@ -187,8 +187,9 @@ fn stats(ground: &Pattern) {
         .map(|i| u64::from(lod::anisotropic_plan(&s, ground.ddx[i], ground.ddy[i], SIZE, SIZE, levels).taps))
         .sum();
     let mean = taps as f64 / ground.len() as f64;
-    let dir = std::path::Path::new("target/criterion");
-    if std::fs::create_dir_all(dir).is_ok() {
+    let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()))
+        .join("criterion");
+    if std::fs::create_dir_all(&dir).is_ok() {
         let _ = std::fs::write(dir.join("mipfilter-ground-plane-taps.txt"), format!("{mean:.3}\n"));
     }
 }

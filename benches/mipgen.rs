@@ -202,8 +202,9 @@ fn accuracy(bytes: &[u8], size: u32, ours_storage: &[Rgba8]) {
             report += &format!("{name}\t{level}\t{max}\t{mean:.4}\t{signed:+.4}\n");
         }
     }
-    let dir = std::path::Path::new("target/criterion");
-    if std::fs::create_dir_all(dir).is_ok() {
+    let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()))
+        .join("criterion");
+    if std::fs::create_dir_all(&dir).is_ok() {
         let _ = std::fs::write(dir.join("mipfilter-accuracy.tsv"), report);
     }
 }

@@ -1,7 +1,7 @@
 //! A fixed sampling workload for instruction counting:
 //! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
-//! runs N samples of the rotated-minified pattern on a 1024x1024 RGBA8
-//! texture (FILTER: nearest, bilinear, trilinear, aniso16). Running it for two
+//! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
+//! texture (FILTER: nearest, bilinear, trilinear, reference-bilinear). Running it for two
 //! N and dividing the difference by the difference of N gives instructions per
 //! sample without the set-up (`scripts/instruction-counts` does exactly that).
 
@@ -35,28 +35,36 @@ fn main() {
         _ => Sampler::BILINEAR,
     }
     .with_wrap(clamp, clamp);
-    let mut u = vec![0.0f32; 1024];
-    let mut v = vec![0.0f32; 1024];
-    let lod = vec![1.5f32; 1024];
-    let mut out = vec![[0.0f32; 4]; 1024];
+    // Coordinates for the largest run are made up front, whatever N is, so
+    // the difference of two runs counts sampling alone.
+    const POOL: usize = 81_920;
+    let (mut u, mut v) = (Vec::with_capacity(POOL), Vec::with_capacity(POOL));
+    for i in 0..POOL {
+        let (dx, dy) = ((i % 1024) as f32 - 512.0, (i / 1024) as f32 - 512.0);
+        u.push((0.5 + (cos * dx - sin * dy) * scale).rem_euclid(1.0));
+        v.push((0.5 + (sin * dx + cos * dy) * scale).rem_euclid(1.0));
+    }
+    let lod = vec![1.5f32; POOL];
+    let mut out = vec![[0.0f32; 4]; POOL];
+    let n = n.min(POOL);
     let mut checksum = 0.0f32;
-    let mut done = 0;
-    let mut row = 0;
-    while done < n {
-        let len = (n - done).min(1024);
-        for x in 0..len {
-            let (dx, dy) = (x as f32 - 512.0, (row % 1024) as f32 - 512.0);
-            u[x] = (0.5 + (cos * dx - sin * dy) * scale).rem_euclid(1.0);
-            v[x] = (0.5 + (sin * dx + cos * dy) * scale).rem_euclid(1.0);
+    for start in (0..n).step_by(1024) {
+        let r = start..(start + 1024).min(n);
+        if filter == "reference-bilinear" {
+            for k in r.clone() {
+                out[k] = mipfilter::reference::sample(&sampler, &texture, u[k], v[k]);
+            }
+            checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
+            continue;
         }
         match filter.as_str() {
-            "trilinear" => sampler.sample_lod_batch(&texture, &u[..len], &v[..len], &lod[..len], &mut out[..len]),
-            _ => sampler.sample_batch(&texture, &u[..len], &v[..len], &mut out[..len]),
+            "trilinear" => {
+                sampler.sample_lod_batch(&texture, &u[r.clone()], &v[r.clone()], &lod[r.clone()], &mut out[r.clone()])
+            }
+            _ => sampler.sample_batch(&texture, &u[r.clone()], &v[r.clone()], &mut out[r.clone()]),
         }
         .unwrap();
-        checksum += out[..len].iter().map(|c| c[0]).sum::<f32>();
-        done += len;
-        row += 1;
+        checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
     }
     println!("{filter} {n} samples, checksum {checksum}");
 }

@@ -114,9 +114,8 @@ pub fn encode(linear: f32) -> u8 {
     while step > 0 {
         // index + step - 1 <= 254 throughout, so `& 255` never changes it; it only
         // lets the compiler drop the bounds check.
-        if ENCODE_THRESHOLDS[(index + step - 1) & 255] <= linear {
-            index += step;
-        }
+        // Branch-free: on random data a branch here mispredicts half the time.
+        index += step * usize::from(ENCODE_THRESHOLDS[(index + step - 1) & 255] <= linear);
         step /= 2;
     }
     // index <= 255: the last threshold is +inf and is only reachable through

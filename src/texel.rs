@@ -302,6 +302,14 @@ impl Texel for Rgba8Srgb {
         };
         Rgba8Srgb([colour(0), colour(1), colour(2), alpha_byte])
     }
+    fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+        match alpha {
+            AlphaMode::Premultiplied => {
+                box_filter::rgba8_srgb(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst))
+            }
+            AlphaMode::Straight => box_2x2_by_area_average(src, dst, alpha),
+        }
+    }
 }
 
 impl Texel for R8 {
