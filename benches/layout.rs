@@ -40,7 +40,7 @@ fn main() {
         BuildOptions::default(),
     )
     .unwrap();
-    // The tile-size candidates beside the default 8x8.
+    // The tile-size candidates beside the default 16x16.
     let mut tiled4_storage = vec![Rgba8::default(); TiledN::<2>::required_len(SIZE, SIZE)];
     let tiled4 = Texture::<Rgba8, TiledN<2>>::build(
         &texels,
@@ -51,7 +51,7 @@ fn main() {
         BuildOptions::default(),
     )
     .unwrap();
-    let mut tiled16_storage = vec![Rgba8::default(); TiledN::<4>::required_len(SIZE, SIZE)];
+    let mut tiled8_storage = vec![Rgba8::default(); TiledN::<3>::required_len(SIZE, SIZE)];
     let tiled16 = Texture::<Rgba8, TiledN<4>>::build(
         &texels,
         SIZE,
@@ -73,7 +73,7 @@ fn main() {
         g.bench_function("tiled", |b| b.iter(|| run(&tiled, &pattern, ground, &mut out)));
         g.bench_function("linear", |b| b.iter(|| run(&linear, &pattern, ground, &mut out)));
         g.bench_function("tiled-4x4", |b| b.iter(|| run(&tiled4, &pattern, ground, &mut out)));
-        g.bench_function("tiled-16x16", |b| b.iter(|| run(&tiled16, &pattern, ground, &mut out)));
+        g.bench_function("tiled-8x8", |b| b.iter(|| run(&tiled8, &pattern, ground, &mut out)));
         g.finish();
     }
     c.final_summary();

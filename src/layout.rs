@@ -7,12 +7,19 @@
 //!
 //! Two layouts implement [`Layout`]:
 //! * [`Linear`]: each level row-major, no padding. The baseline.
-//! * [`Tiled`] (= [`TiledN<3>`]): each level cut into 8x8-texel tiles stored
+//! * [`Tiled`] (= [`TiledN<4>`]): each level cut into 16x16-texel tiles stored
 //!   row-major, texels inside a tile in Morton (Z) order. A bilinear footprint
 //!   then touches one tile (rarely two or four) instead of two rows that are a
-//!   whole level-width apart, and the 64 texels of a tile are 256 contiguous
-//!   bytes for RGBA8: a rotated or minified walk stays in few cache lines. The
-//!   tile size was picked by measurement (BENCHMARKS.md, "Tile size").
+//!   whole level-width apart, and a tile is 1 KiB of contiguous RGBA8: a
+//!   rotated or minified walk stays in few cache lines and pages. The tile
+//!   size was picked by measurement (BENCHMARKS.md, "Sampling on Tiled vs
+//!   Linear"): on a 4096x4096 texture 16x16 tiles were 1.5x faster than
+//!   row-major on the rotated-minified walk, 8x8 tiles 1.2x, 4x4 tiles slower;
+//!   no tile size helped the compute-bound patterns (magnified, ground
+//!   plane), where the Morton index math costs a few percent. Levels are
+//!   padded to whole tiles: a level smaller than 16x16 still takes 256
+//!   texels, so for very small textures (firmware icons) `Linear` or
+//!   `TiledN<2>` use far less memory.
 
 use crate::error::Error;
 use wide::i32x4;
@@ -51,11 +58,11 @@ pub struct Level {
 ///
 /// ```
 /// use mipfilter::{Layout, Linear, Tiled, Level};
-/// let level = Level { width: 16, height: 16, offset: 0, pitch: Tiled::pitch(16) };
+/// let level = Level { width: 32, height: 32, offset: 0, pitch: Tiled::pitch(32) };
 /// assert_eq!(Tiled::texel_index(&level, 1, 1), 3);   // Morton: (1,1) is the 4th texel
-/// assert_eq!(Tiled::texel_index(&level, 8, 0), 64);  // the second tile
-/// let level = Level { pitch: Linear::pitch(16), ..level };
-/// assert_eq!(Linear::texel_index(&level, 1, 1), 17);
+/// assert_eq!(Tiled::texel_index(&level, 16, 0), 256); // the second tile
+/// let level = Level { pitch: Linear::pitch(32), ..level };
+/// assert_eq!(Linear::texel_index(&level, 1, 1), 33);
 /// ```
 pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
     /// Log2 of the tile edge in texels (0 for row-major).
@@ -117,8 +124,8 @@ pub struct Linear;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct TiledN<const TILE_LOG2: u32>;
 
-/// The default layout: 8x8 Morton tiles.
-pub type Tiled = TiledN<3>;
+/// The default layout: 16x16 Morton tiles (chosen by measurement, see the module docs).
+pub type Tiled = TiledN<4>;
 
 /// Tiles across a level (texels across for tile log2 0).
 const fn pitch_of(width: u32, tile_log2: u32) -> u32 {
@@ -228,7 +235,7 @@ impl<const TILE_LOG2: u32> TiledN<TILE_LOG2> {
     /// ```
     /// use mipfilter::Tiled;
     /// const LEN: usize = Tiled::required_len(16, 16);
-    /// assert_eq!(LEN, 256 + 64 + 64 + 64 + 64); // 16, then 8, 4, 2, 1 each one tile
+    /// assert_eq!(LEN, 5 * 256); // 16, then 8, 4, 2, 1: one 16x16 tile each
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32) -> usize {
@@ -286,7 +293,7 @@ const MORTON_SPREAD: [u32; 16] = {
 
 /// Morton index of `(x, y)` inside a tile (x in the even bits, y in the odd).
 #[inline(always)]
-pub(crate) fn morton(x: u32, y: u32) -> u32 {
+pub(crate) const fn morton(x: u32, y: u32) -> u32 {
     MORTON_SPREAD[(x & 15) as usize] | (MORTON_SPREAD[(y & 15) as usize] << 1)
 }
 

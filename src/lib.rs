@@ -27,7 +27,7 @@
 //!
 //! * [`Texel`] formats decode to linear RGBA `f32`: [`Rgba8`], [`Rgba8Srgb`],
 //!   [`R8`], [`Rgba32F`], [`R32F`].
-//! * [`Layout`] places texel `(level, x, y)` in the buffer: [`Tiled`] (8x8
+//! * [`Layout`] places texel `(level, x, y)` in the buffer: [`Tiled`] (16x16
 //!   Morton tiles, the default) or [`Linear`] (row-major).
 //! * [`Texture`] borrows the buffer; [`Texture::build`] generates levels with
 //!   an exact area filter (SPEC section 4).

@@ -70,10 +70,17 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
     for tile_y in (0..height).step_by(tile) {
         for tile_x in (0..width).step_by(tile) {
             let tile_base = level.offset + L::row_offset(level.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
-            if L::TILE_LOG2 == 3 && tile_x + 8 <= width && tile_y + 8 <= height {
-                // A whole 8x8 tile: fixed-size arrays, constant Morton offsets.
+            let whole = tile_x + tile <= width && tile_y + tile <= height;
+            let segment = |r: usize| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + tile));
+            if whole && L::TILE_LOG2 == 3 {
                 if let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 64).map(<&mut [T; 64]>::try_from) {
-                    fill_tile_8x8(dst, |r| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + 8)));
+                    fill_tile_8x8(dst, segment);
+                    continue;
+                }
+            }
+            if whole && L::TILE_LOG2 == 4 {
+                if let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from) {
+                    fill_tile_16x16(dst, segment);
                     continue;
                 }
             }
@@ -101,23 +108,44 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
     }
 }
 
-/// Morton offsets in an 8x8 tile: of row `r` (y bits), and of the texel pairs
-/// `x = 2k, 2k + 1` of a row (x bits).
-const MORTON8_ROW: [usize; 8] = [0, 2, 8, 10, 32, 34, 40, 42];
-const MORTON8_PAIR: [usize; 4] = [0, 4, 16, 20];
-
-/// Fill one whole 8x8 Morton tile from eight 8-texel row segments.
-#[inline(always)]
-fn fill_tile_8x8<'b, T: Texel>(dst: &mut [T; 64], row: impl Fn(usize) -> Option<&'b [T]>) {
-    for (r, &row_offset) in MORTON8_ROW.iter().enumerate() {
-        let Some(Ok(src)) = row(r).map(<&[T; 8]>::try_from) else { continue };
-        for (k, &pair_offset) in MORTON8_PAIR.iter().enumerate() {
-            // row_offset + pair_offset + 1 <= 42 + 20 + 1 < 64, 2k + 1 < 8.
-            dst[row_offset + pair_offset] = src[2 * k];
-            dst[row_offset + pair_offset + 1] = src[2 * k + 1];
+/// Fill one whole Morton tile of `$edge` texels square from its row segments:
+/// fixed-size arrays and Morton offsets computed at compile time, so the
+/// compiler drops every bounds check. Rows are copied as pairs of texels
+/// (x = 2k, 2k + 1 are neighbours in Morton order).
+macro_rules! fill_tile {
+    ($name:ident, $edge:literal) => {
+        #[inline(always)]
+        fn $name<'b, T: Texel>(dst: &mut [T; $edge * $edge], row: impl Fn(usize) -> Option<&'b [T]>) {
+            const ROW: [usize; $edge] = {
+                let mut offsets = [0; $edge];
+                let mut r = 0;
+                while r < $edge {
+                    offsets[r] = crate::layout::morton(0, r as u32) as usize;
+                    r += 1;
+                }
+                offsets
+            };
+            const PAIR: [usize; $edge / 2] = {
+                let mut offsets = [0; $edge / 2];
+                let mut k = 0;
+                while k < $edge / 2 {
+                    offsets[k] = crate::layout::morton(2 * k as u32, 0) as usize;
+                    k += 1;
+                }
+                offsets
+            };
+            for (r, &row_offset) in ROW.iter().enumerate() {
+                let Some(Ok(src)) = row(r).map(<&[T; $edge]>::try_from) else { continue };
+                for (k, &pair_offset) in PAIR.iter().enumerate() {
+                    dst[row_offset + pair_offset] = src[2 * k];
+                    dst[row_offset + pair_offset + 1] = src[2 * k + 1];
+                }
+            }
         }
-    }
+    };
 }
+fill_tile!(fill_tile_8x8, 8);
+fill_tile!(fill_tile_16x16, 16);
 
 impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// Geometry checked against a storage length.

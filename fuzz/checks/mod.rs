@@ -99,13 +99,8 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         BuildOptions { alpha: if input.straight_alpha { AlphaMode::Straight } else { AlphaMode::Premultiplied } };
     let expected = expected_error(w, h, needed, storage_len, Some((stride, base_len)));
     // required_len agrees with the formula.
-    match L::TILE_LOG2 {
-        0 => assert_eq!(Linear::required_len(w, h), needed.unwrap_or(0)),
-        _ => assert_eq!(
-            Tiled::required_len(w, h),
-            if tile == 8 { needed.unwrap_or(0) } else { Tiled::required_len(w, h) }
-        ),
-    }
+    let required = if L::TILE_LOG2 == 0 { Linear::required_len(w, h) } else { Tiled::required_len(w, h) };
+    assert_eq!(required, needed.unwrap_or(0), "required_len");
     let built = Texture::<T, L>::build(&base, w, h, stride, &mut storage, options).map(|t| t.texels().to_vec());
     match (&built, expected) {
         (Err(e), Some(x)) => assert_eq!(*e, x, "build error"),
@@ -148,15 +143,18 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     }
 }
 
+/// Edge of the default layout's tiles.
+const TILE: u64 = 1 << <Tiled as Layout>::TILE_LOG2;
+
 /// Fuzz target `construction`.
 pub fn check_construction(data: &[u8]) {
     let Ok(input) = ConstructionInput::arbitrary(&mut Unstructured::new(data)) else { return };
     match (input.format % 5, input.tiled) {
-        (0, true) => construct::<Rgba8, Tiled>(&input, 8),
-        (1, true) => construct::<Rgba8Srgb, Tiled>(&input, 8),
-        (2, true) => construct::<R8, Tiled>(&input, 8),
-        (3, true) => construct::<Rgba32F, Tiled>(&input, 8),
-        (_, true) => construct::<R32F, Tiled>(&input, 8),
+        (0, true) => construct::<Rgba8, Tiled>(&input, TILE),
+        (1, true) => construct::<Rgba8Srgb, Tiled>(&input, TILE),
+        (2, true) => construct::<R8, Tiled>(&input, TILE),
+        (3, true) => construct::<Rgba32F, Tiled>(&input, TILE),
+        (_, true) => construct::<R32F, Tiled>(&input, TILE),
         (0, false) => construct::<Rgba8, Linear>(&input, 1),
         (1, false) => construct::<Rgba8Srgb, Linear>(&input, 1),
         (2, false) => construct::<R8, Linear>(&input, 1),
