@@ -72,17 +72,19 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
             let tile_base = level.offset + L::row_offset(level.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
             let whole = tile_x + tile <= width && tile_y + tile <= height;
             let segment = |r: usize| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + tile));
-            if whole && L::TILE_LOG2 == 3 {
-                if let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 64).map(<&mut [T; 64]>::try_from) {
-                    fill_tile_8x8(dst, segment);
-                    continue;
-                }
+            if whole
+                && L::TILE_LOG2 == 3
+                && let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 64).map(<&mut [T; 64]>::try_from)
+            {
+                fill_tile_8x8(dst, segment);
+                continue;
             }
-            if whole && L::TILE_LOG2 == 4 {
-                if let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from) {
-                    fill_tile_16x16(dst, segment);
-                    continue;
-                }
+            if whole
+                && L::TILE_LOG2 == 4
+                && let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from)
+            {
+                fill_tile_16x16(dst, segment);
+                continue;
             }
             for y in tile_y..(tile_y + tile).min(height) {
                 let Some(row) = row(y) else { return };
