@@ -52,12 +52,12 @@ fn main() {
     )
     .unwrap();
     let mut tiled8_storage = vec![Rgba8::default(); TiledN::<3>::required_len(SIZE, SIZE)];
-    let tiled16 = Texture::<Rgba8, TiledN<4>>::build(
+    let tiled8 = Texture::<Rgba8, TiledN<3>>::build(
         &texels,
         SIZE,
         SIZE,
         SIZE as usize,
-        &mut tiled16_storage,
+        &mut tiled8_storage,
         BuildOptions::default(),
     )
     .unwrap();
