@@ -58,14 +58,10 @@ fn gather_taps<T: Texel, L: Layout>(texels: &[T], src: &Level, wx: &AxisWeights,
     taps
 }
 
-/// Generate every level after the first, in place: level `k` from level `k - 1`.
+/// Generate every level after the first, in place: level `k` from level `k - 1`,
+/// the 2x2 box through the fast paths wherever both dimensions are even.
 pub(crate) fn generate_chain<T: Texel, L: Layout>(storage: &mut [T], levels: &[Level], options: BuildOptions) {
-    for pair in levels.windows(2) {
-        let (src, dst) = (&pair[0], &pair[1]);
-        // Levels are stored in order, so everything before `dst.offset` (which
-        // includes all of `src`) is read-only while `dst` is written.
-        let split = dst.offset.min(storage.len());
-        let (before, after) = storage.split_at_mut(split);
+    for_each_level_pair(storage, levels, |before, src, after, dst| {
         let even = src.width >= 2 && src.height >= 2 && src.width.is_multiple_of(2) && src.height.is_multiple_of(2);
         if even && L::MORTON_TILES {
             generate_level_morton::<T, L>(before, src, after, dst, options);
@@ -74,6 +70,31 @@ pub(crate) fn generate_chain<T: Texel, L: Layout>(storage: &mut [T], levels: &[L
         } else {
             generate_level_scalar::<T, L>(before, src, after, dst, dst.offset, options);
         }
+    });
+}
+
+/// The whole chain with the scalar generation only (the definition the fast
+/// paths are held to).
+pub(crate) fn generate_chain_scalar<T: Texel, L: Layout>(storage: &mut [T], levels: &[Level], options: BuildOptions) {
+    for_each_level_pair(storage, levels, |before, src, after, dst| {
+        generate_level_scalar::<T, L>(before, src, after, dst, dst.offset, options);
+    });
+}
+
+/// Call `generate(before, src, after, dst)` for each level and the next, where
+/// `before` is the storage up to `dst` (read-only, holding `src`) and `after`
+/// the storage from `dst` on: levels are stored in order, so the split lets
+/// one level be written while the one above is read.
+fn for_each_level_pair<T>(
+    storage: &mut [T],
+    levels: &[Level],
+    mut generate: impl FnMut(&[T], &Level, &mut [T], &Level),
+) {
+    for pair in levels.windows(2) {
+        let (src, dst) = (&pair[0], &pair[1]);
+        let split = dst.offset.min(storage.len());
+        let (before, after) = storage.split_at_mut(split);
+        generate(before, src, after, dst);
     }
 }
 
@@ -148,16 +169,5 @@ fn generate_level_2x2<T: Texel, L: Layout>(
             }
             x0 += count as u32;
         }
-    }
-}
-
-/// The whole chain with the scalar generation only (the definition the fast
-/// paths are held to).
-pub(crate) fn generate_chain_scalar<T: Texel, L: Layout>(storage: &mut [T], levels: &[Level], options: BuildOptions) {
-    for pair in levels.windows(2) {
-        let (src, dst) = (&pair[0], &pair[1]);
-        let split = dst.offset.min(storage.len());
-        let (before, after) = storage.split_at_mut(split);
-        generate_level_scalar::<T, L>(before, src, after, dst, dst.offset, options);
     }
 }

@@ -225,3 +225,25 @@ fn batch_length_errors() {
     s.sample_batch(&t, &[0.5], &[0.5], &mut out).unwrap();
     assert_eq!(out[1], [9.0; 4]);
 }
+
+/// Regression (found by the `sampling` fuzz target): the kernels clamped
+/// 8-bit results to [0, 1] even when `ClampToBorder` could read a border
+/// colour outside it, so they disagreed with the reference there.
+#[test]
+fn border_colours_outside_unit_range_reach_8bit_results() {
+    let mut owned = Owned::<R8>::random::<Tiled>(3, 2, 11);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for border in [[-1.0e18, 2.0, -0.5, -1.0e18], [3.0, -2.0, 0.25, 7.0]] {
+        let s = Sampler::BILINEAR.with_wrap(Wrap::Repeat, Wrap::ClampToBorder).with_border(border);
+        for (u, v) in [(0.0f32, 0.0f32), (0.3, -0.2), (0.9, 1.1)] {
+            let (fast, spec) = (s.sample(&t, u, v), reference::sample(&s, &t, u, v));
+            let mut out = [[0.0; 4]; 1];
+            s.sample_batch(&t, &[u], &[v], &mut out).unwrap();
+            for c in 0..4 {
+                let tolerance = 1e-5 * spec[c].abs().max(1.0);
+                assert!((fast[c] - spec[c]).abs() <= tolerance, "{fast:?} vs {spec:?}");
+                assert!((out[0][c] - spec[c]).abs() <= tolerance, "{:?} vs {spec:?}", out[0]);
+            }
+        }
+    }
+}
