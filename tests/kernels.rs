@@ -5,68 +5,13 @@
 //! 0 and past the last level, and derivatives zero, tiny, huge, sheared or NaN.
 
 mod common;
+use common::strategies::*;
 use common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
 const TOLERANCE: f32 = 1e-5;
-
-fn dimension() -> impl Strategy<Value = u32> {
-    prop_oneof![Just(1u32), 1u32..=9, 1u32..=70]
-}
-
-fn coordinate() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -0.25f32..1.25,
-        1 => -1.0e3f32..1.0e3,
-        1 => prop::sample::select(vec![0.0f32, 1.0, -1.0, 0.5, 1.0 - f32::EPSILON, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e30, -1.0e30, 2.0e7]),
-    ]
-}
-
-fn lod_value() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -2.0f32..10.0,
-        1 => prop::sample::select(vec![0.0f32, 0.5, 1.0, 1.5, 2.0, 100.0, -1.0e6, f32::NAN, f32::INFINITY, f32::NEG_INFINITY]),
-    ]
-}
-
-fn derivative() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -0.3f32..0.3,
-        1 => prop::sample::select(vec![0.0f32, 1.0e-30, -1.0e-30, 1.0e-7, 1.0e30, f32::NAN, f32::INFINITY, 5.0]),
-    ]
-}
-
-fn sampler() -> impl Strategy<Value = Sampler> {
-    (
-        0u32..48,
-        0usize..5,
-        0usize..5,
-        [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
-        1.0f32..=16.0,
-        -1.0f32..1.0,
-        0.0f32..3.0,
-        0.0f32..12.0,
-    )
-        .prop_map(|(choice, wu, wv, border, aniso, bias, min_lod, max_lod)| {
-            sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias).with_lod_range(min_lod, max_lod)
-        })
-}
-
-#[derive(Clone, Copy, Debug)]
-struct Query {
-    u: f32,
-    v: f32,
-    lod: f32,
-    ddx: [f32; 2],
-    ddy: [f32; 2],
-}
-
-fn query() -> impl Strategy<Value = Query> {
-    (coordinate(), coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
-        .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
-}
 
 fn close(fast: [f32; 4], spec: [f32; 4], what: &str, q: &Query) -> Result<(), TestCaseError> {
     for c in 0..4 {
@@ -157,11 +102,6 @@ macro_rules! for_format_and_layout {
             (_, false) => $check::<R32F, Linear>($($arg),*),
         }
     };
-}
-
-fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(cases);
-    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
 }
 
 proptest! {

@@ -4,69 +4,11 @@
 //! include far-away values, exact edges, NaN and infinities.
 
 mod common;
+use common::strategies::*;
 use common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-
-/// Sizes with 1 and small odd values over-represented.
-fn dimension() -> impl Strategy<Value = u32> {
-    prop_oneof![Just(1u32), 1u32..=9, 1u32..=70]
-}
-
-/// Coordinates: mostly ordinary, plus exact edges, far outside, and non-finite.
-fn coordinate() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -0.25f32..1.25,
-        1 => -1.0e3f32..1.0e3,
-        1 => prop::sample::select(vec![0.0f32, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e30, -1.0e30, 2.0e7]),
-    ]
-}
-
-fn lod_value() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -2.0f32..10.0,
-        1 => prop::sample::select(vec![0.0f32, 1.0, 2.0, -1.0e6, 1.0e6, f32::NAN, f32::INFINITY, f32::NEG_INFINITY]),
-    ]
-}
-
-/// Derivatives: ordinary, zero, tiny, huge, sheared, NaN.
-fn derivative() -> impl Strategy<Value = f32> {
-    prop_oneof![
-        6 => -0.3f32..0.3,
-        1 => prop::sample::select(vec![0.0f32, 1.0e-30, -1.0e-30, 1.0e30, f32::NAN, f32::INFINITY, 5.0]),
-    ]
-}
-
-/// One query: position, LOD and derivatives.
-#[derive(Clone, Copy, Debug)]
-struct Query {
-    u: f32,
-    v: f32,
-    lod: f32,
-    ddx: [f32; 2],
-    ddy: [f32; 2],
-}
-
-fn query() -> impl Strategy<Value = Query> {
-    (coordinate(), coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
-        .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
-}
-
-/// A random sampler: every filter, mip mode, wrap, border, anisotropy, EWA.
-fn sampler() -> impl Strategy<Value = Sampler> {
-    (
-        0u32..48,
-        0usize..5,
-        0usize..5,
-        [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
-        1.0f32..=16.0,
-        -1.0f32..1.0,
-    )
-        .prop_map(|(choice, wu, wv, border, aniso, bias)| {
-            sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias)
-        })
-}
 
 /// Every public sampling entry point for one query.
 fn all_entry_points<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, q: &Query) -> [[f32; 4]; 6] {
@@ -91,12 +33,6 @@ macro_rules! for_format {
             _ => $check::<R32F>($($arg),*),
         }
     };
-}
-
-fn config(cases: u32) -> ProptestConfig {
-    // PROPTEST_CASES overrides for longer local runs.
-    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(cases);
-    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
 }
 
 // ---- Property 1: a constant texture gives the same constant. ----

@@ -4,6 +4,8 @@
 
 use mipfilter::*;
 
+pub mod strategies;
+
 /// A format the tests can fill from unit-range values.
 pub trait TestTexel: Texel + Default {
     const NAME: &'static str;
