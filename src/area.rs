@@ -33,6 +33,11 @@ impl AxisWeights {
     /// The taps of destination texel `i` when `src_len` texels shrink to
     /// `dst_len = max(1, src_len / 2)`. `i` is taken modulo nothing: callers
     /// pass `i < dst_len`.
+    ///
+    /// ```
+    /// let w = mipfilter::AxisWeights::new(4, 2, 1);
+    /// assert_eq!((w.first, w.weights, w.total), (2, [1, 1, 0], 2));
+    /// ```
     #[inline]
     #[must_use]
     pub const fn new(src_len: u32, dst_len: u32, i: u32) -> Self {

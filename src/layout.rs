@@ -361,6 +361,10 @@ impl Geometry {
     }
 
     /// Number of levels.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Geometry::new::<mipfilter::Linear>(8, 2).unwrap().level_count(), 4);
+    /// ```
     #[inline]
     #[must_use]
     pub fn level_count(&self) -> usize {
@@ -368,6 +372,10 @@ impl Geometry {
     }
 
     /// Texels the whole chain occupies.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Geometry::new::<mipfilter::Linear>(2, 2).unwrap().len(), 5);
+    /// ```
     #[inline]
     #[must_use]
     #[allow(clippy::len_without_is_empty)] // a chain always has at least one texel
@@ -376,6 +384,12 @@ impl Geometry {
     }
 
     /// Level `k`, if it exists.
+    ///
+    /// ```
+    /// let g = mipfilter::Geometry::new::<mipfilter::Linear>(2, 2).unwrap();
+    /// assert_eq!(g.level(1).map(|l| l.offset), Some(4));
+    /// assert!(g.level(2).is_none());
+    /// ```
     #[inline]
     #[must_use]
     pub fn level(&self, k: usize) -> Option<&Level> {
@@ -383,6 +397,11 @@ impl Geometry {
     }
 
     /// Level `k` clamped to the last one (the filters' rule for LODs past the end).
+    ///
+    /// ```
+    /// let g = mipfilter::Geometry::new::<mipfilter::Linear>(2, 2).unwrap();
+    /// assert_eq!(g.level_clamped(9).width, 1);
+    /// ```
     #[inline]
     #[must_use]
     pub fn level_clamped(&self, k: usize) -> &Level {
@@ -391,6 +410,11 @@ impl Geometry {
     }
 
     /// All levels, level 0 first.
+    ///
+    /// ```
+    /// let g = mipfilter::Geometry::new::<mipfilter::Linear>(4, 1).unwrap();
+    /// assert_eq!(g.levels().iter().map(|l| l.width).collect::<Vec<_>>(), [4, 2, 1]);
+    /// ```
     #[inline]
     #[must_use]
     pub fn levels(&self) -> &[Level] {

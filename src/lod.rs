@@ -69,6 +69,13 @@ impl Footprint {
 
 /// Unclamped LOD `log2(rho)`: `-inf` for 0, `+inf` for a non-finite rho (so a
 /// NaN or infinite derivative reads the coarsest level, SPEC 8 item 10).
+///
+/// ```
+/// use mipfilter::lod::log2_rho;
+/// assert_eq!(log2_rho(8.0), 3.0);
+/// assert_eq!(log2_rho(0.0), f32::NEG_INFINITY);
+/// assert_eq!(log2_rho(f32::NAN), f32::INFINITY);
+/// ```
 #[inline]
 #[must_use]
 pub fn log2_rho(rho: f32) -> f32 {

@@ -248,54 +248,90 @@ impl Sampler {
         self.mag_filter
     }
     /// The minification filter.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::NEAREST.min_filter(), mipfilter::Filter::Nearest);
+    /// ```
     #[inline]
     #[must_use]
     pub fn min_filter(&self) -> Filter {
         self.min_filter
     }
     /// The mip mode.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::BILINEAR.mip_mode(), mipfilter::MipMode::None);
+    /// ```
     #[inline]
     #[must_use]
     pub fn mip_mode(&self) -> MipMode {
         self.mip_mode
     }
     /// The wrap modes `(u, v)`.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.wrap().0, mipfilter::Wrap::Repeat);
+    /// ```
     #[inline]
     #[must_use]
     pub fn wrap(&self) -> (Wrap, Wrap) {
         (self.wrap_u, self.wrap_v)
     }
     /// The border colour.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.border(), [0.0; 4]);
+    /// ```
     #[inline]
     #[must_use]
     pub fn border(&self) -> [f32; 4] {
         self.border
     }
     /// The maximum anisotropy (1 to 16).
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::anisotropic(8.0).max_anisotropy(), 8.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn max_anisotropy(&self) -> f32 {
         self.max_anisotropy
     }
     /// The anisotropic method.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.anisotropy(), mipfilter::Anisotropy::Footprint);
+    /// ```
     #[inline]
     #[must_use]
     pub fn anisotropy(&self) -> Anisotropy {
         self.anisotropy
     }
     /// The LOD bias.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.lod_bias(), 0.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn lod_bias(&self) -> f32 {
         self.lod_bias
     }
     /// The lower LOD clamp.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_lod_range(1.0, 3.0).min_lod(), 1.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn min_lod(&self) -> f32 {
         self.min_lod
     }
     /// The upper LOD clamp.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_lod_range(1.0, 3.0).max_lod(), 3.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn max_lod(&self) -> f32 {
@@ -303,6 +339,10 @@ impl Sampler {
     }
 
     /// Whether minification reads levels other than 0.
+    ///
+    /// ```
+    /// assert!(!mipfilter::Sampler::BILINEAR.uses_mips() && mipfilter::Sampler::TRILINEAR.uses_mips());
+    /// ```
     #[inline]
     #[must_use]
     pub fn uses_mips(&self) -> bool {

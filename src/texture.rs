@@ -236,6 +236,14 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// Height of level 0.
+    ///
+    /// ```
+    /// # use mipfilter::*;
+    /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+    /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!((t.width(), t.height()), (2, 2));
+    /// ```
     #[inline]
     #[must_use]
     pub fn height(&self) -> u32 {
@@ -243,6 +251,14 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// Number of mip levels.
+    ///
+    /// ```
+    /// # use mipfilter::*;
+    /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+    /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(t.level_count(), 2);
+    /// ```
     #[inline]
     #[must_use]
     pub fn level_count(&self) -> usize {
@@ -250,6 +266,14 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// The chain's geometry.
+    ///
+    /// ```
+    /// # use mipfilter::*;
+    /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+    /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(t.geometry().len(), 5);
+    /// ```
     #[inline]
     #[must_use]
     pub fn geometry(&self) -> &Geometry {
@@ -257,6 +281,14 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// The whole buffer, in layout order.
+    ///
+    /// ```
+    /// # use mipfilter::*;
+    /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+    /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(t.texels()[4], R32F(1.5)); // the 1x1 level
+    /// ```
     #[inline]
     #[must_use]
     pub fn texels(&self) -> &'a [T] {
@@ -264,6 +296,15 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// Texel `(x, y)` of `level`, if it exists.
+    ///
+    /// ```
+    /// # use mipfilter::*;
+    /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+    /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(t.texel(0, 1, 1), Some(R32F(3.0)));
+    /// assert_eq!(t.texel(0, 2, 0), None);
+    /// ```
     #[inline]
     #[must_use]
     pub fn texel(&self, level: usize, x: u32, y: u32) -> Option<T> {

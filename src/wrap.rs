@@ -42,6 +42,10 @@ impl Wrap {
     /// The in-range index for tap `i` on an axis of `size` texels, or `None`
     /// where the border colour is read. `size` is at least 1; `|i|` is at most
     /// `2^24 + 1` in the filters (any `i32` is accepted: no overflow).
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Wrap::Repeat.apply(-5, 4), Some(3));
+    /// ```
     #[inline]
     #[must_use]
     pub fn apply(self, i: i32, size: u32) -> Option<u32> {

@@ -68,6 +68,16 @@ impl EwaAxes {
 /// then bias and clamps. A degenerate footprint (zero, NaN or infinite)
 /// falls back to the footprint filter's rules: bilinear on level 0 for zero,
 /// the coarsest allowed level for NaN or infinity.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// let s = Sampler::anisotropic(4.0).with_anisotropy(Anisotropy::Ewa);
+/// let c = reference::ewa(&s, &t, 0.5, 0.5, [0.5, 0.0], [0.0, 0.2]);
+/// assert!(c[0] >= 0.0 && c[0] <= 3.0);
+/// ```
 #[must_use]
 pub fn ewa<T: Texel, L: Layout>(
     sampler: &Sampler,

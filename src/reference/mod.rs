@@ -30,6 +30,15 @@ use crate::wrap::texel_space;
 
 /// Texel `(i, j)` of `level` after wrapping (SPEC section 2): the border colour
 /// where `ClampToBorder` sends a tap outside.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// let level = *t.geometry().level(0).unwrap();
+/// assert_eq!(reference::wrapped_texel(&Sampler::BILINEAR, &t, &level, -1, 0)[0], 1.0); // repeat: column 1
+/// ```
 #[inline]
 #[must_use]
 pub fn wrapped_texel<T: Texel, L: Layout>(
@@ -48,6 +57,10 @@ pub fn wrapped_texel<T: Texel, L: Layout>(
 
 /// `a + t (b - a)`, kept inside `[min(a, b), max(a, b)]` so rounding can
 /// never leave the convex hull (SPEC 8 item 2) and `a == b` gives `a` exactly.
+///
+/// ```
+/// assert_eq!(mipfilter::reference::lerp(1.0, 3.0, 0.25), 1.5);
+/// ```
 #[inline]
 #[must_use]
 pub fn lerp(a: f32, b: f32, t: f32) -> f32 {
@@ -55,6 +68,10 @@ pub fn lerp(a: f32, b: f32, t: f32) -> f32 {
 }
 
 /// Channel-wise [`lerp`].
+///
+/// ```
+/// assert_eq!(mipfilter::reference::lerp4([0.0; 4], [2.0; 4], 0.5), [1.0; 4]);
+/// ```
 #[inline]
 #[must_use]
 pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
@@ -62,6 +79,14 @@ pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 }
 
 /// Nearest on one level (SPEC section 1): texel `(floor(u W), floor(v H))`, wrapped.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(reference::nearest(&Sampler::NEAREST, &t, 0, 0.9, 0.1)[0], 1.0);
+/// ```
 #[must_use]
 pub fn nearest<T: Texel, L: Layout>(
     sampler: &Sampler,
@@ -117,6 +142,14 @@ pub fn bilinear_texel_space<T: Texel, L: Layout>(
 
 /// Bilinear on one level at normalised `(u, v)`: texel space `x = u W - 0.5`,
 /// `y = v H - 0.5` (SPEC section 1), then [`bilinear_texel_space`].
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(reference::bilinear(&Sampler::BILINEAR, &t, 0, 0.5, 0.5)[0], 1.5);
+/// ```
 #[must_use]
 pub fn bilinear<T: Texel, L: Layout>(
     sampler: &Sampler,
@@ -132,6 +165,14 @@ pub fn bilinear<T: Texel, L: Layout>(
 }
 
 /// One level with the given filter.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(reference::filter_level(&Sampler::TRILINEAR, &t, Filter::Nearest, 1, 0.2, 0.2)[0], 1.5);
+/// ```
 #[inline]
 #[must_use]
 pub fn filter_level<T: Texel, L: Layout>(
@@ -151,6 +192,15 @@ pub fn filter_level<T: Texel, L: Layout>(
 /// Filter at a lambda already biased and clamped (SPEC sections 5 and 6):
 /// magnification below or at 0; otherwise the mip mode picks one level or
 /// blends two by `f = lambda - floor(lambda)` (trilinear, with linear filters).
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// // Halfway between level 0 (bilinear 1.5 at the centre) and level 1 (1.5).
+/// assert_eq!(reference::sample_at_lambda(&Sampler::TRILINEAR, &t, 0.5, 0.5, 0.5)[0], 1.5);
+/// ```
 #[must_use]
 pub fn sample_at_lambda<T: Texel, L: Layout>(
     sampler: &Sampler,
@@ -170,6 +220,14 @@ pub fn sample_at_lambda<T: Texel, L: Layout>(
 
 /// The notes' `(u, v, d)` query: filter at LOD `lod` (bias and clamps applied;
 /// NaN reads as the coarsest allowed level).
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(reference::sample_lod(&Sampler::TRILINEAR, &t, 0.25, 0.25, 1.0)[0], 1.5);
+/// ```
 #[must_use]
 pub fn sample_lod<T: Texel, L: Layout>(
     sampler: &Sampler,
@@ -182,6 +240,14 @@ pub fn sample_lod<T: Texel, L: Layout>(
 }
 
 /// Filter at LOD 0: level 0 unless a bias or `min_lod` says otherwise.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(reference::sample(&Sampler::NEAREST, &t, 0.75, 0.75)[0], 3.0);
+/// ```
 #[must_use]
 pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
     sample_lod(sampler, texture, u, v, 0.0)
@@ -190,6 +256,18 @@ pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L
 /// The anisotropic filter of SPEC section 7 for a plan: `N` taps at the
 /// plan's lambda along its major axis, averaged with weights `1/N`, the result
 /// kept inside the taps' range.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// let s = Sampler::anisotropic(16.0);
+/// let plan = lod::anisotropic_plan(&s, [0.5, 0.0], [0.0, 0.25], 2, 2, 2);
+/// assert_eq!(plan.taps, 2);
+/// let c = reference::anisotropic_taps(&s, &t, 0.5, 0.5, &plan);
+/// assert!(c[0] >= 0.0 && c[0] <= 3.0);
+/// ```
 #[must_use]
 pub fn anisotropic_taps<T: Texel, L: Layout>(
     sampler: &Sampler,
@@ -220,6 +298,15 @@ pub fn anisotropic_taps<T: Texel, L: Layout>(
 /// Filter with LOD (and anisotropy) from the screen-space derivatives
 /// `ddx = (du/dx, dv/dx)`, `ddy = (du/dy, dv/dy)`: SPEC section 5 when
 /// `max_anisotropy` is 1, section 7 above it, EWA when the sampler asks.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// // A footprint of 2 texels: LOD 1, the 1x1 level.
+/// assert_eq!(reference::sample_grad(&Sampler::TRILINEAR, &t, 0.3, 0.3, [1.0, 0.0], [0.0, 1.0])[0], 1.5);
+/// ```
 #[must_use]
 pub fn sample_grad<T: Texel, L: Layout>(
     sampler: &Sampler,
