@@ -30,7 +30,7 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
 use single::filter_level1;
-use taps::{Bounds, Raw4, bilinear4, border_of, finish, finish4, nearest4, set_lane};
+use taps::{Bounds, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane};
 use wide::f32x4;
 
 /// One sample at a level choice, raw units.
@@ -241,6 +241,17 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
         Lods::Uniform(lod) => {
             // One level choice for the whole batch: resolved once.
             let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
+            if plan.all_nearest && plan.second.is_none() {
+                // Point sampling blends nothing: texels go straight out.
+                for (chunk, results) in out.chunks_mut(4).enumerate() {
+                    let (us, vs) = coordinates(chunk * 4);
+                    let samples = nearest4_by_sample(s, t, &plan.first, us, vs, plan.border);
+                    for (slot, raw) in results.iter_mut().zip(samples) {
+                        *slot = finish::<T>(raw, bounds);
+                    }
+                }
+                return;
+            }
             by_chunks::<T>(out, bounds, |start| {
                 let (us, vs) = coordinates(start);
                 filter4(s, t, &plan, us, vs)

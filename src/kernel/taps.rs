@@ -159,6 +159,33 @@ pub(crate) fn nearest4<T: Texel, L: Layout>(
     fetch4(texture, levels, &x, &y, border)
 }
 
+/// [`nearest4`] for four samples of one level, one RGBA `f32x4` (raw) per
+/// sample: no blend, so no channel-major detour and no transpose.
+#[inline(always)]
+pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    texture: &Texture<'_, T, L>,
+    levels: &LevelLanes,
+    u: f32x4,
+    v: f32x4,
+    border: Option<f32x4>,
+) -> [f32x4; 4] {
+    let (wrap_u, wrap_v) = sampler.wrap();
+    let i = floor_to_int(texel_space4(u, levels.width_f, f32x4::ZERO));
+    let j = floor_to_int(texel_space4(v, levels.height_f, f32x4::ZERO));
+    let x = column_taps::<L>(wrap_u, levels, i);
+    let y = row_taps::<L>(wrap_v, levels, j);
+    let local = (x.offset + y.offset).to_array();
+    let outside = (x.outside | y.outside).to_array();
+    let texels = texture.texels();
+    let texel = |k: usize| match border {
+        Some(colour) if outside[k] != 0 => colour,
+        // In bounds for every texture the crate builds or wraps; zero otherwise.
+        _ => texels.get(levels.offset[k] + local[k] as u32 as usize).copied().unwrap_or_else(T::zeroed).to_raw(),
+    };
+    [texel(0), texel(1), texel(2), texel(3)]
+}
+
 /// Bilinear on the lanes' levels (SPEC section 3). Lanes set in `nearest`
 /// (all bits) take the nearest texel instead: offset 0, weights 0, which is
 /// how a batch mixes the mag and min filters.
