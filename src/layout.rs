@@ -13,8 +13,8 @@
 //!   whole level-width apart, and a tile is 1 KiB of contiguous RGBA8: a
 //!   rotated or minified walk stays in few cache lines and pages. The tile
 //!   size was picked by measurement (BENCHMARKS.md, "Sampling on Tiled vs
-//!   Linear"): on a 4096x4096 texture 16x16 tiles were 1.5x faster than
-//!   row-major on the rotated-minified walk, 8x8 tiles 1.2x, 4x4 tiles slower;
+//!   Linear"): on a 4096x4096 texture 16x16 tiles were 1.56x faster than
+//!   row-major on the rotated-minified walk (8x8 tiles 1.28x, 4x4 1.05x);
 //!   no tile size helped the compute-bound patterns (magnified, ground
 //!   plane), where the Morton index math costs a few percent. Levels are
 //!   padded to whole tiles: a level smaller than 16x16 still takes 256

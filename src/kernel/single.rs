@@ -2,7 +2,7 @@
 //! channels blended together in one `f32x4`.
 
 use super::lanes::floor_to_int1;
-use super::taps::raw_border;
+use super::taps::border_of;
 use crate::layout::{Layout, Level};
 use crate::sampler::{Filter, Sampler};
 use crate::texel::Texel;
@@ -10,18 +10,19 @@ use crate::texture::Texture;
 use crate::wrap::texel_space;
 use wide::f32x4;
 
-/// Texel `(x, y)` of `level` in raw units, or the border colour for `None`.
+/// Texel `(x, y)` of `level` in raw units, or the border colour for `None`
+/// (wrapping gives `None` only under `ClampToBorder`, where `border` is set).
 #[inline(always)]
 fn texel<T: Texel, L: Layout>(
     texture: &Texture<'_, T, L>,
     level: &Level,
     x: Option<u32>,
     y: Option<u32>,
-    border: f32x4,
+    border: Option<f32x4>,
 ) -> f32x4 {
     match (x, y) {
         (Some(x), Some(y)) => texture.fetch(level, x, y).to_raw(),
-        _ => border,
+        _ => border.unwrap_or(f32x4::ZERO),
     }
 }
 
@@ -37,7 +38,8 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
 ) -> f32x4 {
     let level = texture.geometry().level_clamped(level);
     let (wrap_u, wrap_v) = sampler.wrap();
-    let border = raw_border::<T>(sampler);
+    // The border in raw units costs a division: only where it can be read.
+    let border = border_of::<T>(sampler);
     match filter {
         Filter::Nearest => {
             let i = floor_to_int1(texel_space(u, level.width, 0.0));

@@ -18,7 +18,7 @@ pub(crate) type Raw4 = [f32x4; 4];
 
 /// The border colour in raw units of `T`.
 #[inline(always)]
-pub(crate) fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
+fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
     f32x4::from(sampler.border()) / f32x4::from(T::RAW_SCALE)
 }
 
