@@ -22,7 +22,7 @@
 //!   `TiledN<2>` use far less memory.
 
 use crate::error::Error;
-use wide::i32x4;
+use wide::{i16x8, i32x4};
 
 /// The largest width or height supported (17 levels).
 pub const MAX_DIMENSION: u32 = 1 << 16;
@@ -325,7 +325,13 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
     #[inline(always)]
     fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
         let log2 = <Self as Layout>::TILE_LOG2;
-        (((y >> log2) * pitch) << (2 * log2)) | (spread4(y & i32x4::splat((1 << log2) - 1)) << 1)
+        let tile_row = y >> log2;
+        // From 4x4 tiles up, the tile row and the pitch (in tiles) are below
+        // 2^14, so one 16-bit multiply-add (`pmaddwd`; the high halves are 0)
+        // gives the product: SSE2 has no 32-bit multiply.
+        let tiles_before =
+            if log2 >= 2 { i16x8::dot(bytemuck::cast(tile_row), bytemuck::cast(pitch)) } else { tile_row * pitch };
+        (tiles_before << (2 * log2)) | (spread4(y & i32x4::splat((1 << log2) - 1)) << 1)
     }
 }
 

@@ -9,17 +9,36 @@ use crate::wrap::{COORD_LIMIT, Wrap};
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 
-/// `floor(x)` as integers, for finite `|x| <= 2^24` (what `texel_space4`
-/// gives): truncate, then step down where truncation went up. Cheaper than
-/// `f32x4::floor` without SSE4.1 and exact in this range.
-#[inline(always)]
-pub(crate) fn floor_to_int(x: f32x4) -> i32x4 {
-    let truncated = x.fast_trunc_int();
-    let went_up: i32x4 = cast(truncated.round_float().simd_gt(x));
-    truncated + went_up // the mask is -1 where truncation rounded up
+/// A tap index per lane, as an integer and as the same value in an `f32`
+/// (exact: `|index| <= 2^24 + 1`, and the float is only read where rounding
+/// the `+ 1` at 2^24 cannot matter, by clamping or comparing).
+#[derive(Clone, Copy)]
+pub(crate) struct Tap4 {
+    pub int: i32x4,
+    pub float: f32x4,
 }
 
-/// `floor(x)` for one finite `|x| <= 2^24`, the scalar twin of [`floor_to_int`].
+impl Tap4 {
+    /// The next tap, `index + 1`.
+    #[inline(always)]
+    pub(crate) fn next(self) -> Self {
+        Tap4 { int: self.int + i32x4::ONE, float: self.float + f32x4::ONE }
+    }
+}
+
+/// `floor(x)` for finite `|x| <= 2^24` (what `texel_space4` gives): truncate,
+/// then step down where truncation went up. Cheaper than `f32x4::floor`
+/// without SSE4.1 and exact in this range.
+#[inline(always)]
+pub(crate) fn floor4(x: f32x4) -> Tap4 {
+    let int = x.fast_trunc_int();
+    let float = int.round_float();
+    let went_up = float.simd_gt(x);
+    // The mask is -1 (all bits) where truncation rounded up.
+    Tap4 { int: int + cast::<f32x4, i32x4>(went_up), float: float - (went_up & f32x4::ONE) }
+}
+
+/// `floor(x)` for one finite `|x| <= 2^24`, the scalar twin of [`floor4`].
 #[inline(always)]
 pub(crate) fn floor_to_int1(x: f32) -> i32 {
     // The range makes the cast exact.
@@ -31,76 +50,140 @@ pub(crate) fn floor_to_int1(x: f32) -> i32 {
 #[inline(always)]
 pub(crate) fn texel_space4(u: f32x4, size: f32x4, offset: f32x4) -> f32x4 {
     let u = u.is_nan().select(f32x4::ZERO, u);
-    (u * size - offset).max(f32x4::splat(-COORD_LIMIT)).min(f32x4::splat(COORD_LIMIT))
+    // No NaN is left (size is finite and positive), so the plain min and max
+    // instructions give the clamp.
+    (u * size - offset).fast_max(f32x4::splat(-COORD_LIMIT)).fast_min(f32x4::splat(COORD_LIMIT))
+}
+
+/// One axis of the level each lane reads: its size in texels, and the
+/// derived values the wrap modes need.
+#[derive(Clone, Copy)]
+pub(crate) struct Axis4 {
+    pub size: i32x4,
+    pub size_f: f32x4,
+    pub last_f: f32x4,
+    pub inv_size: f32x4,
+}
+
+impl Axis4 {
+    #[inline(always)]
+    fn new(sizes: [u32; 4]) -> Self {
+        // Level sizes are at most 2^16: exact as i32 and f32.
+        let size_f = f32x4::from(sizes.map(|n| n as f32));
+        Axis4 {
+            size: i32x4::from(sizes.map(|n| n as i32)),
+            size_f,
+            last_f: size_f - f32x4::ONE,
+            inv_size: f32x4::ONE / size_f,
+        }
+    }
 }
 
 /// `i mod n` for `|i| <= 2^24 + 1`, `1 <= n <= 2^17`, through a float
 /// reciprocal: the quotient estimate is off by at most one, and one
 /// correction each way makes the remainder exact.
 #[inline(always)]
-fn rem_euclid4(i: i32x4, n: i32x4, inv_n: f32x4) -> i32x4 {
-    let quotient = floor_to_int(i.round_float() * inv_n);
-    let r = i - quotient * n;
+fn rem_euclid4(i: Tap4, n: i32x4, inv_n: f32x4) -> i32x4 {
+    let quotient = floor4(i.float * inv_n).int;
+    let r = i.int - quotient * n;
     let r = r + (n & r.simd_lt(i32x4::ZERO));
     r - (n & r.simd_ge(n))
 }
 
-/// The wrapped index of tap `i` on axes of `n` texels, and a mask of the
-/// lanes that read the border colour instead (SPEC section 2, Vulkan).
+/// `r + 1` for `0 <= r < n`, wrapped back to 0 at `n`.
 #[inline(always)]
-pub(crate) fn wrap4(mode: Wrap, i: i32x4, n: i32x4, inv_n: f32x4) -> (i32x4, i32x4) {
-    let last = n - i32x4::ONE;
+fn next_mod(r: i32x4, n: i32x4) -> i32x4 {
+    let next = r + i32x4::ONE;
+    !next.simd_eq(n) & next
+}
+
+/// A wrapped tap per lane: the in-range index, and a mask of the lanes that
+/// read the border colour instead (SPEC section 2, Vulkan).
+#[derive(Clone, Copy)]
+pub(crate) struct Wrapped {
+    pub index: i32x4,
+    pub outside: i32x4,
+}
+
+/// Fold a remainder modulo `2n` into `[0, n)`, mirroring its upper half.
+#[inline(always)]
+fn fold(t: i32x4, n: i32x4) -> Wrapped {
+    let mirrored = (n + n - i32x4::ONE) - t; // 2n - 1 - t
+    Wrapped { index: t.simd_ge(n).select(mirrored, t), outside: i32x4::ZERO }
+}
+
+/// The clamp modes clamp in the float domain (`minps`/`maxps`; SSE2 has no
+/// 32-bit integer min or max): the values are integers below 2^24 and the
+/// clamped ones below 2^16, so it is exact.
+#[inline(always)]
+fn clamp_to_edge(tap: Tap4, axis: &Axis4) -> i32x4 {
+    tap.float.fast_max(f32x4::ZERO).fast_min(axis.last_f).fast_trunc_int()
+}
+
+/// Tap `tap` wrapped on `axis` by `mode`.
+#[inline(always)]
+pub(crate) fn wrap4(mode: Wrap, tap: Tap4, axis: &Axis4) -> Wrapped {
+    let inside = |index| Wrapped { index, outside: i32x4::ZERO };
     match mode {
-        Wrap::Repeat => (rem_euclid4(i, n, inv_n), i32x4::ZERO),
+        Wrap::Repeat => inside(rem_euclid4(tap, axis.size, axis.inv_size)),
         Wrap::MirroredRepeat => {
-            let t = rem_euclid4(i, n + n, inv_n * f32x4::splat(0.5));
-            let mirrored = (n + last) - t; // 2n - 1 - t
-            (t.simd_ge(n).select(mirrored, t), i32x4::ZERO)
+            fold(rem_euclid4(tap, axis.size + axis.size, axis.inv_size * f32x4::splat(0.5)), axis.size)
         }
-        Wrap::ClampToEdge => (i.max(i32x4::ZERO).min(last), i32x4::ZERO),
+        Wrap::ClampToEdge => inside(clamp_to_edge(tap, axis)),
         Wrap::ClampToBorder => {
-            let outside = i.simd_lt(i32x4::ZERO) | i.simd_ge(n);
-            (i.max(i32x4::ZERO).min(last), outside)
+            let outside = tap.float.simd_lt(f32x4::ZERO) | tap.float.simd_ge(axis.size_f);
+            Wrapped { index: clamp_to_edge(tap, axis), outside: cast(outside) }
         }
         Wrap::MirrorClampToEdge => {
             // mirror(i) = i for i >= 0, -(1 + i) = !i otherwise.
-            let mirrored: i32x4 = i ^ (i >> 31_i32);
-            (mirrored.min(last), i32x4::ZERO)
+            let mirrored = tap.int ^ (tap.int >> 31_i32);
+            inside(mirrored.round_float().fast_min(axis.last_f).fast_trunc_int())
         }
+    }
+}
+
+/// Taps `tap` and `tap + 1` wrapped on `axis` (a bilinear pair): the
+/// periodic modes derive the second from the first's remainder, one
+/// division for both (as `Wrap::apply_pair` does).
+#[inline(always)]
+pub(crate) fn wrap_pair4(mode: Wrap, tap: Tap4, axis: &Axis4) -> [Wrapped; 2] {
+    let inside = |index| Wrapped { index, outside: i32x4::ZERO };
+    match mode {
+        Wrap::Repeat => {
+            let first = rem_euclid4(tap, axis.size, axis.inv_size);
+            [inside(first), inside(next_mod(first, axis.size))]
+        }
+        Wrap::MirroredRepeat => {
+            let period = axis.size + axis.size;
+            let first = rem_euclid4(tap, period, axis.inv_size * f32x4::splat(0.5));
+            [fold(first, axis.size), fold(next_mod(first, period), axis.size)]
+        }
+        _ => [wrap4(mode, tap, axis), wrap4(mode, tap.next(), axis)],
     }
 }
 
 /// The parameters of the level each lane reads.
 #[derive(Clone, Copy)]
 pub(crate) struct LevelLanes {
-    pub width: i32x4,
-    pub height: i32x4,
-    pub width_f: f32x4,
-    pub height_f: f32x4,
-    pub inv_width: f32x4,
-    pub inv_height: f32x4,
+    pub columns: Axis4,
+    pub rows: Axis4,
     pub pitch: i32x4,
     pub offset: [usize; 4],
+    /// Every lane reads the same level.
+    pub shared: bool,
 }
 
 impl LevelLanes {
     /// Lane `k` reads `levels[k]`.
     #[inline(always)]
-    pub(crate) fn new(levels: [&Level; 4]) -> Self {
-        // Level sizes are at most 2^16 and pitches at most 2^16: exact as i32/f32.
-        let width = levels.map(|l| l.width as i32);
-        let height = levels.map(|l| l.height as i32);
-        let width_f = levels.map(|l| l.width as f32);
-        let height_f = levels.map(|l| l.height as f32);
+    pub(crate) fn new(levels: [&Level; 4], shared: bool) -> Self {
         LevelLanes {
-            width: i32x4::from(width),
-            height: i32x4::from(height),
-            width_f: f32x4::from(width_f),
-            height_f: f32x4::from(height_f),
-            inv_width: f32x4::ONE / f32x4::from(width_f),
-            inv_height: f32x4::ONE / f32x4::from(height_f),
+            columns: Axis4::new(levels.map(|l| l.width)),
+            rows: Axis4::new(levels.map(|l| l.height)),
+            // Pitches are at most 2^16: exact as i32.
             pitch: i32x4::from(levels.map(|l| l.pitch as i32)),
             offset: levels.map(|l| l.offset),
+            shared,
         }
     }
 
@@ -108,7 +191,7 @@ impl LevelLanes {
     #[inline(always)]
     pub(crate) fn splat(geometry: &Geometry, index: usize) -> Self {
         let level = geometry.level_clamped(index);
-        Self::new([level; 4])
+        Self::new([level; 4], true)
     }
 
     /// Lane `k` reads level `indices[k]` of `geometry` (each clamped).
@@ -117,7 +200,7 @@ impl LevelLanes {
         if indices[1..].iter().all(|&i| i == indices[0]) {
             return Self::splat(geometry, indices[0]);
         }
-        Self::new(indices.map(|i| geometry.level_clamped(i)))
+        Self::new(indices.map(|i| geometry.level_clamped(i)), false)
     }
 }
 
@@ -142,7 +225,8 @@ mod tests {
                     let i = (centre + delta).clamp(-limit - 1, limit + 1) as i32;
                     let lanes = i32x4::from([i, i.saturating_add(1), i.saturating_sub(n as i32), -i]);
                     let inv = f32x4::splat(1.0 / n as f32);
-                    let got = rem_euclid4(lanes, i32x4::splat(n as i32), inv).to_array();
+                    let tap = Tap4 { int: lanes, float: lanes.round_float() };
+                    let got = rem_euclid4(tap, i32x4::splat(n as i32), inv).to_array();
                     let want = lanes.to_array().map(|x| x.rem_euclid(n as i32));
                     assert_eq!(got, want, "n = {n}, lanes {:?}", lanes.to_array());
                     checked += 1;
@@ -153,7 +237,7 @@ mod tests {
     }
 
     #[test]
-    fn floor_to_int_matches_floor() {
+    fn floor4_matches_floor() {
         for x in [
             -16_777_216.0f32,
             -2.5,
@@ -169,8 +253,9 @@ mod tests {
             8_388_607.5,
             16_777_216.0,
         ] {
-            let got = floor_to_int(f32x4::splat(x)).to_array()[0];
-            assert_eq!(got, libm::floorf(x) as i32, "{x}");
+            let got = floor4(f32x4::splat(x));
+            assert_eq!(got.int.to_array()[0], libm::floorf(x) as i32, "{x}");
+            assert_eq!(got.float.to_array()[0], libm::floorf(x), "{x}");
             assert_eq!(floor_to_int1(x), libm::floorf(x) as i32, "{x}");
         }
     }

@@ -30,7 +30,10 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
 use single::filter_level1;
-use taps::{Bounds, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane};
+use taps::{
+    Bounds, LaneLevels, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane,
+    with_source,
+};
 use wide::f32x4;
 
 /// One sample at a level choice, raw units.
@@ -150,11 +153,11 @@ impl LanePlan {
 #[inline]
 fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LanePlan, u: f32x4, v: f32x4) -> Raw4 {
     let level = |levels: &LevelLanes| {
-        if plan.all_nearest {
-            nearest4(s, t, levels, u, v, plan.border)
+        with_source!(t, levels, |source| if plan.all_nearest {
+            nearest4::<T, L>(s, &source, levels, u, v, plan.border)
         } else {
-            bilinear4(s, t, levels, u, v, plan.nearest_lanes, plan.border)
-        }
+            bilinear4::<T, L>(s, &source, levels, u, v, plan.nearest_lanes, plan.border)
+        })
     };
     let first = level(&plan.first);
     let Some((next, weights)) = &plan.second else {
@@ -243,13 +246,15 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
             let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
             if plan.all_nearest && plan.second.is_none() {
                 // Point sampling blends nothing: texels go straight out.
-                for (chunk, results) in out.chunks_mut(4).enumerate() {
-                    let (us, vs) = coordinates(chunk * 4);
-                    let samples = nearest4_by_sample(s, t, &plan.first, us, vs, plan.border);
-                    for (slot, raw) in results.iter_mut().zip(samples) {
-                        *slot = finish::<T>(raw, bounds);
+                with_source!(t, &plan.first, |source| {
+                    for (chunk, results) in out.chunks_mut(4).enumerate() {
+                        let (us, vs) = coordinates(chunk * 4);
+                        let samples = nearest4_by_sample::<T, L>(s, &source, &plan.first, us, vs, plan.border);
+                        for (slot, raw) in results.iter_mut().zip(samples) {
+                            *slot = finish::<T>(raw, bounds);
+                        }
                     }
-                }
+                });
                 return;
             }
             by_chunks::<T>(out, bounds, |start| {

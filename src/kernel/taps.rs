@@ -4,11 +4,10 @@
 //! (`Texel::to_raw_lanes`); `finish4` scales them to linear light, clamps the
 //! 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
-use super::lanes::{LevelLanes, floor_to_int, texel_space4, wrap4};
+use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use crate::layout::Layout;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
-use crate::texture::Texture;
 use crate::wrap::Wrap;
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
@@ -56,7 +55,7 @@ impl Bounds {
 pub(crate) fn finish<T: Texel>(raw: f32x4, bounds: Bounds) -> [f32; 4] {
     let linear = raw * f32x4::from(T::RAW_SCALE);
     match bounds.0 {
-        Some((low, high)) => linear.max(low).min(high).to_array(),
+        Some((low, high)) => linear.fast_max(low).fast_min(high).to_array(),
         None => linear.to_array(),
     }
 }
@@ -69,7 +68,7 @@ pub(crate) fn finish4<T: Texel>(raw: Raw4, bounds: Bounds) -> [f32x4; 4] {
     for c in 0..4 {
         let linear = raw[c] * f32x4::splat(scale[c]);
         channels[c] = match bounds.channel(c) {
-            Some((low, high)) => linear.max(low).min(high),
+            Some((low, high)) => linear.fast_max(low).fast_min(high),
             None => linear,
         };
     }
@@ -94,35 +93,73 @@ struct AxisTaps {
 }
 
 #[inline(always)]
-fn column_taps<L: Layout>(mode: Wrap, levels: &LevelLanes, i: i32x4) -> AxisTaps {
-    let (x, outside) = wrap4(mode, i, levels.width, levels.inv_width);
-    AxisTaps { offset: L::column_offset4(x), outside }
+fn columns<L: Layout>(x: Wrapped) -> AxisTaps {
+    AxisTaps { offset: L::column_offset4(x.index), outside: x.outside }
 }
 
 #[inline(always)]
-fn row_taps<L: Layout>(mode: Wrap, levels: &LevelLanes, j: i32x4) -> AxisTaps {
-    let (y, outside) = wrap4(mode, j, levels.height, levels.inv_height);
-    AxisTaps { offset: L::row_offset4(levels.pitch, y), outside }
+fn rows<L: Layout>(levels: &LevelLanes, y: Wrapped) -> AxisTaps {
+    AxisTaps { offset: L::row_offset4(levels.pitch, y.index), outside: y.outside }
 }
+
+/// Where four lanes read their texels, by offset within their level.
+pub(crate) trait Source<T> {
+    fn texel(&self, lane: usize, local: u32) -> T;
+}
+
+/// Every lane reads one level: the storage from that level's first texel on,
+/// so a tap is one bounds-checked load with no per-lane offset.
+#[derive(Clone, Copy)]
+pub(crate) struct OneLevel<'a, T>(pub &'a [T]);
+
+impl<T: Texel> Source<T> for OneLevel<'_, T> {
+    #[inline(always)]
+    fn texel(&self, _lane: usize, local: u32) -> T {
+        // In bounds for every texture the crate builds or wraps (a wrapped
+        // texel of a level inside the checked storage); zero otherwise.
+        self.0.get(local as usize).copied().unwrap_or_else(T::zeroed)
+    }
+}
+
+/// Each lane reads its own level (`offsets[k]` is lane `k`'s first texel).
+#[derive(Clone, Copy)]
+pub(crate) struct LaneLevels<'a, T> {
+    pub texels: &'a [T],
+    pub offsets: [usize; 4],
+}
+
+impl<T: Texel> Source<T> for LaneLevels<'_, T> {
+    #[inline(always)]
+    fn texel(&self, lane: usize, local: u32) -> T {
+        // As for `OneLevel`.
+        self.texels.get(self.offsets[lane & 3] + local as usize).copied().unwrap_or_else(T::zeroed)
+    }
+}
+
+/// Run `$body` with `$source` bound to the cheapest [`Source`] for the lanes'
+/// levels (one monomorphised copy each).
+macro_rules! with_source {
+    ($texture:expr, $levels:expr, |$source:ident| $body:expr) => {{
+        let levels: &LevelLanes = $levels;
+        let texels = $texture.texels();
+        if levels.shared {
+            let $source = OneLevel(texels.get(levels.offset[0]..).unwrap_or(&[]));
+            $body
+        } else {
+            let $source = LaneLevels { texels, offsets: levels.offset };
+            $body
+        }
+    }};
+}
+pub(crate) use with_source;
 
 /// The raw texels at column `x`, row `y` of the lanes' levels, channel-major;
 /// lanes outside the texture (ClampToBorder) read `border`.
 #[inline(always)]
-fn fetch4<T: Texel, L: Layout>(
-    texture: &Texture<'_, T, L>,
-    levels: &LevelLanes,
-    x: &AxisTaps,
-    y: &AxisTaps,
-    border: Option<f32x4>,
-) -> Raw4 {
+fn fetch4<T: Texel>(source: &impl Source<T>, x: &AxisTaps, y: &AxisTaps, border: Option<f32x4>) -> Raw4 {
     // Local offsets are u32 values (a level holds at most 2^32 texels).
     let local = (x.offset + y.offset).to_array();
-    let texels = texture.texels();
-    let texel = |k: usize| {
-        // In bounds for every texture the crate builds or wraps (a wrapped
-        // texel of a level inside the checked storage); zero otherwise.
-        texels.get(levels.offset[k] + local[k] as u32 as usize).copied().unwrap_or_else(T::zeroed)
-    };
+    let texel = |k: usize| source.texel(k, local[k] as u32);
     let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]);
     match border {
         None => raw,
@@ -141,22 +178,27 @@ pub(crate) fn border_of<T: Texel>(sampler: &Sampler) -> Option<f32x4> {
     (wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler))
 }
 
-/// Nearest on the lanes' levels (SPEC section 1): texel `floor(u W), floor(v H)`.
+/// The nearest taps of four samples (SPEC section 1): texel `floor(u W), floor(v H)`.
+#[inline(always)]
+fn nearest_taps<L: Layout>(sampler: &Sampler, levels: &LevelLanes, u: f32x4, v: f32x4) -> (AxisTaps, AxisTaps) {
+    let (wrap_u, wrap_v) = sampler.wrap();
+    let i = floor4(texel_space4(u, levels.columns.size_f, f32x4::ZERO));
+    let j = floor4(texel_space4(v, levels.rows.size_f, f32x4::ZERO));
+    (columns::<L>(wrap4(wrap_u, i, &levels.columns)), rows::<L>(levels, wrap4(wrap_v, j, &levels.rows)))
+}
+
+/// Nearest on the lanes' levels, channel-major.
 #[inline(always)]
 pub(crate) fn nearest4<T: Texel, L: Layout>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    source: &impl Source<T>,
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,
     border: Option<f32x4>,
 ) -> Raw4 {
-    let (wrap_u, wrap_v) = sampler.wrap();
-    let i = floor_to_int(texel_space4(u, levels.width_f, f32x4::ZERO));
-    let j = floor_to_int(texel_space4(v, levels.height_f, f32x4::ZERO));
-    let x = column_taps::<L>(wrap_u, levels, i);
-    let y = row_taps::<L>(wrap_v, levels, j);
-    fetch4(texture, levels, &x, &y, border)
+    let (x, y) = nearest_taps::<L>(sampler, levels, u, v);
+    fetch4(source, &x, &y, border)
 }
 
 /// [`nearest4`] for four samples of one level, one RGBA `f32x4` (raw) per
@@ -164,24 +206,18 @@ pub(crate) fn nearest4<T: Texel, L: Layout>(
 #[inline(always)]
 pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    source: &impl Source<T>,
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,
     border: Option<f32x4>,
 ) -> [f32x4; 4] {
-    let (wrap_u, wrap_v) = sampler.wrap();
-    let i = floor_to_int(texel_space4(u, levels.width_f, f32x4::ZERO));
-    let j = floor_to_int(texel_space4(v, levels.height_f, f32x4::ZERO));
-    let x = column_taps::<L>(wrap_u, levels, i);
-    let y = row_taps::<L>(wrap_v, levels, j);
+    let (x, y) = nearest_taps::<L>(sampler, levels, u, v);
     let local = (x.offset + y.offset).to_array();
     let outside = (x.outside | y.outside).to_array();
-    let texels = texture.texels();
     let texel = |k: usize| match border {
         Some(colour) if outside[k] != 0 => colour,
-        // In bounds for every texture the crate builds or wraps; zero otherwise.
-        _ => texels.get(levels.offset[k] + local[k] as u32 as usize).copied().unwrap_or_else(T::zeroed).to_raw(),
+        _ => source.texel(k, local[k] as u32).to_raw(),
     };
     [texel(0), texel(1), texel(2), texel(3)]
 }
@@ -192,7 +228,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
 #[inline(always)]
 pub(crate) fn bilinear4<T: Texel, L: Layout>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    source: &impl Source<T>,
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,
@@ -201,20 +237,18 @@ pub(crate) fn bilinear4<T: Texel, L: Layout>(
 ) -> Raw4 {
     let (wrap_u, wrap_v) = sampler.wrap();
     let offset = nearest.select(f32x4::ZERO, f32x4::splat(0.5));
-    let x = texel_space4(u, levels.width_f, offset);
-    let y = texel_space4(v, levels.height_f, offset);
-    let (i0, j0) = (floor_to_int(x), floor_to_int(y));
+    let x = texel_space4(u, levels.columns.size_f, offset);
+    let y = texel_space4(v, levels.rows.size_f, offset);
+    let (i0, j0) = (floor4(x), floor4(y));
     // Fractions exactly as the reference: x - floor(x).
-    let a = nearest.select(f32x4::ZERO, x - i0.round_float());
-    let b = nearest.select(f32x4::ZERO, y - j0.round_float());
-    let x0 = column_taps::<L>(wrap_u, levels, i0);
-    let x1 = column_taps::<L>(wrap_u, levels, i0 + i32x4::ONE);
-    let y0 = row_taps::<L>(wrap_v, levels, j0);
-    let y1 = row_taps::<L>(wrap_v, levels, j0 + i32x4::ONE);
-    let t00 = fetch4(texture, levels, &x0, &y0, border);
-    let t10 = fetch4(texture, levels, &x1, &y0, border);
-    let t01 = fetch4(texture, levels, &x0, &y1, border);
-    let t11 = fetch4(texture, levels, &x1, &y1, border);
+    let a = nearest.select(f32x4::ZERO, x - i0.float);
+    let b = nearest.select(f32x4::ZERO, y - j0.float);
+    let [x0, x1] = wrap_pair4(wrap_u, i0, &levels.columns).map(columns::<L>);
+    let [y0, y1] = wrap_pair4(wrap_v, j0, &levels.rows).map(|w| rows::<L>(levels, w));
+    let t00 = fetch4(source, &x0, &y0, border);
+    let t10 = fetch4(source, &x1, &y0, border);
+    let t01 = fetch4(source, &x0, &y1, border);
+    let t11 = fetch4(source, &x1, &y1, border);
     // Single-channel formats without a border keep their constant channels.
     let blended = if T::CHANNELS == 1 && border.is_none() { 1 } else { 4 };
     let mut out = t00;
