@@ -153,10 +153,10 @@ impl LanePlan {
 #[inline]
 fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LanePlan, u: f32x4, v: f32x4) -> Raw4 {
     let level = |levels: &LevelLanes| {
-        with_source!(t, levels, |source| if plan.all_nearest {
-            nearest4::<T, L>(s, &source, levels, u, v, plan.border)
+        with_source!(t, levels, plan.border, |source, BORDER| if plan.all_nearest {
+            nearest4::<T, L, BORDER>(s, &source, levels, u, v, plan.border)
         } else {
-            bilinear4::<T, L>(s, &source, levels, u, v, plan.nearest_lanes, plan.border)
+            bilinear4::<T, L, BORDER>(s, &source, levels, u, v, plan.nearest_lanes, plan.border)
         })
     };
     let first = level(&plan.first);
@@ -246,10 +246,10 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
             let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
             if plan.all_nearest && plan.second.is_none() {
                 // Point sampling blends nothing: texels go straight out.
-                with_source!(t, &plan.first, |source| {
+                with_source!(t, &plan.first, plan.border, |source, BORDER| {
                     for (chunk, results) in out.chunks_mut(4).enumerate() {
                         let (us, vs) = coordinates(chunk * 4);
-                        let samples = nearest4_by_sample::<T, L>(s, &source, &plan.first, us, vs, plan.border);
+                        let samples = nearest4_by_sample::<T, L, BORDER>(s, &source, &plan.first, us, vs, plan.border);
                         for (slot, raw) in results.iter_mut().zip(samples) {
                             *slot = finish::<T>(raw, bounds);
                         }

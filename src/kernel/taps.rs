@@ -137,17 +137,36 @@ impl<T: Texel> Source<T> for LaneLevels<'_, T> {
 }
 
 /// Run `$body` with `$source` bound to the cheapest [`Source`] for the lanes'
-/// levels (one monomorphised copy each).
+/// levels, and the const `$border` to whether a wrap mode can read the
+/// border colour: one monomorphised copy each, so the common case carries
+/// neither per-lane level offsets nor border selects.
 macro_rules! with_source {
-    ($texture:expr, $levels:expr, |$source:ident| $body:expr) => {{
+    ($texture:expr, $levels:expr, $border_colour:expr, |$source:ident, $border:ident| $body:expr) => {{
         let levels: &LevelLanes = $levels;
         let texels = $texture.texels();
-        if levels.shared {
-            let $source = OneLevel(texels.get(levels.offset[0]..).unwrap_or(&[]));
-            $body
-        } else {
-            let $source = LaneLevels { texels, offsets: levels.offset };
-            $body
+        let shared = OneLevel(texels.get(levels.offset[0]..).unwrap_or(&[]));
+        let lanes = LaneLevels { texels, offsets: levels.offset };
+        match (levels.shared, $border_colour.is_some()) {
+            (true, false) => {
+                const $border: bool = false;
+                let $source = shared;
+                $body
+            }
+            (true, true) => {
+                const $border: bool = true;
+                let $source = shared;
+                $body
+            }
+            (false, false) => {
+                const $border: bool = false;
+                let $source = lanes;
+                $body
+            }
+            (false, true) => {
+                const $border: bool = true;
+                let $source = lanes;
+                $body
+            }
         }
     }};
 }
@@ -156,18 +175,23 @@ pub(crate) use with_source;
 /// The raw texels at column `x`, row `y` of the lanes' levels, channel-major;
 /// lanes outside the texture (ClampToBorder) read `border`.
 #[inline(always)]
-fn fetch4<T: Texel>(source: &impl Source<T>, x: &AxisTaps, y: &AxisTaps, border: Option<f32x4>) -> Raw4 {
+fn fetch4<T: Texel, const BORDER: bool>(
+    source: &impl Source<T>,
+    x: &AxisTaps,
+    y: &AxisTaps,
+    border: Option<f32x4>,
+) -> Raw4 {
     // Local offsets are u32 values (a level holds at most 2^32 texels).
     let local = (x.offset + y.offset).to_array();
     let texel = |k: usize| source.texel(k, local[k] as u32);
     let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]);
     match border {
-        None => raw,
-        Some(border) => {
+        Some(border) if BORDER => {
             let outside: f32x4 = cast(x.outside | y.outside);
             let colour = border.to_array();
             [0, 1, 2, 3].map(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
         }
+        _ => raw,
     }
 }
 
@@ -189,7 +213,7 @@ fn nearest_taps<L: Layout>(sampler: &Sampler, levels: &LevelLanes, u: f32x4, v: 
 
 /// Nearest on the lanes' levels, channel-major.
 #[inline(always)]
-pub(crate) fn nearest4<T: Texel, L: Layout>(
+pub(crate) fn nearest4<T: Texel, L: Layout, const BORDER: bool>(
     sampler: &Sampler,
     source: &impl Source<T>,
     levels: &LevelLanes,
@@ -198,13 +222,13 @@ pub(crate) fn nearest4<T: Texel, L: Layout>(
     border: Option<f32x4>,
 ) -> Raw4 {
     let (x, y) = nearest_taps::<L>(sampler, levels, u, v);
-    fetch4(source, &x, &y, border)
+    fetch4::<T, BORDER>(source, &x, &y, border)
 }
 
 /// [`nearest4`] for four samples of one level, one RGBA `f32x4` (raw) per
 /// sample: no blend, so no channel-major detour and no transpose.
 #[inline(always)]
-pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
+pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
     sampler: &Sampler,
     source: &impl Source<T>,
     levels: &LevelLanes,
@@ -216,7 +240,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
     let local = (x.offset + y.offset).to_array();
     let outside = (x.outside | y.outside).to_array();
     let texel = |k: usize| match border {
-        Some(colour) if outside[k] != 0 => colour,
+        Some(colour) if BORDER && outside[k] != 0 => colour,
         _ => source.texel(k, local[k] as u32).to_raw(),
     };
     [texel(0), texel(1), texel(2), texel(3)]
@@ -226,7 +250,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout>(
 /// (all bits) take the nearest texel instead: offset 0, weights 0, which is
 /// how a batch mixes the mag and min filters.
 #[inline(always)]
-pub(crate) fn bilinear4<T: Texel, L: Layout>(
+pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     sampler: &Sampler,
     source: &impl Source<T>,
     levels: &LevelLanes,
@@ -245,12 +269,12 @@ pub(crate) fn bilinear4<T: Texel, L: Layout>(
     let b = nearest.select(f32x4::ZERO, y - j0.float);
     let [x0, x1] = wrap_pair4(wrap_u, i0, &levels.columns).map(columns::<L>);
     let [y0, y1] = wrap_pair4(wrap_v, j0, &levels.rows).map(|w| rows::<L>(levels, w));
-    let t00 = fetch4(source, &x0, &y0, border);
-    let t10 = fetch4(source, &x1, &y0, border);
-    let t01 = fetch4(source, &x0, &y1, border);
-    let t11 = fetch4(source, &x1, &y1, border);
+    let t00 = fetch4::<T, BORDER>(source, &x0, &y0, border);
+    let t10 = fetch4::<T, BORDER>(source, &x1, &y0, border);
+    let t01 = fetch4::<T, BORDER>(source, &x0, &y1, border);
+    let t11 = fetch4::<T, BORDER>(source, &x1, &y1, border);
     // Single-channel formats without a border keep their constant channels.
-    let blended = if T::CHANNELS == 1 && border.is_none() { 1 } else { 4 };
+    let blended = if T::CHANNELS == 1 && !BORDER { 1 } else { 4 };
     let mut out = t00;
     for c in 0..blended {
         let top = a.mul_add(t10[c] - t00[c], t00[c]);
