@@ -9,7 +9,7 @@ use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
-use wide::{f32x4, i32x4};
+use wide::{f32x4, i16x8, i32x4, u8x16};
 
 /// How colour and alpha are averaged when mip levels are generated.
 ///
@@ -220,13 +220,22 @@ pod_texel!(
 
 const INV_255: f32 = 1.0 / 255.0;
 
+/// Four bytes widened to four `f32` lanes: two unpacks with zero
+/// (`punpcklbw`), one conversion; what `Rgba8::to_raw` costs per texel.
+#[inline(always)]
+fn bytes_to_lanes(bytes: [u8; 4]) -> f32x4 {
+    let word: u8x16 = bytemuck::cast(i32x4::from([i32::from_le_bytes(bytes), 0, 0, 0]));
+    let halves: u8x16 = bytemuck::cast(i16x8::from_u8x16_low(word));
+    bytemuck::cast::<i16x8, i32x4>(i16x8::from_u8x16_low(halves)).round_float()
+}
+
 impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [INV_255; 4];
     const UNIT_RANGE: bool = true;
     #[inline]
     fn to_raw(self) -> f32x4 {
-        i32x4::from(self.0.map(i32::from)).round_float()
+        bytes_to_lanes(self.0)
     }
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
