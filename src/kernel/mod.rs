@@ -163,12 +163,7 @@ fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LaneP
     let Some((next, weights)) = &plan.second else {
         return first;
     };
-    let second = level(next);
-    let mut out = first;
-    for c in 0..4 {
-        out[c] = weights.mul_add(second[c] - first[c], first[c]);
-    }
-    out
+    blend_levels(first, level(next), *weights)
 }
 
 /// The anisotropic gather (SPEC section 7): the plan's `N` taps along the
@@ -257,10 +252,14 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                 });
                 return;
             }
-            by_chunks::<T>(out, bounds, |start| {
-                let (us, vs) = coordinates(start);
-                filter4(s, t, &plan, us, vs)
-            });
+            // The rest of the dispatch hoisted out of the loop too.
+            let batch = match (plan.border.is_some(), plan.all_nearest) {
+                (false, false) => uniform_batch::<T, L, false, false>,
+                (false, true) => uniform_batch::<T, L, false, true>,
+                (true, false) => uniform_batch::<T, L, true, false>,
+                (true, true) => uniform_batch::<T, L, true, true>,
+            };
+            batch(s, t, &plan, u, v, out, bounds);
         }
         Lods::PerSample(lod) => {
             // Neighbouring chunks often share their LODs: keep the last plan.
@@ -286,21 +285,72 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     }
 }
 
+/// The batch loop when every sample shares one level choice (a uniform
+/// LOD): border reads and the filter fixed at compile time, each level read
+/// through its own slice, and the per-lane nearest masks gone (all lanes
+/// filter alike).
+fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    plan: &LanePlan,
+    u: &[f32],
+    v: &[f32],
+    out: &mut [[f32; 4]],
+    bounds: Bounds,
+) {
+    let source = |levels: &LevelLanes| OneLevel(t.texels().get(levels.offset[0]..).unwrap_or(&[]));
+    let level = |source: &OneLevel<'_, T>, levels: &LevelLanes, us: f32x4, vs: f32x4| {
+        one_level4::<T, L, BORDER, NEAREST>(s, source, levels, us, vs, plan.border)
+    };
+    let first = source(&plan.first);
+    let second = plan.second.map(|(levels, weights)| (source(&levels), levels, weights));
+    by_chunks::<T>(out, bounds, |start| {
+        let (us, vs) = (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
+        let near = level(&first, &plan.first, us, vs);
+        match &second {
+            None => near,
+            Some((source, levels, weights)) => blend_levels(near, level(source, levels, us, vs), *weights),
+        }
+    });
+}
+
+/// Nearest or bilinear, fixed at compile time, on one level for every lane.
+#[inline(always)]
+fn one_level4<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
+    s: &Sampler,
+    source: &OneLevel<'_, T>,
+    levels: &LevelLanes,
+    u: f32x4,
+    v: f32x4,
+    border: Option<f32x4>,
+) -> Raw4 {
+    if NEAREST {
+        nearest4::<T, L, BORDER>(s, source, levels, u, v, border)
+    } else {
+        bilinear4::<T, L, BORDER>(s, source, levels, u, v, f32x4::ZERO, border)
+    }
+}
+
+/// `first` blended towards `second` by `weights`, per channel.
+#[inline(always)]
+fn blend_levels(first: Raw4, second: Raw4, weights: f32x4) -> Raw4 {
+    let mut out = first;
+    for c in 0..4 {
+        out[c] = weights.mul_add(second[c] - first[c], first[c]);
+    }
+    out
+}
+
 /// Fill `out` four samples at a time from `chunk(start)` (raw, channel-major).
+/// One call site for `chunk`, so it inlines into the loop.
 #[inline(always)]
 fn by_chunks<T: Texel>(out: &mut [[f32; 4]], bounds: Bounds, mut chunk: impl FnMut(usize) -> Raw4) {
-    let mut chunks = out.chunks_exact_mut(4);
-    let mut start = 0;
-    for results in &mut chunks {
-        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start), bounds));
-        results.copy_from_slice(&samples);
-        start += 4;
-    }
-    let rest = chunks.into_remainder();
-    if !rest.is_empty() {
-        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(start), bounds));
-        let len = rest.len();
-        rest.copy_from_slice(&samples[..len]);
+    for (index, results) in out.chunks_mut(4).enumerate() {
+        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(index * 4), bounds));
+        match results {
+            [a, b, c, d] => [*a, *b, *c, *d] = samples,
+            rest => rest.copy_from_slice(&samples[..rest.len()]),
+        }
     }
 }
 
