@@ -59,6 +59,19 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod_batch", q)?;
     }
+    // Runs of one LOD (17 long, past the uniform-loop threshold, not a
+    // multiple of four) between mixed stretches: both batch loops, and the
+    // switch between them.
+    let long = 3 * 17 + n;
+    let at = |k: usize| &queries[k % n];
+    let run_lod = |k: usize| if k < 3 * 17 { queries[(k / 17) % n].lod } else { at(k).lod };
+    let (u2, v2): (Vec<f32>, Vec<f32>) = (0..long).map(|k| (at(k).u, at(k).v)).unzip();
+    let lod2: Vec<f32> = (0..long).map(run_lod).collect();
+    let mut out2 = vec![[f32::NAN; 4]; long];
+    s.sample_lod_batch(&t, &u2, &v2, &lod2, &mut out2).unwrap();
+    for (k, got) in out2.iter().enumerate() {
+        close(*got, reference::sample_lod(&s, &t, u2[k], v2[k], lod2[k]), "sample_lod_batch (runs)", at(k))?;
+    }
     s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q)?;

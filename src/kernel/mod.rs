@@ -236,53 +236,84 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     let bounds = Bounds::of::<T>(s);
     let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
     match lods {
-        Lods::Uniform(lod) => {
-            // One level choice for the whole batch: resolved once.
-            let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
-            if plan.all_nearest && plan.second.is_none() {
-                // Point sampling blends nothing: texels go straight out.
-                with_source!(t, &plan.first, plan.border, |source, BORDER| {
-                    for (chunk, results) in out.chunks_mut(4).enumerate() {
-                        let (us, vs) = coordinates(chunk * 4);
-                        let samples = nearest4_by_sample::<T, L, BORDER>(s, &source, &plan.first, us, vs, plan.border);
-                        for (slot, raw) in results.iter_mut().zip(samples) {
-                            *slot = finish::<T>(raw, bounds);
-                        }
-                    }
-                });
-                return;
-            }
-            // The rest of the dispatch hoisted out of the loop too.
-            let batch = match (plan.border.is_some(), plan.all_nearest) {
-                (false, false) => uniform_batch::<T, L, false, false>,
-                (false, true) => uniform_batch::<T, L, false, true>,
-                (true, false) => uniform_batch::<T, L, true, false>,
-                (true, true) => uniform_batch::<T, L, true, true>,
-            };
-            batch(s, t, &plan, u, v, out, bounds);
-        }
+        Lods::Uniform(lod) => uniform_lod_batch(s, t, u, v, lod, out, bounds),
         Lods::PerSample(lod) => {
-            // Neighbouring chunks often share their LODs: keep the last plan.
+            // Runs of one LOD (a constant-LOD draw, a row of equal depth) take
+            // the uniform loop; mixed stretches go four at a time, keeping the
+            // last plan (neighbouring chunks often share their LODs).
             let mut cached: Option<([u32; 4], LanePlan)> = None;
-            by_chunks::<T>(out, bounds, |start| {
-                let (us, vs) = coordinates(start);
-                let lods = lanes_of(lod, start, 0.0);
-                let bits = lods.map(f32::to_bits);
-                let plan = match &cached {
-                    Some((last, plan)) if *last == bits => plan,
-                    _ => {
-                        let choices = lods.map(|l| LevelChoice::new(s, s.clamp_lambda(l), count));
-                        &cached.insert((bits, LanePlan::new(s, t, &choices))).1
-                    }
-                };
-                filter4(s, t, plan, us, vs)
-            })
+            let mut start = 0;
+            while start < out.len() {
+                let first = lod.get(start).map_or(0, |l| l.to_bits());
+                let run = lod.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
+                if run >= UNIFORM_RUN {
+                    let r = start..start + run;
+                    uniform_lod_batch(s, t, &u[r.clone()], &v[r.clone()], lod[start], &mut out[r], bounds);
+                    start += run;
+                    continue;
+                }
+                let end = (start + 4).min(out.len());
+                by_chunks::<T>(&mut out[start..end], bounds, |_| {
+                    let (us, vs) = coordinates(start);
+                    let lods = lanes_of(lod, start, 0.0);
+                    let bits = lods.map(f32::to_bits);
+                    let plan = match &cached {
+                        Some((last, plan)) if *last == bits => plan,
+                        _ => {
+                            let choices = lods.map(|l| LevelChoice::new(s, s.clamp_lambda(l), count));
+                            &cached.insert((bits, LanePlan::new(s, t, &choices))).1
+                        }
+                    };
+                    filter4(s, t, plan, us, vs)
+                });
+                start = end;
+            }
         }
         Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, bounds, |start| {
             let (us, vs) = coordinates(start);
             grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
         }),
     }
+}
+
+/// Samples from a run this long with one LOD take the uniform loop.
+const UNIFORM_RUN: usize = 16;
+
+/// The batch for one LOD shared by every sample.
+fn uniform_lod_batch<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    u: &[f32],
+    v: &[f32],
+    lod: f32,
+    out: &mut [[f32; 4]],
+    bounds: Bounds,
+) {
+    let count = t.level_count();
+    let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
+    // One level choice for the whole batch: resolved once.
+    let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
+    if plan.all_nearest && plan.second.is_none() {
+        // Point sampling blends nothing: texels go straight out.
+        with_source!(t, &plan.first, plan.border, |source, BORDER| {
+            for (chunk, results) in out.chunks_mut(4).enumerate() {
+                let (us, vs) = coordinates(chunk * 4);
+                let samples = nearest4_by_sample::<T, L, BORDER>(s, &source, &plan.first, us, vs, plan.border);
+                for (slot, raw) in results.iter_mut().zip(samples) {
+                    *slot = finish::<T>(raw, bounds);
+                }
+            }
+        });
+        return;
+    }
+    // The rest of the dispatch hoisted out of the loop too.
+    let batch = match (plan.border.is_some(), plan.all_nearest) {
+        (false, false) => uniform_batch::<T, L, false, false>,
+        (false, true) => uniform_batch::<T, L, false, true>,
+        (true, false) => uniform_batch::<T, L, true, false>,
+        (true, true) => uniform_batch::<T, L, true, true>,
+    };
+    batch(s, t, &plan, u, v, out, bounds);
 }
 
 /// The batch loop when every sample shares one level choice (a uniform
