@@ -4,7 +4,7 @@
 use crate::sampler::{Filter, MipMode, Sampler};
 
 /// Relative rounding noise ignored when the tap count is rounded up.
-const TAP_COUNT_SLACK: f32 = 1.0 / 1_048_576.0;
+pub(crate) const TAP_COUNT_SLACK: f32 = 1.0 / 1_048_576.0;
 
 /// Texel-space footprint of a pixel: the lengths of the two screen-axis
 /// derivative vectors in level-0 texels.

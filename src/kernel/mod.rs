@@ -19,6 +19,8 @@
 //! reference within 1e-5 (SPEC section 8, item 8).
 
 mod lanes;
+mod libm4;
+mod plan;
 mod single;
 mod taps;
 
@@ -29,6 +31,7 @@ use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
+use plan::anisotropic_plans;
 use single::filter_level1;
 use taps::{
     Bounds, LaneLevels, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane,
@@ -404,7 +407,7 @@ fn grad4<T: Texel, L: Layout>(
         }
         return raw;
     }
-    let plans = [0, 1, 2, 3].map(|k| plan_for(s, t, ddx[k], ddy[k]));
+    let plans = anisotropic_plans(s, ddx, ddy, t.width(), t.height(), t.level_count());
     let count = t.level_count();
     let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
     let mut raw = filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
