@@ -95,6 +95,23 @@ fn bench_chain(c: &mut criterion::Criterion, size: u32) {
             black_box(sum)
         })
     });
+    // What the access pattern alone costs in safe Rust: level 1's reads and
+    // writes (64 bytes in, 16 out, in storage order) with no arithmetic to
+    // speak of (an OR of each group of four), and plain stores (`copy_from_slice`
+    // in the bound is `memcpy`, whose large copies avoid reading the target
+    // before writing it).
+    g.bench_function("access-pattern-level1-or-loop", |b| {
+        b.iter(|| {
+            let (level0, rest) = storage.split_at_mut(level0_len);
+            let (src, dst): (&[u32], &mut [u32]) = (bytemuck::cast_slice(level0), bytemuck::cast_slice_mut(rest));
+            for (out, group) in dst.chunks_exact_mut(4).zip(src.chunks_exact(16)) {
+                for k in 0..4 {
+                    out[k] = group[4 * k] | group[4 * k + 1] | group[4 * k + 2] | group[4 * k + 3];
+                }
+            }
+            black_box(dst[0])
+        })
+    });
     g.finish();
 
     let mut g = c.benchmark_group(format!("mipgen-rgba8-{size}/from-row-major"));
