@@ -410,12 +410,62 @@ fn grad4<T: Texel, L: Layout>(
     let plans = anisotropic_plans(s, ddx, ddy, t.width(), t.height(), t.level_count());
     let count = t.level_count();
     let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
-    let mut raw = filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
-    for k in 0..4 {
-        if plans[k].taps > 1 {
-            let tap_lanes = LanePlan::uniform(s, t, &choices[k]);
-            set_lane(&mut raw, k, anisotropic_gather(s, t, ua[k], va[k], &plans[k], &tap_lanes));
+    if plans.iter().all(|p| p.taps <= 1) {
+        return filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
+    }
+    tap_stream4(s, t, ua, va, &plans, &choices)
+}
+
+/// Four samples' taps (SPEC section 7; an isotropic sample is its one tap)
+/// packed four to a filter call, lanes from whichever samples come next, so
+/// three samples of three taps take three calls, not one per sample plus an
+/// isotropic pass. Each sample's taps are summed in order, then averaged.
+fn tap_stream4<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    u: [f32; 4],
+    v: [f32; 4],
+    plans: &[AnisotropicPlan; 4],
+    choices: &[LevelChoice; 4],
+) -> Raw4 {
+    let mut sums = [[0.0f32; 4]; 4];
+    // The taps waiting for a call: (sample, u, v); unused lanes repeat the last.
+    let mut lanes = [(0usize, 0.0f32, 0.0f32); 4];
+    let mut filled = 0;
+    let flush = |lanes: &[(usize, f32, f32); 4], filled: usize, sums: &mut [[f32; 4]; 4]| {
+        let plan = LanePlan::new(s, t, &lanes.map(|(k, _, _)| choices[k & 3]));
+        let raw = filter4(s, t, &plan, f32x4::from(lanes.map(|l| l.1)), f32x4::from(lanes.map(|l| l.2)));
+        let raw = raw.map(|c| c.to_array());
+        for (lane, &(k, _, _)) in lanes.iter().enumerate().take(filled) {
+            for c in 0..4 {
+                sums[k & 3][c] += raw[c][lane];
+            }
         }
+    };
+    for (k, plan) in plans.iter().enumerate() {
+        let taps = plan.taps.max(1);
+        for i in 0..taps {
+            // Tap positions exactly as the reference computes them; a single
+            // tap sits at the sample itself.
+            let position = |p: f32, axis: f32| if taps == 1 { p } else { p + tap_fraction(i, taps) * axis };
+            lanes[filled] = (k, position(u[k], plan.major[0]), position(v[k], plan.major[1]));
+            filled += 1;
+            if filled == 4 {
+                flush(&lanes, 4, &mut sums);
+                filled = 0;
+            }
+        }
+    }
+    if filled > 0 {
+        for lane in filled..4 {
+            lanes[lane] = lanes[filled - 1];
+        }
+        flush(&lanes, filled, &mut sums);
+    }
+    let mut raw = [f32x4::ZERO; 4];
+    for k in 0..4 {
+        let inv = 1.0 / plans[k].taps.max(1) as f32;
+        set_lane(&mut raw, k, f32x4::from(sums[k]) * f32x4::splat(inv));
     }
     raw
 }
