@@ -110,37 +110,37 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
     }
 }
 
-/// Fill one whole Morton tile of `$edge` texels square from its row segments:
-/// fixed-size arrays and Morton offsets computed at compile time, so the
-/// compiler drops every bounds check. Rows are copied as pairs of texels
-/// (x = 2k, 2k + 1 are neighbours in Morton order).
+/// Fill one whole Morton tile of `$edge` texels square from its row segments,
+/// one 2x2 quad at a time: Morton order stores each quad's four texels
+/// together (`(x, y)`, `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), so the
+/// tile is written front to back in runs of four, each read from two rows.
+/// Fixed-size arrays and masked coordinates let the compiler drop the bounds
+/// checks.
 macro_rules! fill_tile {
     ($name:ident, $edge:literal) => {
         #[inline(always)]
         fn $name<'b, T: Texel>(dst: &mut [T; $edge * $edge], row: impl Fn(usize) -> Option<&'b [T]>) {
-            const ROW: [usize; $edge] = {
-                let mut offsets = [0; $edge];
-                let mut r = 0;
-                while r < $edge {
-                    offsets[r] = crate::layout::morton(0, r as u32) as usize;
-                    r += 1;
+            // QUADS[m]: the top-left texel of quad m (Morton order), (x, y).
+            const QUADS: [(u8, u8); $edge * $edge / 4] = {
+                let mut quads = [(0, 0); $edge * $edge / 4];
+                let mut m = 0;
+                while m < quads.len() {
+                    let (mut x, mut y, mut bit) = (0, 0, 0);
+                    while bit < 8 {
+                        x |= ((m >> (2 * bit)) & 1) << bit;
+                        y |= ((m >> (2 * bit + 1)) & 1) << bit;
+                        bit += 1;
+                    }
+                    quads[m] = (2 * x as u8, 2 * y as u8);
+                    m += 1;
                 }
-                offsets
+                quads
             };
-            const PAIR: [usize; $edge / 2] = {
-                let mut offsets = [0; $edge / 2];
-                let mut k = 0;
-                while k < $edge / 2 {
-                    offsets[k] = crate::layout::morton(2 * k as u32, 0) as usize;
-                    k += 1;
-                }
-                offsets
-            };
-            for (r, &row_offset) in ROW.iter().enumerate() {
-                let Some(Ok(src)) = row(r).map(<&[T; $edge]>::try_from) else { continue };
-                for (k, &pair_offset) in PAIR.iter().enumerate() {
-                    dst[row_offset + pair_offset] = src[2 * k];
-                    dst[row_offset + pair_offset + 1] = src[2 * k + 1];
+            let rows: [Option<&[T; $edge]>; $edge] = core::array::from_fn(|r| row(r).and_then(|s| s.try_into().ok()));
+            for (quad, &(x, y)) in dst.chunks_exact_mut(4).zip(QUADS.iter()) {
+                let (x, y) = (x as usize & ($edge - 2), y as usize & ($edge - 2));
+                if let (Some(top), Some(bottom)) = (rows[y], rows[y + 1]) {
+                    quad.copy_from_slice(&[top[x], top[x + 1], bottom[x], bottom[x + 1]]);
                 }
             }
         }

@@ -332,6 +332,33 @@ proptest! {
 
 // ---- Property 9: Tiled and Linear give bit-identical results. ----
 
+/// Every texel of every level of a `L` build equals `linear`'s.
+fn same_texels_as<T: TestTexel, L: Layout>(
+    linear: &Texture<'_, T, Linear>,
+    w: u32,
+    h: u32,
+    seed: u64,
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<L>(w, h, seed);
+    let texture = owned.build::<L>(BuildOptions::default());
+    for level in 0..texture.level_count() {
+        let info = texture.geometry().level(level).unwrap();
+        for y in 0..info.height {
+            for x in 0..info.width {
+                prop_assert_eq!(
+                    texture.texel(level, x, y),
+                    linear.texel(level, x, y),
+                    "level {} ({}, {})",
+                    level,
+                    x,
+                    y
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
 fn layouts_agree<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, queries: &[Query]) -> Result<(), TestCaseError> {
     let mut tiled = Owned::<T>::random::<Tiled>(w, h, seed);
     let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
@@ -345,6 +372,10 @@ fn layouts_agree<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, queries: &
             }
         }
     }
+    // The other tile sizes lay out (and generate) the same texels too.
+    same_texels_as::<T, TiledN<1>>(&linear, w, h, seed)?;
+    same_texels_as::<T, TiledN<2>>(&linear, w, h, seed)?;
+    same_texels_as::<T, TiledN<3>>(&linear, w, h, seed)?;
     for q in queries {
         let a = all_entry_points(&s, &tiled, q);
         let b = all_entry_points(&s, &linear, q);
