@@ -110,6 +110,40 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
     }
 }
 
+/// [`lay_out_level`] for a level 0 of whole 16x16 Morton tiles, making level
+/// 1 as it goes: each tile, once filled, is boxed into its quadrant of a
+/// level-1 tile (Morton order keeps both contiguous), exactly what the
+/// level-by-level generation computes from it.
+fn lay_out_level0_with_level1<T: Texel, L: Layout>(
+    base: &[T],
+    stride: usize,
+    storage: &mut [T],
+    level0: &Level,
+    level1: &Level,
+    options: BuildOptions,
+) {
+    let (width, height) = (level0.width as usize, level0.height as usize);
+    let row = |y: usize| base.get(y * stride..y * stride + width);
+    let (before, after) = storage.split_at_mut(level1.offset.min(storage.len()));
+    for tile_y in (0..height).step_by(16) {
+        for tile_x in (0..width).step_by(16) {
+            let tile_base =
+                level0.offset + L::row_offset(level0.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
+            let Some(Ok(tile)) = before.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from) else {
+                continue;
+            };
+            fill_tile_16x16(tile, |r| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + 16)));
+            // Quadrant (x, y) of the level-1 tile holding this tile's 8x8 box.
+            let (x1, y1) = ((tile_x / 32 * 16) as u32, (tile_y / 32 * 16) as u32);
+            let quadrant = (tile_x / 16 % 2) + 2 * (tile_y / 16 % 2);
+            let at = L::row_offset(level1.pitch, y1) + L::column_offset(x1) + 64 * quadrant;
+            if let Some(target) = after.get_mut(at..at + 64) {
+                T::box_2x2(tile, target, options.alpha);
+            }
+        }
+    }
+}
+
 /// Fill one whole Morton tile of `$edge` texels square from its row segments,
 /// one 2x2 quad at a time: Morton order stores each quad's four texels
 /// together (`(x, y)`, `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), so the
@@ -182,10 +216,21 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     ) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, storage.len())?;
         check_base(base, width, height, stride)?;
-        if let Some(level0) = geometry.level(0) {
-            lay_out_level::<T, L>(base, stride, storage, level0);
+        let levels = geometry.levels();
+        match levels {
+            // Whole 16x16 tiles: level 1 from each level-0 tile while it is
+            // in cache, so the base is read once, not laid out and read again.
+            [level0, level1, ..] if L::TILE_LOG2 == 4 && width % 16 == 0 && height % 16 == 0 => {
+                lay_out_level0_with_level1::<T, L>(base, stride, storage, level0, level1, options);
+                generate_chain::<T, L>(storage, &levels[1..], options);
+            }
+            _ => {
+                if let Some(level0) = geometry.level(0) {
+                    lay_out_level::<T, L>(base, stride, storage, level0);
+                }
+                generate_chain::<T, L>(storage, levels, options);
+            }
         }
-        generate_chain::<T, L>(storage, geometry.levels(), options);
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
     }
 

@@ -201,7 +201,9 @@ mod fast_generation {
     }
 
     fn sizes() -> impl Strategy<Value = (u32, u32)> {
-        prop_oneof![(1u32..=9, 1u32..=9), (1u32..=80, 1u32..=80), (60u32..=140, 1u32..=4)]
+        // Whole 16x16 tiles (level 1 made while level 0 is laid out) too.
+        let whole_tiles = (1u32..=6, 1u32..=6).prop_map(|(a, b)| (16 * a, 16 * b));
+        prop_oneof![(1u32..=9, 1u32..=9), (1u32..=80, 1u32..=80), (60u32..=140, 1u32..=4), whole_tiles]
     }
 
     proptest! {
