@@ -220,7 +220,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
         match levels {
             // Whole 16x16 tiles: level 1 from each level-0 tile while it is
             // in cache, so the base is read once, not laid out and read again.
-            [level0, level1, ..] if L::TILE_LOG2 == 4 && width % 16 == 0 && height % 16 == 0 => {
+            [level0, level1, ..] if L::TILE_LOG2 == 4 && width.is_multiple_of(16) && height.is_multiple_of(16) => {
                 lay_out_level0_with_level1::<T, L>(base, stride, storage, level0, level1, options);
                 generate_chain::<T, L>(storage, &levels[1..], options);
             }
