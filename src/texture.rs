@@ -145,37 +145,61 @@ fn lay_out_level0_with_level1<T: Texel, L: Layout>(
 }
 
 /// Fill one whole Morton tile of `$edge` texels square from its row segments,
-/// one 2x2 quad at a time: Morton order stores each quad's four texels
-/// together (`(x, y)`, `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), so the
-/// tile is written front to back in runs of four, each read from two rows.
-/// Fixed-size arrays and masked coordinates let the compiler drop the bounds
-/// checks.
+/// one 4x4 block (one 64-byte line of RGBA8) at a time: Morton order stores a
+/// block as its four 2x2 quads, each quad's texels together (`(x, y)`,
+/// `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), so the tile is written front
+/// to back, each block read from four rows. Fixed-size arrays and masked
+/// coordinates let the compiler drop the bounds checks. A tile with a row
+/// missing (never, for a checked base) is left as it is.
 macro_rules! fill_tile {
     ($name:ident, $edge:literal) => {
         #[inline(always)]
         fn $name<'b, T: Texel>(dst: &mut [T; $edge * $edge], row: impl Fn(usize) -> Option<&'b [T]>) {
-            // QUADS[m]: the top-left texel of quad m (Morton order), (x, y).
-            const QUADS: [(u8, u8); $edge * $edge / 4] = {
-                let mut quads = [(0, 0); $edge * $edge / 4];
-                let mut m = 0;
-                while m < quads.len() {
+            // BLOCKS[b]: the top-left texel of 4x4 block b (Morton order), (x, y).
+            const BLOCKS: [(u8, u8); $edge * $edge / 16] = {
+                let mut blocks = [(0, 0); $edge * $edge / 16];
+                let mut b = 0;
+                while b < blocks.len() {
                     let (mut x, mut y, mut bit) = (0, 0, 0);
-                    while bit < 8 {
-                        x |= ((m >> (2 * bit)) & 1) << bit;
-                        y |= ((m >> (2 * bit + 1)) & 1) << bit;
+                    while bit < 4 {
+                        x |= ((b >> (2 * bit)) & 1) << bit;
+                        y |= ((b >> (2 * bit + 1)) & 1) << bit;
                         bit += 1;
                     }
-                    quads[m] = (2 * x as u8, 2 * y as u8);
-                    m += 1;
+                    blocks[b] = (4 * x as u8, 4 * y as u8);
+                    b += 1;
                 }
-                quads
+                blocks
             };
-            let rows: [Option<&[T; $edge]>; $edge] = core::array::from_fn(|r| row(r).and_then(|s| s.try_into().ok()));
-            for (quad, &(x, y)) in dst.chunks_exact_mut(4).zip(QUADS.iter()) {
-                let (x, y) = (x as usize & ($edge - 2), y as usize & ($edge - 2));
-                if let (Some(top), Some(bottom)) = (rows[y], rows[y + 1]) {
-                    quad.copy_from_slice(&[top[x], top[x + 1], bottom[x], bottom[x + 1]]);
+            let Some(Ok(first)) = row(0).map(<&[T; $edge]>::try_from) else { return };
+            let mut rows: [&[T; $edge]; $edge] = [first; $edge];
+            for (r, slot) in rows.iter_mut().enumerate().skip(1) {
+                match row(r).map(<&[T; $edge]>::try_from) {
+                    Some(Ok(segment)) => *slot = segment,
+                    _ => return,
                 }
+            }
+            for (block, &(x, y)) in dst.chunks_exact_mut(16).zip(BLOCKS.iter()) {
+                let (x, y) = (x as usize & ($edge - 4), y as usize & ($edge - 4));
+                let [r0, r1, r2, r3] = [rows[y], rows[y + 1], rows[y + 2], rows[y + 3]];
+                block.copy_from_slice(&[
+                    r0[x],
+                    r0[x + 1],
+                    r1[x],
+                    r1[x + 1],
+                    r0[x + 2],
+                    r0[x + 3],
+                    r1[x + 2],
+                    r1[x + 3],
+                    r2[x],
+                    r2[x + 1],
+                    r3[x],
+                    r3[x + 1],
+                    r2[x + 2],
+                    r2[x + 3],
+                    r3[x + 2],
+                    r3[x + 3],
+                ]);
             }
         }
     };
