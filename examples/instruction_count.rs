@@ -1,7 +1,7 @@
 //! A fixed sampling workload for instruction counting:
 //! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
 //! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
-//! texture (FILTER: nearest, bilinear, trilinear, reference-bilinear). Running it for two
+//! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear). Running it for two
 //! N and dividing the difference by the difference of N gives instructions per
 //! sample without the set-up (`scripts/instruction-counts` does exactly that).
 
@@ -50,6 +50,13 @@ fn main() {
     let mut checksum = 0.0f32;
     for start in (0..n).step_by(1024) {
         let r = start..(start + 1024).min(n);
+        if filter == "bilinear-single" {
+            for k in r.clone() {
+                out[k] = sampler.sample(&texture, u[k], v[k]);
+            }
+            checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
+            continue;
+        }
         if filter == "reference-bilinear" {
             for k in r.clone() {
                 out[k] = mipfilter::reference::sample(&sampler, &texture, u[k], v[k]);

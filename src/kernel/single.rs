@@ -3,25 +3,21 @@
 
 use super::lanes::floor_to_int1;
 use super::taps::border_of;
-use crate::layout::{Layout, Level};
+use crate::layout::Layout;
 use crate::sampler::{Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use crate::wrap::texel_space;
 use wide::f32x4;
 
-/// Texel `(x, y)` of `level` in raw units, or the border colour for `None`
-/// (wrapping gives `None` only under `ClampToBorder`, where `border` is set).
+/// The texel at layout offsets `column + row` of a level (`texels` starts
+/// at the level) in raw units, or the border colour where wrapping gave
+/// `None` (only under `ClampToBorder`, where `border` is set).
 #[inline(always)]
-fn texel<T: Texel, L: Layout>(
-    texture: &Texture<'_, T, L>,
-    level: &Level,
-    x: Option<u32>,
-    y: Option<u32>,
-    border: Option<f32x4>,
-) -> f32x4 {
-    match (x, y) {
-        (Some(x), Some(y)) => texture.fetch(level, x, y).to_raw(),
+fn texel<T: Texel>(texels: &[T], column: Option<usize>, row: Option<usize>, border: Option<f32x4>) -> f32x4 {
+    match (column, row) {
+        // In bounds for every texture the crate builds or wraps; zero otherwise.
+        (Some(c), Some(r)) => texels.get(c + r).copied().unwrap_or_else(T::zeroed).to_raw(),
         _ => border.unwrap_or(f32x4::ZERO),
     }
 }
@@ -40,11 +36,16 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
     let (wrap_u, wrap_v) = sampler.wrap();
     // The border in raw units costs a division: only where it can be read.
     let border = border_of::<T>(sampler);
+    let texels = texture.texels().get(level.offset..).unwrap_or(&[]);
+    // A layout index is a column offset plus a row offset: two of each for
+    // the four taps of a footprint.
+    let column = |x: Option<u32>| x.map(L::column_offset);
+    let row = |y: Option<u32>| y.map(|y| L::row_offset(level.pitch, y));
     match filter {
         Filter::Nearest => {
             let i = floor_to_int1(texel_space(u, level.width, 0.0));
             let j = floor_to_int1(texel_space(v, level.height, 0.0));
-            texel(texture, level, wrap_u.apply(i, level.width), wrap_v.apply(j, level.height), border)
+            texel(texels, column(wrap_u.apply(i, level.width)), row(wrap_v.apply(j, level.height)), border)
         }
         Filter::Linear => {
             let x = texel_space(u, level.width, 0.5);
@@ -53,10 +54,11 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
             let (a, b) = (f32x4::splat(x - i0 as f32), f32x4::splat(y - j0 as f32));
             let (x0, x1) = wrap_u.apply_pair(i0, level.width);
             let (y0, y1) = wrap_v.apply_pair(j0, level.height);
-            let t00 = texel(texture, level, x0, y0, border);
-            let t10 = texel(texture, level, x1, y0, border);
-            let t01 = texel(texture, level, x0, y1, border);
-            let t11 = texel(texture, level, x1, y1, border);
+            let (c0, c1, r0, r1) = (column(x0), column(x1), row(y0), row(y1));
+            let t00 = texel(texels, c0, r0, border);
+            let t10 = texel(texels, c1, r0, border);
+            let t01 = texel(texels, c0, r1, border);
+            let t11 = texel(texels, c1, r1, border);
             let top = a.mul_add(t10 - t00, t00);
             let bottom = a.mul_add(t11 - t01, t01);
             b.mul_add(bottom - top, top)
