@@ -1,6 +1,7 @@
 //! Sampling on the `Tiled` and `Linear` layouts, RGBA8 4096x4096 (larger than
-//! L2), four access patterns: magnified, rotated-minified, ground plane and
-//! uniformly random. Each pair is measured in one run.
+//! L2), the access patterns: magnified, rotated-minified, ground plane (and
+//! the same plane seen with the camera turned 30 degrees) and uniformly
+//! random. Each pair is measured in one run.
 
 mod common;
 
@@ -66,6 +67,7 @@ fn main() {
         (Pattern::magnified(SIZE), false),
         (Pattern::rotated_minified(SIZE), false),
         (Pattern::ground_plane(SIZE), true),
+        (Pattern::ground_plane_turned(SIZE), true),
         (Pattern::random(SIZE), false),
     ] {
         let mut g = c.benchmark_group(format!("layout-rgba8-4096/{}", pattern.name));

@@ -95,6 +95,24 @@ impl Pattern {
         })
     }
 
+    /// [`Pattern::ground_plane`] with the camera turned 30 degrees about the
+    /// vertical: the same footprints, but screen rows no longer run along
+    /// texture rows (the axis-aligned plane is the one view where they do).
+    pub fn ground_plane_turned(texture: u32) -> Self {
+        let plane = Self::ground_plane(texture);
+        let (sin, cos) = 30f32.to_radians().sin_cos();
+        let turn = |p: [f32; 2]| [cos * p[0] - sin * p[1], sin * p[0] + cos * p[1]];
+        let mut p = Pattern { name: "ground-plane-turned-30", u: vec![], v: vec![], ddx: vec![], ddy: vec![] };
+        for i in 0..plane.len() {
+            let [u, v] = turn([plane.u[i], plane.v[i]]);
+            p.u.push(u);
+            p.v.push(v);
+            p.ddx.push(turn(plane.ddx[i]));
+            p.ddy.push(turn(plane.ddy[i]));
+        }
+        p
+    }
+
     /// Uniformly random coordinates in [0, 1) at the base level's footprint.
     pub fn random(texture: u32) -> Self {
         let bits = noise(SCREEN * SCREEN * 2, 99);
