@@ -83,7 +83,11 @@ const fn build_encode_thresholds() -> [f32; 256] {
 pub static DECODE: [f32; 256] = build_decode_table();
 
 /// Decision thresholds of [`encode`], in linear light.
-pub static ENCODE_THRESHOLDS: [f32; 256] = build_encode_thresholds();
+pub static ENCODE_THRESHOLDS: [f32; 256] = ENCODE_THRESHOLDS_TABLE;
+
+/// The thresholds as a constant, for the `const fn` search that builds the
+/// bucket table.
+const ENCODE_THRESHOLDS_TABLE: [f32; 256] = build_encode_thresholds();
 
 /// Decode one sRGB byte to linear light.
 ///
@@ -96,8 +100,53 @@ pub fn decode(encoded: u8) -> f32 {
     DECODE[usize::from(encoded)]
 }
 
+/// The lower-bound search over the thresholds: how many lie at or below
+/// `linear` (8 dependent steps). The definition [`encode`] is held to; it
+/// also builds the bucket table.
+const fn encode_by_search(linear: f32) -> u8 {
+    // A NaN compares false everywhere and lands on 0.
+    let mut index = 0usize;
+    let mut step = 128usize;
+    while step > 0 {
+        // index + step - 1 <= 254 throughout, so `& 255` never changes it; it only
+        // lets the compiler drop the bounds check.
+        // Branch-free: on random data a branch here mispredicts half the time.
+        index += step * (ENCODE_THRESHOLDS_TABLE[(index + step - 1) & 255] <= linear) as usize;
+        step /= 2;
+    }
+    // index <= 255: the last threshold is +inf and is only reachable through
+    // step 1 from index 254 with linear == +inf; 255 is then the right answer.
+    if index > 255 { 255 } else { index as u8 }
+}
+
+/// Below this every value encodes to 0 (the first threshold is about 2^-12.7).
+const BUCKETS_FROM: f32 = 1.0 / 8192.0; // 2^-13
+/// Buckets: the 13 binades from 2^-13 to 1, each cut in 128 by the top seven
+/// mantissa bits.
+const BUCKET_COUNT: usize = 13 * 128;
+
+/// `ENCODE_BUCKETS[b]`: the byte of the lowest value of bucket `b`. Each
+/// bucket holds at most one threshold (checked as the table is built: the
+/// build fails otherwise), so a value's byte is its bucket's byte, or one more
+/// past that single threshold.
+static ENCODE_BUCKETS: [u8; BUCKET_COUNT] = {
+    let mut table = [0u8; BUCKET_COUNT];
+    let mut b = 0;
+    while b < BUCKET_COUNT {
+        let low = f32::from_bits(BUCKETS_FROM.to_bits() + ((b as u32) << 16));
+        let high = f32::from_bits(BUCKETS_FROM.to_bits() + ((b as u32 + 1) << 16));
+        table[b] = encode_by_search(low);
+        // The last value of the bucket is at most one byte further.
+        let last = f32::from_bits(high.to_bits() - 1);
+        assert!(encode_by_search(last) - table[b] <= 1, "an sRGB bucket holds two thresholds");
+        b += 1;
+    }
+    table
+};
+
 /// Encode linear light to the nearest sRGB byte (NaN and values below 0 give 0,
-/// values above 1 give 255).
+/// values above 1 give 255): the value's bucket (its exponent and top mantissa
+/// bits) gives the byte up to one threshold, one comparison settles it.
 ///
 /// ```
 /// // Mid-grey in linear light is about 188 of 255 in sRGB, not 128.
@@ -107,18 +156,50 @@ pub fn decode(encoded: u8) -> f32 {
 #[inline]
 #[must_use]
 pub fn encode(linear: f32) -> u8 {
-    // Count the thresholds at or below `linear`: a lower-bound search of 8 steps.
-    // A NaN compares false everywhere and lands on 0.
-    let mut index = 0usize;
-    let mut step = 128usize;
-    while step > 0 {
-        // index + step - 1 <= 254 throughout, so `& 255` never changes it; it only
-        // lets the compiler drop the bounds check.
-        // Branch-free: on random data a branch here mispredicts half the time.
-        index += step * usize::from(ENCODE_THRESHOLDS[(index + step - 1) & 255] <= linear);
-        step /= 2;
+    // NaN fails the first test, +inf passes the second.
+    if !(linear >= BUCKETS_FROM) {
+        return 0;
     }
-    // index <= 255: the last threshold is +inf and is only reachable through
-    // step 1 from index 254 with linear == +inf; 255 is then the right answer.
-    index.min(255) as u8
+    if linear >= 1.0 {
+        return 255;
+    }
+    // BUCKETS_FROM <= linear < 1, so the bucket is below BUCKET_COUNT.
+    let bucket = ((linear.to_bits() - BUCKETS_FROM.to_bits()) >> 16) as usize;
+    let byte = ENCODE_BUCKETS.get(bucket).copied().unwrap_or(255);
+    byte + u8::from(ENCODE_THRESHOLDS[usize::from(byte)] <= linear)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bucket lookup equals the threshold search: every bucket's first,
+    /// second and last values, the thresholds and their neighbours, a stride
+    /// through [0, 1.5], and the specials.
+    #[test]
+    fn encode_equals_the_search() {
+        let mut checked = 0;
+        let mut check = |x: f32| {
+            assert_eq!(encode(x), encode_by_search(x), "{x:e} ({:#x})", x.to_bits());
+            checked += 1;
+        };
+        for b in 0..=BUCKET_COUNT as u32 {
+            let low = BUCKETS_FROM.to_bits() + (b << 16);
+            for bits in [low.saturating_sub(1), low, low + 1, low + (1 << 16) - 1] {
+                check(f32::from_bits(bits));
+            }
+        }
+        for t in ENCODE_THRESHOLDS.iter().take(255) {
+            for bits in [t.to_bits() - 1, t.to_bits(), t.to_bits() + 1] {
+                check(f32::from_bits(bits));
+            }
+        }
+        for bits in (0..1.5f32.to_bits()).step_by(9_973) {
+            check(f32::from_bits(bits));
+        }
+        for x in [0.0, -0.0, -1.0, 1.0, 2.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, f32::MIN_POSITIVE, f32::MAX] {
+            check(x);
+        }
+        assert!(checked > 100_000);
+    }
 }
