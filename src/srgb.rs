@@ -156,8 +156,8 @@ static ENCODE_BUCKETS: [u8; BUCKET_COUNT] = {
 #[inline]
 #[must_use]
 pub fn encode(linear: f32) -> u8 {
-    // NaN fails the first test, +inf passes the second.
-    if !(linear >= BUCKETS_FROM) {
+    // NaN is below nothing and above nothing: it lands here too.
+    if linear.is_nan() || linear < BUCKETS_FROM {
         return 0;
     }
     if linear >= 1.0 {
