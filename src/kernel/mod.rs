@@ -1,22 +1,31 @@
 //! The fast paths behind [`Sampler`]'s entry points, built on `wide`.
 //!
-//! Control (the LOD, the level choice, the anisotropic plan) is computed per
-//! sample by the same scalar functions the reference uses (`lod.rs`), so every
-//! decision is identical to the spec's. The data path is vectorised:
+//! Every decision (the LOD, the level choice, the anisotropic plan) is the
+//! reference's: one sample uses the scalar functions of `lod.rs`; a batch
+//! with derivatives computes four plans at once (`plan`), lane for lane the
+//! same IEEE operations, with `libm`'s `hypotf` and `log2f` ported to lanes
+//! bit for bit (`libm4`). The data path is vectorised:
 //!
-//! * one sample: scalar index math, RGBA blended in one `f32x4`;
-//! * batches: four samples at a time in structure-of-arrays form, coordinates,
-//!   floor, wrap and layout index math lane-wise (`lanes`, `taps`); RGBA
-//!   formats blend per sample in an `f32x4`, single-channel formats blend the
-//!   four samples lane-wise;
-//! * the anisotropic gather: the `N` taps of one sample generated and
-//!   filtered four at a time (lanes = taps), so 16x costs four 4-wide
-//!   trilinear steps;
+//! * one sample: scalar index math (two column and two row offsets per
+//!   footprint), RGBA blended in one `f32x4` (`single`);
+//! * batches: four samples at a time in structure-of-arrays form:
+//!   coordinates, floor, wrap (clamps in the float domain, periodic modes one
+//!   remainder per bilinear pair) and layout offsets lane-wise (`lanes`),
+//!   texels decoded and blended channel-major (`taps`). A batch whose samples
+//!   share one level choice (a uniform LOD, or a run of one LOD) runs one
+//!   loop with the filter, the border and the level fixed outside it;
+//! * the anisotropic gather (SPEC section 7): for one sample, its `N` taps
+//!   four at a time (lanes = taps), so 16x costs four 4-wide trilinear
+//!   steps; in a derivative batch, the taps of four samples are packed four
+//!   to a step whichever sample they belong to;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
-//! Texel fetch is scalar loads (`wide` has no gather). Blends use `mul_add`,
-//! which fuses under `+fma`; the property tests hold every path to the
-//! reference within 1e-5 (SPEC section 8, item 8).
+//! Texel fetch is one scalar load per texel (`wide` has no gather, and the
+//! crate has no `unsafe`); that is also why 8-lane (`f32x8`) variants do not
+//! pay: moving eight indices out of a register and eight texels in costs more
+//! than it saves (measured: `experiments/f32x8-bilinear.patch`). Blends use
+//! `mul_add`, which fuses under `+fma`; the property tests hold every path to
+//! the reference within 1e-5 (SPEC section 8, item 8).
 
 mod lanes;
 mod libm4;
