@@ -8,8 +8,11 @@ mod common;
 use common::{Pattern, SCREEN, criterion, noise};
 use criterion::Throughput;
 use mipfilter::*;
+use std::time::Instant;
 
 const SIZE: u32 = 4096;
+/// Rounds of the interleaved measurement (one frame per layout each).
+const ROUNDS: usize = 15;
 
 fn run<L: Layout>(texture: &Texture<'_, Rgba8, L>, pattern: &Pattern, ground: bool, out: &mut [[f32; 4]]) {
     let sampler = Sampler::TRILINEAR.with_wrap(Wrap::Repeat, Wrap::Repeat);
@@ -63,6 +66,7 @@ fn main() {
     )
     .unwrap();
     let mut out = vec![[0.0f32; 4]; SCREEN * SCREEN];
+    let mut interleaved = String::new();
     for (pattern, ground) in [
         (Pattern::magnified(SIZE), false),
         (Pattern::rotated_minified(SIZE), false),
@@ -77,6 +81,35 @@ fn main() {
         g.bench_function("tiled-4x4", |b| b.iter(|| run(&tiled4, &pattern, ground, &mut out)));
         g.bench_function("tiled-8x8", |b| b.iter(|| run(&tiled8, &pattern, ground, &mut out)));
         g.finish();
+        // The same four, interleaved: one frame of each in turn, rounds
+        // over, so a machine that drifts (a neighbour's load coming and
+        // going) moves all four alike. The report takes its ratios from
+        // these medians.
+        let mut frames: [Vec<f64>; 4] = Default::default();
+        let mut timed = |k: usize, f: &mut dyn FnMut()| {
+            let start = Instant::now();
+            f();
+            frames[k].push(start.elapsed().as_secs_f64() * 1e9);
+        };
+        for round in 0..ROUNDS {
+            for k in (0..4).map(|k| (k + round) % 4) {
+                match k {
+                    0 => timed(0, &mut || run(&tiled, &pattern, ground, &mut out)),
+                    1 => timed(1, &mut || run(&linear, &pattern, ground, &mut out)),
+                    2 => timed(2, &mut || run(&tiled8, &pattern, ground, &mut out)),
+                    _ => timed(3, &mut || run(&tiled4, &pattern, ground, &mut out)),
+                }
+            }
+        }
+        for (name, times) in ["tiled", "linear", "tiled-8x8", "tiled-4x4"].iter().zip(&mut frames) {
+            times.sort_by(f64::total_cmp);
+            interleaved.push_str(&format!("{}\t{name}\t{:.0}\n", pattern.name, times[times.len() / 2]));
+        }
+    }
+    let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()))
+        .join("criterion");
+    if std::fs::create_dir_all(&dir).is_ok() {
+        let _ = std::fs::write(dir.join("mipfilter-layout-interleaved.tsv"), interleaved);
     }
     c.final_summary();
 }
