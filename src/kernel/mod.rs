@@ -259,8 +259,12 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                 let first = lod.get(start).map_or(0, |l| l.to_bits());
                 let run = lod.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
                 if run >= UNIFORM_RUN {
+                    // In range: the caller checked that u, v, lod and out have one length.
                     let r = start..start + run;
-                    uniform_lod_batch(s, t, &u[r.clone()], &v[r.clone()], lod[start], &mut out[r], bounds);
+                    let (us, vs) = (u.get(r.clone()).unwrap_or(&[]), v.get(r.clone()).unwrap_or(&[]));
+                    if let Some(results) = out.get_mut(r) {
+                        uniform_lod_batch(s, t, us, vs, f32::from_bits(first), results, bounds);
+                    }
                     start += run;
                     continue;
                 }
@@ -457,7 +461,7 @@ fn tap_stream4<T: Texel, L: Layout>(
             // Tap positions exactly as the reference computes them; a single
             // tap sits at the sample itself.
             let position = |p: f32, axis: f32| if taps == 1 { p } else { p + tap_fraction(i, taps) * axis };
-            lanes[filled] = (k, position(u[k], plan.major[0]), position(v[k], plan.major[1]));
+            lanes[filled & 3] = (k, position(u[k & 3], plan.major[0]), position(v[k & 3], plan.major[1]));
             filled += 1;
             if filled == 4 {
                 flush(&lanes, 4, &mut sums);
@@ -467,14 +471,14 @@ fn tap_stream4<T: Texel, L: Layout>(
     }
     if filled > 0 {
         for lane in filled..4 {
-            lanes[lane] = lanes[filled - 1];
+            lanes[lane & 3] = lanes[(filled - 1) & 3];
         }
         flush(&lanes, filled, &mut sums);
     }
     let mut raw = [f32x4::ZERO; 4];
     for k in 0..4 {
-        let inv = 1.0 / plans[k].taps.max(1) as f32;
-        set_lane(&mut raw, k, f32x4::from(sums[k]) * f32x4::splat(inv));
+        let inv = 1.0 / plans[k & 3].taps.max(1) as f32;
+        set_lane(&mut raw, k, f32x4::from(sums[k & 3]) * f32x4::splat(inv));
     }
     raw
 }

@@ -59,7 +59,8 @@ pub(crate) fn anisotropic_plans(
     let (taps, lambda) =
         (finite.select(taps, i32x4::ONE).to_array(), cast::<_, f32x4>(finite).select(lambda, coarsest));
     let (lambda, finite, x_major) = (lambda.to_array(), finite.to_array(), x_major.to_array());
-    [0, 1, 2, 3].map(|k| {
+    [0, 1, 2, 3].map(|k: usize| {
+        let k = k & 3;
         let major = if finite[k] == 0 {
             [0.0, 0.0]
         } else if x_major[k] != 0 {
