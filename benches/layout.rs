@@ -27,44 +27,28 @@ fn run<L: Layout>(texture: &Texture<'_, Rgba8, L>, pattern: &Pattern, ground: bo
     }
 }
 
+/// Storage for a `SIZE`² chain in layout `L`.
+fn storage_for<L: Layout>() -> Vec<Rgba8> {
+    vec![Rgba8::default(); Geometry::new::<L>(SIZE, SIZE).unwrap().len()]
+}
+
+/// The chain of `texels` (`SIZE`², row-major) in layout `L`.
+fn build<'a, L: Layout>(texels: &[Rgba8], storage: &'a mut [Rgba8]) -> Texture<'a, Rgba8, L> {
+    Texture::<Rgba8, L>::build(texels, SIZE, SIZE, SIZE as usize, storage, BuildOptions::default()).unwrap()
+}
+
 fn main() {
     let mut c = criterion();
     let texels: Vec<Rgba8> = noise((SIZE * SIZE) as usize, 3).into_iter().map(Rgba8).collect();
-    let mut tiled_storage = vec![Rgba8::default(); Tiled::required_len(SIZE, SIZE)];
-    let tiled =
-        Texture::<Rgba8>::build(&texels, SIZE, SIZE, SIZE as usize, &mut tiled_storage, BuildOptions::default())
-            .unwrap();
-    let mut linear_storage = vec![Rgba8::default(); Linear::required_len(SIZE, SIZE)];
-    let linear = Texture::<Rgba8, Linear>::build(
-        &texels,
-        SIZE,
-        SIZE,
-        SIZE as usize,
-        &mut linear_storage,
-        BuildOptions::default(),
-    )
-    .unwrap();
+    let mut tiled_storage = storage_for::<Tiled>();
+    let mut linear_storage = storage_for::<Linear>();
     // The tile-size candidates beside the default 16x16.
-    let mut tiled4_storage = vec![Rgba8::default(); TiledN::<2>::required_len(SIZE, SIZE)];
-    let tiled4 = Texture::<Rgba8, TiledN<2>>::build(
-        &texels,
-        SIZE,
-        SIZE,
-        SIZE as usize,
-        &mut tiled4_storage,
-        BuildOptions::default(),
-    )
-    .unwrap();
-    let mut tiled8_storage = vec![Rgba8::default(); TiledN::<3>::required_len(SIZE, SIZE)];
-    let tiled8 = Texture::<Rgba8, TiledN<3>>::build(
-        &texels,
-        SIZE,
-        SIZE,
-        SIZE as usize,
-        &mut tiled8_storage,
-        BuildOptions::default(),
-    )
-    .unwrap();
+    let mut tiled4_storage = storage_for::<TiledN<2>>();
+    let mut tiled8_storage = storage_for::<TiledN<3>>();
+    let tiled = build::<Tiled>(&texels, &mut tiled_storage);
+    let linear = build::<Linear>(&texels, &mut linear_storage);
+    let tiled4 = build::<TiledN<2>>(&texels, &mut tiled4_storage);
+    let tiled8 = build::<TiledN<3>>(&texels, &mut tiled8_storage);
     let mut out = vec![[0.0f32; 4]; SCREEN * SCREEN];
     let mut interleaved = String::new();
     for (pattern, ground) in [

@@ -13,10 +13,10 @@
 //!   whole level-width apart, and a tile is 1 KiB of contiguous RGBA8: a
 //!   rotated or minified walk stays in few cache lines and pages. The tile
 //!   size was picked by measurement (BENCHMARKS.md, "Sampling on Tiled vs
-//!   Linear"): on a 4096x4096 texture 16x16 tiles were 1.56x faster than
-//!   row-major on the rotated-minified walk (8x8 tiles 1.28x, 4x4 1.05x);
-//!   no tile size helped the compute-bound patterns (magnified, ground
-//!   plane), where the Morton index math costs a few percent. Levels are
+//!   Linear"): on a 4096x4096 texture read from memory, 16x16 tiles made the
+//!   rotated-minified walk about 1.4-1.6x faster than row-major, 8x8 and 4x4
+//!   tiles less; no tile size helps the compute-bound patterns (magnified,
+//!   ground plane), where the Morton index math costs a few percent. Levels are
 //!   padded to whole tiles: a level smaller than 16x16 still takes 256
 //!   texels, so for very small textures (firmware icons) `Linear` or
 //!   `TiledN<2>` use far less memory.
@@ -326,9 +326,10 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
     fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
         let log2 = <Self as Layout>::TILE_LOG2;
         let tile_row = y >> log2;
-        // From 4x4 tiles up, the tile row and the pitch (in tiles) are below
-        // 2^14, so one 16-bit multiply-add (`pmaddwd`; the high halves are 0)
-        // gives the product: SSE2 has no 32-bit multiply.
+        // From 4x4 tiles up, the tile row and the pitch (in tiles) are at
+        // most 2^14, so they fit the low 16-bit half of each lane (the high
+        // half is 0) and one multiply-add (`pmaddwd`) gives the product:
+        // SSE2 has no 32-bit multiply.
         let tiles_before =
             if log2 >= 2 { i16x8::dot(bytemuck::cast(tile_row), bytemuck::cast(pitch)) } else { tile_row * pitch };
         (tiles_before << (2 * log2)) | (spread4(y & i32x4::splat((1 << log2) - 1)) << 1)

@@ -51,8 +51,16 @@ fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(
 /// Copy a row-major image (rows `stride` texels apart) into `level` of
 /// `storage` in layout `L`. Morton tiles are filled one tile at a time, each
 /// of its rows as pairs of texels (x = 2k, 2k + 1 are neighbours in Morton
-/// order), so the writes sweep each tile's bytes once, in order.
-fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [T], level: &Level) {
+/// order), so the writes sweep each tile's bytes once, in order. Each whole
+/// 16x16 tile, once filled, is handed to `tile_done(tile_x, tile_y, tile)`
+/// while it is still in cache.
+fn lay_out_level<T: Texel, L: Layout>(
+    base: &[T],
+    stride: usize,
+    storage: &mut [T],
+    level: &Level,
+    mut tile_done: impl FnMut(usize, usize, &[T]),
+) {
     let (width, height) = (level.width as usize, level.height as usize);
     let row = |y: usize| base.get(y * stride..y * stride + width);
     if !L::MORTON_TILES {
@@ -84,6 +92,7 @@ fn lay_out_level<T: Texel, L: Layout>(base: &[T], stride: usize, storage: &mut [
                 && let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from)
             {
                 fill_tile_16x16(dst, segment);
+                tile_done(tile_x, tile_y, dst);
                 continue;
             }
             for y in tile_y..(tile_y + tile).min(height) {
@@ -122,26 +131,17 @@ fn lay_out_level0_with_level1<T: Texel, L: Layout>(
     level1: &Level,
     options: BuildOptions,
 ) {
-    let (width, height) = (level0.width as usize, level0.height as usize);
-    let row = |y: usize| base.get(y * stride..y * stride + width);
+    // Level 0 lies before level 1: level 1 is written while level 0 is filled.
     let (before, after) = storage.split_at_mut(level1.offset.min(storage.len()));
-    for tile_y in (0..height).step_by(16) {
-        for tile_x in (0..width).step_by(16) {
-            let tile_base =
-                level0.offset + L::row_offset(level0.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
-            let Some(Ok(tile)) = before.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from) else {
-                continue;
-            };
-            fill_tile_16x16(tile, |r| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + 16)));
-            // Quadrant (x, y) of the level-1 tile holding this tile's 8x8 box.
-            let (x1, y1) = ((tile_x / 32 * 16) as u32, (tile_y / 32 * 16) as u32);
-            let quadrant = (tile_x / 16 % 2) + 2 * (tile_y / 16 % 2);
-            let at = L::row_offset(level1.pitch, y1) + L::column_offset(x1) + 64 * quadrant;
-            if let Some(target) = after.get_mut(at..at + 64) {
-                T::box_2x2(tile, target, options.alpha);
-            }
+    lay_out_level::<T, L>(base, stride, before, level0, |tile_x, tile_y, tile| {
+        // Quadrant (x, y) of the level-1 tile holding this tile's 8x8 box.
+        let (x1, y1) = ((tile_x / 32 * 16) as u32, (tile_y / 32 * 16) as u32);
+        let quadrant = (tile_x / 16 % 2) + 2 * (tile_y / 16 % 2);
+        let at = L::row_offset(level1.pitch, y1) + L::column_offset(x1) + 64 * quadrant;
+        if let Some(target) = after.get_mut(at..at + 64) {
+            T::box_2x2(tile, target, options.alpha);
         }
-    }
+    });
 }
 
 /// Fill one whole Morton tile of `$edge` texels square from its row segments,
@@ -250,7 +250,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
             }
             _ => {
                 if let Some(level0) = geometry.level(0) {
-                    lay_out_level::<T, L>(base, stride, storage, level0);
+                    lay_out_level::<T, L>(base, stride, storage, level0, |_, _, _| {});
                 }
                 generate_chain::<T, L>(storage, levels, options);
             }

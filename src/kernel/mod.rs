@@ -224,6 +224,12 @@ pub(crate) enum Lods<'a> {
     Gradients(&'a [[f32; 2]], &'a [[f32; 2]]),
 }
 
+/// The coordinates of samples `start..start + 4` as lanes.
+#[inline(always)]
+fn coordinates4(u: &[f32], v: &[f32], start: usize) -> (f32x4, f32x4) {
+    (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)))
+}
+
 /// Four lanes of a slice starting at `start`, the last element repeated past its end.
 #[inline(always)]
 fn lanes_of<X: Copy>(slice: &[X], start: usize, fallback: X) -> [X; 4] {
@@ -246,7 +252,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
 ) {
     let count = t.level_count();
     let bounds = Bounds::of::<T>(s);
-    let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
+    let coordinates = |start: usize| coordinates4(u, v, start);
     match lods {
         Lods::Uniform(lod) => uniform_lod_batch(s, t, u, v, lod, out, bounds),
         Lods::PerSample(lod) => {
@@ -295,7 +301,8 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
 /// Samples from a run this long with one LOD take the uniform loop.
 const UNIFORM_RUN: usize = 16;
 
-/// The batch for one LOD shared by every sample.
+/// The batch for one LOD shared by every sample: its level choice resolved
+/// once, the dispatch (border, filter) hoisted out of the loop.
 fn uniform_lod_batch<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -305,24 +312,7 @@ fn uniform_lod_batch<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
     bounds: Bounds,
 ) {
-    let count = t.level_count();
-    let coordinates = |start: usize| (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
-    // One level choice for the whole batch: resolved once.
-    let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
-    if plan.all_nearest && plan.second.is_none() {
-        // Point sampling blends nothing: texels go straight out.
-        with_source!(t, &plan.first, plan.border, |source, BORDER| {
-            for (chunk, results) in out.chunks_mut(4).enumerate() {
-                let (us, vs) = coordinates(chunk * 4);
-                let samples = nearest4_by_sample::<T, L, BORDER>(s, &source, &plan.first, us, vs, plan.border);
-                for (slot, raw) in results.iter_mut().zip(samples) {
-                    *slot = finish::<T>(raw, bounds);
-                }
-            }
-        });
-        return;
-    }
-    // The rest of the dispatch hoisted out of the loop too.
+    let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), t.level_count()));
     let batch = match (plan.border.is_some(), plan.all_nearest) {
         (false, false) => uniform_batch::<T, L, false, false>,
         (false, true) => uniform_batch::<T, L, false, true>,
@@ -345,14 +335,26 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     out: &mut [[f32; 4]],
     bounds: Bounds,
 ) {
-    let source = |levels: &LevelLanes| OneLevel(t.texels().get(levels.offset[0]..).unwrap_or(&[]));
+    let source = |levels: &LevelLanes| OneLevel::new(t.texels(), levels.offset[0]);
+    let first = source(&plan.first);
+    if NEAREST && plan.second.is_none() {
+        // Point sampling blends nothing: texels go straight out, no
+        // channel-major detour.
+        for (chunk, results) in out.chunks_mut(4).enumerate() {
+            let (us, vs) = coordinates4(u, v, chunk * 4);
+            let samples = nearest4_by_sample::<T, L, BORDER>(s, &first, &plan.first, us, vs, plan.border);
+            for (slot, raw) in results.iter_mut().zip(samples) {
+                *slot = finish::<T>(raw, bounds);
+            }
+        }
+        return;
+    }
     let level = |source: &OneLevel<'_, T>, levels: &LevelLanes, us: f32x4, vs: f32x4| {
         one_level4::<T, L, BORDER, NEAREST>(s, source, levels, us, vs, plan.border)
     };
-    let first = source(&plan.first);
     let second = plan.second.map(|(levels, weights)| (source(&levels), levels, weights));
     by_chunks::<T>(out, bounds, |start| {
-        let (us, vs) = (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)));
+        let (us, vs) = coordinates4(u, v, start);
         let near = level(&first, &plan.first, us, vs);
         match &second {
             None => near,

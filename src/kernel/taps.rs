@@ -110,7 +110,15 @@ pub(crate) trait Source<T> {
 /// Every lane reads one level: the storage from that level's first texel on,
 /// so a tap is one bounds-checked load with no per-lane offset.
 #[derive(Clone, Copy)]
-pub(crate) struct OneLevel<'a, T>(pub &'a [T]);
+pub(crate) struct OneLevel<'a, T>(&'a [T]);
+
+impl<'a, T> OneLevel<'a, T> {
+    /// The level whose first texel is `texels[offset]`.
+    #[inline(always)]
+    pub(crate) fn new(texels: &'a [T], offset: usize) -> Self {
+        OneLevel(texels.get(offset..).unwrap_or(&[]))
+    }
+}
 
 impl<T: Texel> Source<T> for OneLevel<'_, T> {
     #[inline(always)]
@@ -144,7 +152,7 @@ macro_rules! with_source {
     ($texture:expr, $levels:expr, $border_colour:expr, |$source:ident, $border:ident| $body:expr) => {{
         let levels: &LevelLanes = $levels;
         let texels = $texture.texels();
-        let shared = OneLevel(texels.get(levels.offset[0]..).unwrap_or(&[]));
+        let shared = OneLevel::new(texels, levels.offset[0]);
         let lanes = LaneLevels { texels, offsets: levels.offset };
         match (levels.shared, $border_colour.is_some()) {
             (true, false) => {
