@@ -3,7 +3,8 @@
 //! reconstruction term), a truncated Gaussian weight from a table, on the two
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
 
-use super::{bilinear, lerp4, wrapped_texel};
+use super::{bilinear, clamp_keeping_nan, lerp4, wrapped_texel};
+use crate::lod::LevelChoice;
 use crate::layout::Layout;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
@@ -65,7 +66,10 @@ impl EwaAxes {
 ///
 /// The eccentricity is limited to `max_anisotropy` by lengthening the minor
 /// axis (pbrt's rule); the LOD is `log2` of the minor axis in level-0 texels,
-/// then bias and clamps. A degenerate footprint (zero, NaN or infinite)
+/// then bias and clamps. The mip mode and the mag filter are honoured as by
+/// every filter: `lambda <= 0` is the mag filter on level 0; otherwise
+/// `MipMode::None` reads level 0, `Nearest` one level, `Linear` blends two,
+/// with EWA in place of the min filter. A degenerate footprint (zero, NaN or infinite)
 /// falls back to the footprint filter's rules: bilinear on level 0 for zero,
 /// the coarsest allowed level for NaN or infinity.
 ///
@@ -103,17 +107,20 @@ pub fn ewa<T: Texel, L: Layout>(
         minor = [minor[0] * scale, minor[1] * scale];
         minor_len *= scale;
     }
-    let lambda = sampler.clamp_lambda(libm::log2f(minor_len)).max(0.0);
-    let last = texture.level_count().saturating_sub(1);
-    let d = lambda.min(last as f32);
-    let base = libm::floorf(d);
-    let level = base as usize; // 0 <= base <= last
-    let first = ewa_level(sampler, texture, level, u, v, major, minor);
-    if level >= last || d == base {
+    let lambda = sampler.clamp_lambda(libm::log2f(minor_len));
+    if lambda <= 0.0 {
+        // Magnification: the mag filter on level 0, as for every filter.
+        return super::sample_at_lambda(sampler, texture, u, v, lambda);
+    }
+    // The mip mode picks the level(s) as for every filter (spec sections 5
+    // and 6); EWA takes the place of the min filter within each level.
+    let choice = LevelChoice::new(sampler, lambda, texture.level_count());
+    let first = ewa_level(sampler, texture, choice.level, u, v, major, minor);
+    if choice.next_weight == 0.0 {
         return first;
     }
-    let second = ewa_level(sampler, texture, level + 1, u, v, major, minor);
-    lerp4(first, second, d - base)
+    let second = ewa_level(sampler, texture, choice.level + 1, u, v, major, minor);
+    lerp4(first, second, choice.next_weight)
 }
 
 /// EWA on one level; `major`, `minor` in level-0 texels.
@@ -182,5 +189,5 @@ fn ewa_level<T: Texel, L: Layout>(
     if weight_sum <= 0.0 || weight_sum.is_nan() {
         return bilinear(sampler, texture, level, u, v);
     }
-    core::array::from_fn(|c| (sum[c] / weight_sum).max(low[c]).min(high[c]))
+    core::array::from_fn(|c| clamp_keeping_nan(sum[c] / weight_sum, low[c], high[c]))
 }

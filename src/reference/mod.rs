@@ -55,16 +55,33 @@ pub fn wrapped_texel<T: Texel, L: Layout>(
     }
 }
 
+/// `x` kept inside `[low, high]`, except that a NaN `x` stays NaN: a NaN
+/// texel is data and must reach the result (spec section 8, item 11), which
+/// `f32::max` / `f32::min` would silently drop.
+#[inline]
+pub(crate) fn clamp_keeping_nan(x: f32, low: f32, high: f32) -> f32 {
+    if x < low {
+        low
+    } else if x > high {
+        high
+    } else {
+        x
+    }
+}
+
 /// `a + t (b - a)`, kept inside `[min(a, b), max(a, b)]` so rounding can
-/// never leave the convex hull (SPEC 8 item 2) and `a == b` gives `a` exactly.
+/// never leave the convex hull (spec section 8, item 2) and `a == b` gives
+/// `a` exactly. A NaN or infinite `a` or `b` makes the result non-finite,
+/// whatever `t` is (item 11).
 ///
 /// ```
 /// assert_eq!(mipfilter::reference::lerp(1.0, 3.0, 0.25), 1.5);
+/// assert!(mipfilter::reference::lerp(1.0, f32::NAN, 0.0).is_nan());
 /// ```
 #[inline]
 #[must_use]
 pub fn lerp(a: f32, b: f32, t: f32) -> f32 {
-    (a + t * (b - a)).max(a.min(b)).min(a.max(b))
+    clamp_keeping_nan(a + t * (b - a), a.min(b), a.max(b))
 }
 
 /// Channel-wise [`lerp`].
@@ -292,7 +309,7 @@ pub fn anisotropic_taps<T: Texel, L: Layout>(
         }
     }
     let inv = 1.0 / plan.taps as f32;
-    core::array::from_fn(|c| (sum[c] * inv).max(low[c]).min(high[c]))
+    core::array::from_fn(|c| clamp_keeping_nan(sum[c] * inv, low[c], high[c]))
 }
 
 /// Filter with LOD (and anisotropy) from the screen-space derivatives
