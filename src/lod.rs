@@ -189,8 +189,12 @@ impl LevelChoice {
         match sampler.mip_mode() {
             MipMode::None => one(filter, 0),
             MipMode::Nearest => {
-                // Vulkan's preferred rounding; lambda <= MAX_LOD keeps the cast exact.
-                let level = (libm::ceilf(lambda + 0.5) - 1.0).max(0.0) as usize;
+                // Vulkan's preferred rounding, ceil(lambda + 0.5) - 1, written
+                // as floor(lambda) + (fraction > 0.5) so that no addition rounds
+                // (lambda + 0.5 rounds to the tie a lambda one step above it);
+                // 0 < lambda <= MAX_LOD keeps the cast exact.
+                let whole = libm::floorf(lambda);
+                let level = whole as usize + usize::from(lambda - whole > 0.5);
                 one(filter, level.min(last))
             }
             MipMode::Linear => {

@@ -4,8 +4,8 @@
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
 
 use super::{bilinear, clamp_keeping_nan, lerp4, wrapped_texel};
-use crate::lod::LevelChoice;
 use crate::layout::Layout;
+use crate::lod::LevelChoice;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
 use crate::texture::Texture;

@@ -4,6 +4,7 @@
 
 use mipfilter::*;
 
+pub mod oracle;
 pub mod strategies;
 
 /// A format the tests can fill from unit-range values.

@@ -1,0 +1,295 @@
+//! The reference held to an independent `f64` model of the spec
+//! (`common/oracle.rs`), which calls none of the crate's `lod`, `wrap` or
+//! `reference` code: the footprint, `lambda`, the level choice, the tap count
+//! and positions (through the values they produce), bilinear, trilinear,
+//! anisotropic and EWA values, and the convex hull of what a footprint can
+//! touch (spec section 8, item 2), for the reference and every fast path.
+//! The kernels are held to the reference in `tests/kernels.rs`.
+
+mod common;
+use common::oracle::{Answer, Oracle};
+use common::strategies::*;
+use common::*;
+use mipfilter::*;
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+
+/// f32 against f64 on data in [0, 1]: a few roundings of each term.
+const VALUE_TOLERANCE: f64 = 2e-5;
+/// EWA sums up to a few hundred weighted texels in f32, and a texel whose
+/// `r^2` lies within f32 rounding of a table step may take the neighbouring
+/// entry (weights differ by at most 2/128 there).
+const EWA_TOLERANCE: f64 = 2e-3;
+
+fn compare(got: [f32; 4], want: &Answer, tolerance: f64, what: &str) -> Result<(), TestCaseError> {
+    if want.sensitive {
+        return Ok(());
+    }
+    for c in 0..4 {
+        let (g, w) = (f64::from(got[c]), want.value[c]);
+        prop_assert!(
+            (g - w).abs() <= tolerance * w.abs().max(1.0),
+            "{what}: channel {c}: crate {got:?} vs oracle {:?}",
+            want.value
+        );
+    }
+    Ok(())
+}
+
+fn in_hull(got: [f32; 4], want: &Answer, what: &str) -> Result<(), TestCaseError> {
+    let (low, high) = want.hull;
+    for c in 0..4 {
+        let g = f64::from(got[c]);
+        let slack = 1e-6 * low[c].abs().max(high[c].abs()).max(1.0);
+        prop_assert!(g.is_finite(), "{what}: channel {c} not finite: {got:?}");
+        prop_assert!(
+            g >= low[c] - slack && g <= high[c] + slack,
+            "{what}: channel {c} = {g} outside the footprint's hull [{}, {}]",
+            low[c],
+            high[c]
+        );
+    }
+    Ok(())
+}
+
+/// Coordinates where `f32` keeps enough fraction bits to compare values.
+fn near_coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        8 => -1.5f32..2.5,
+        1 => prop::sample::select(vec![0.0f32, 1.0, -1.0, 0.5, f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1.0e30]),
+    ]
+}
+
+fn values_match<T: TestTexel, L: Layout>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[Query],
+    stats: &mut (u32, u32),
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<L>(w, h, seed);
+    let t = owned.build::<L>(BuildOptions::default());
+    let oracle = Oracle::new(&t, &s);
+    let tolerance = if s.anisotropy() == Anisotropy::Ewa { EWA_TOLERANCE } else { VALUE_TOLERANCE };
+    for q in queries {
+        let lod = oracle.sample_lod(q.u, q.v, q.lod);
+        compare(reference::sample_lod(&s, &t, q.u, q.v, q.lod), &lod, VALUE_TOLERANCE, "reference sample_lod")?;
+        let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);
+        compare(reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), &grad, tolerance, "reference sample_grad")?;
+        stats.0 += 2;
+        stats.1 += u32::from(!lod.sensitive) + u32::from(!grad.sensitive);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(384))]
+
+    /// Values of every filter, mip mode, wrap and anisotropy method against the
+    /// oracle, where no decision is within rounding of its threshold.
+    #[test]
+    fn reference_values_equal_the_oracle(
+        w in dimension(), h in dimension(), format in 0u8..5, tiled in any::<bool>(), seed in any::<u64>(),
+        s in sampler(),
+        queries in prop::collection::vec(
+            (near_coordinate(), near_coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
+                .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy }), 6)
+    ) {
+        let mut stats = (0, 0);
+        match (format, tiled) {
+            (0, true) => values_match::<Rgba8, Tiled>(w, h, seed, s, &queries, &mut stats),
+            (1, false) => values_match::<Rgba8Srgb, Linear>(w, h, seed, s, &queries, &mut stats),
+            (2, _) => values_match::<R8, Tiled>(w, h, seed, s, &queries, &mut stats),
+            (3, _) => values_match::<Rgba32F, Linear>(w, h, seed, s, &queries, &mut stats),
+            _ => values_match::<R32F, Tiled>(w, h, seed, s, &queries, &mut stats),
+        }?;
+    }
+}
+
+/// The oracle compares most queries: a model that called everything
+/// "sensitive" would check nothing.
+#[test]
+fn most_queries_are_compared_by_value() {
+    let mut rng = SplitMix(99);
+    let (mut total, mut compared) = (0u32, 0u32);
+    for case in 0..200u32 {
+        let s = sampler_from(
+            case % 48,
+            (case / 48) as usize % 5,
+            (case / 7) as usize % 5,
+            [0.3, 0.6, 0.9, 1.0],
+            1.0 + (case % 16) as f32,
+        );
+        let mut owned = Owned::<Rgba32F>::random::<Tiled>(1 + rng.below(40), 1 + rng.below(40), u64::from(case));
+        let t = owned.build::<Tiled>(BuildOptions::default());
+        let oracle = Oracle::new(&t, &s);
+        for _ in 0..8 {
+            let (u, v) = (rng.unit() * 2.0 - 0.5, rng.unit() * 2.0 - 0.5);
+            let d = |rng: &mut SplitMix| (rng.unit() - 0.5) * 0.4;
+            let (ddx, ddy) = ([d(&mut rng), d(&mut rng)], [d(&mut rng), d(&mut rng)]);
+            let answers = [oracle.sample_lod(u, v, rng.unit() * 8.0 - 2.0), oracle.sample_grad(u, v, ddx, ddy)];
+            let got = [reference::sample_lod(&s, &t, u, v, 0.0), reference::sample_grad(&s, &t, u, v, ddx, ddy)];
+            let _ = got;
+            total += 2;
+            compared += answers.iter().filter(|a| !a.sensitive).count() as u32;
+        }
+    }
+    assert!(compared * 10 >= total * 9, "only {compared} of {total} queries compared by value");
+}
+
+// ---- The footprint itself: the public plan and level choice. ----
+
+proptest! {
+    #![proptest_config(config(512))]
+
+    /// `lod::anisotropic_plan`'s tap count, lambda and major axis against the
+    /// oracle's f64 footprint (spec sections 5 and 7), for random, zero,
+    /// subnormal, huge, infinite and NaN derivatives.
+    #[test]
+    fn the_plan_equals_the_oracle_footprint(
+        w in prop_oneof![dimension(), 1u32..=4096], h in prop_oneof![dimension(), 1u32..=4096],
+        s in sampler(), ddx in [derivative(), derivative()], ddy in [derivative(), derivative()]
+    ) {
+        let levels = level_count(w, h);
+        let mut storage = vec![R32F(0.0); Linear::required_len(w, h)];
+        let base = vec![R32F(0.5); (w * h) as usize];
+        let t = Texture::<R32F, Linear>::build(&base, w, h, w as usize, &mut storage, BuildOptions::default()).unwrap();
+        let oracle = Oracle::new(&t, &s);
+        let want = oracle.plan(ddx, ddy, f64::from(s.max_anisotropy()));
+        let got = lod::anisotropic_plan(&s, ddx, ddy, w, h, levels);
+        let isotropic = oracle.plan(ddx, ddy, 1.0);
+        if !isotropic.sensitive {
+            let got = f64::from(lod::isotropic_lambda(&s, lod::Footprint::new(ddx, ddy, w, h)));
+            prop_assert!(
+                got == isotropic.lambda || (got - isotropic.lambda).abs() <= 1.0 / 4096.0,
+                "isotropic lambda {} vs {}", got, isotropic.lambda
+            );
+        }
+        if !want.sensitive {
+            prop_assert_eq!(got.taps, want.taps, "{:?} vs {:?}", got, want);
+            let lambda = f64::from(got.lambda);
+            prop_assert!(
+                lambda == want.lambda || (lambda - want.lambda).abs() <= 1.0 / 4096.0,
+                "lambda {} vs {}", lambda, want.lambda
+            );
+            if want.taps > 1 {
+                prop_assert_eq!([f64::from(got.major[0]), f64::from(got.major[1])], want.major);
+            }
+        }
+    }
+
+    /// `lod::LevelChoice` against the oracle's reading of spec sections 5 and 6.
+    #[test]
+    fn the_level_choice_equals_the_oracle(s in sampler(), lambda in lod_value(), levels in 1usize..=17) {
+        let w = 1u32 << (levels - 1);
+        let mut storage = vec![R8(0); Linear::required_len(w, 1)];
+        let base = vec![R8(9); w as usize];
+        let t = Texture::<R8, Linear>::build(&base, w, 1, w as usize, &mut storage, BuildOptions::default()).unwrap();
+        let oracle = Oracle::new(&t, &s);
+        let clamped = s.clamp_lambda(lambda);
+        let want = oracle.clamp_lambda(f64::from(lambda));
+        prop_assert!(f64::from(clamped) == want || (f64::from(clamped) - want).abs() <= 1e-6 * want.abs(), "{} vs {}", clamped, want);
+        let got = lod::LevelChoice::new(&s, clamped, levels);
+        let (filter, chosen, sensitive) = oracle.level_choice(want);
+        if !sensitive {
+            prop_assert_eq!(got.filter, filter);
+            prop_assert_eq!(got.level, chosen[0].0);
+            let next = chosen.get(1).map_or(0.0, |c| c.1);
+            prop_assert!((f64::from(got.next_weight) - next).abs() < 1e-6, "{:?} vs {:?}", got, chosen);
+        }
+    }
+}
+
+/// Nearest between levels rounds `ceil(lambda + 0.5) - 1`: exactly at the tie
+/// `k + 0.5` it reads level `k`, just above it level `k + 1`.
+#[test]
+fn nearest_mip_tie_reads_the_finer_level() {
+    let s = Sampler::new(Filter::Linear, Filter::Linear, MipMode::Nearest);
+    // A 16x1 texture whose levels are constant and distinct: level k reads k * 10.
+    let mut chain = vec![R32F(0.0); Linear::required_len(16, 1)];
+    let geometry = Geometry::new::<Linear>(16, 1).unwrap();
+    for (k, level) in geometry.levels().iter().enumerate() {
+        for x in 0..level.width {
+            chain[Linear::texel_index(level, x, 0)] = R32F(10.0 * k as f32);
+        }
+    }
+    let t = Texture::<R32F, Linear>::from_levels(&chain, 16, 1).unwrap();
+    for k in 0..4 {
+        let tie = k as f32 + 0.5;
+        let above = f32::from_bits(tie.to_bits() + 1);
+        let below = f32::from_bits(tie.to_bits() - 1);
+        let level_of = |lod: f32| s.sample_lod(&t, 0.3, 0.5, lod)[0] / 10.0;
+        assert_eq!(level_of(tie), k as f32, "tie at {tie}");
+        assert_eq!(level_of(below), k as f32, "below {tie}");
+        assert_eq!(level_of(above), k as f32 + 1.0, "above {tie}");
+        assert_eq!(reference::sample_lod(&s, &t, 0.3, 0.5, tie)[0], 10.0 * k as f32);
+        let mut out = [[0.0; 4]; 5];
+        s.sample_lod_batch(&t, &[0.3; 5], &[0.5; 5], &[below, tie, above, tie, tie], &mut out).unwrap();
+        assert_eq!(out.map(|o| o[0] / 10.0), [k as f32, k as f32, k as f32 + 1.0, k as f32, k as f32]);
+    }
+}
+
+// ---- Property 2, tight: the hull of the texels the footprint can touch. ----
+
+fn every_result_in_the_footprint_hull<T: TestTexel, L: Layout>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[Query],
+) -> Result<(), TestCaseError> {
+    let mut owned = Owned::<T>::random::<L>(w, h, seed);
+    let t = owned.build::<L>(BuildOptions::default());
+    let oracle = Oracle::new(&t, &s);
+    let n = queries.len();
+    let (u, v): (Vec<f32>, Vec<f32>) = queries.iter().map(|q| (q.u, q.v)).unzip();
+    let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
+    let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+    let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
+    s.sample_lod_batch(&t, &u, &v, &lods, &mut by_lod).unwrap();
+    s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut by_grad).unwrap();
+    for (k, q) in queries.iter().enumerate() {
+        let lod = oracle.sample_lod(q.u, q.v, q.lod);
+        in_hull(s.sample_lod(&t, q.u, q.v, q.lod), &lod, "sample_lod")?;
+        in_hull(reference::sample_lod(&s, &t, q.u, q.v, q.lod), &lod, "reference::sample_lod")?;
+        in_hull(by_lod[k], &lod, "sample_lod_batch")?;
+        let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);
+        in_hull(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), &grad, "sample_grad")?;
+        in_hull(reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), &grad, "reference::sample_grad")?;
+        in_hull(by_grad[k], &grad, "sample_grad_batch")?;
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(384))]
+    #[test]
+    fn p2_results_lie_in_the_hull_of_the_texels_the_footprint_touches(
+        w in dimension(), h in dimension(), format in 0u8..5, tiled in any::<bool>(), seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 1..9)
+    ) {
+        match (format, tiled) {
+            (0, true) => every_result_in_the_footprint_hull::<Rgba8, Tiled>(w, h, seed, s, &queries),
+            (0, false) => every_result_in_the_footprint_hull::<Rgba8, Linear>(w, h, seed, s, &queries),
+            (1, _) => every_result_in_the_footprint_hull::<Rgba8Srgb, Tiled>(w, h, seed, s, &queries),
+            (2, _) => every_result_in_the_footprint_hull::<R8, Linear>(w, h, seed, s, &queries),
+            (3, true) => every_result_in_the_footprint_hull::<Rgba32F, Tiled>(w, h, seed, s, &queries),
+            (3, false) => every_result_in_the_footprint_hull::<Rgba32F, Linear>(w, h, seed, s, &queries),
+            _ => every_result_in_the_footprint_hull::<R32F, Tiled>(w, h, seed, s, &queries),
+        }?;
+    }
+}
+
+/// The hull is local: a texture that is 0 everywhere but one far corner,
+/// sampled away from it, never sees the corner's value. (A whole-chain hull
+/// would allow it, so this shows the property can fail.)
+#[test]
+fn the_footprint_hull_excludes_far_texels() {
+    let (w, h) = (32u32, 32u32);
+    let mut owned = Owned::<R32F>::from_fn::<Tiled>(w, h, |x, y| R32F(if x == 31 && y == 31 { 1.0 } else { 0.0 }));
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let s = Sampler::TRILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    let answer = Oracle::new(&t, &s).sample_lod(0.1, 0.1, 0.0);
+    assert_eq!(answer.hull, ([0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]));
+}
