@@ -92,6 +92,10 @@ pub fn log2_rho(rho: f32) -> f32 {
 #[inline]
 #[must_use]
 pub fn isotropic_lambda(sampler: &Sampler, footprint: Footprint) -> f32 {
+    if !footprint.is_finite() {
+        // `f32::max` would drop a NaN length: a NaN derivative is the coarsest level.
+        return sampler.clamp_lambda(f32::INFINITY);
+    }
     sampler.clamp_lambda(log2_rho(footprint.rho_x.max(footprint.rho_y)))
 }
 
