@@ -252,6 +252,9 @@ fn every_result_in_the_footprint_hull<T: TestTexel, L: Layout>(
     for (k, q) in queries.iter().enumerate() {
         let lod = oracle.sample_lod(q.u, q.v, q.lod);
         in_hull(s.sample_lod(&t, q.u, q.v, q.lod), &lod, "sample_lod")?;
+        let (x, y) = (q.u * w as f32 - 0.5, q.v * h as f32 - 0.5);
+        in_hull(s.sample_texel_lod(&t, x, y, q.lod), &lod, "sample_texel_lod")?;
+        in_hull(s.sample(&t, q.u, q.v), &oracle.sample_lod(q.u, q.v, 0.0), "sample")?;
         in_hull(reference::sample_lod(&s, &t, q.u, q.v, q.lod), &lod, "reference::sample_lod")?;
         in_hull(by_lod[k], &lod, "sample_lod_batch")?;
         let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);

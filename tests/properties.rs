@@ -76,43 +76,9 @@ proptest! {
     }
 }
 
-// ---- Property 2 (and 10): every result is finite and in the convex hull. ----
-
-fn results_in_hull<T: TestTexel>(
-    w: u32,
-    h: u32,
-    seed: u64,
-    s: Sampler,
-    queries: &[Query],
-) -> Result<(), TestCaseError> {
-    let mut owned = Owned::<T>::random::<Tiled>(w, h, seed);
-    let texture = owned.build::<Tiled>(BuildOptions::default());
-    let hull = hull(&texture, &s);
-    for q in queries {
-        for (k, got) in all_entry_points(&s, &texture, q).iter().enumerate() {
-            for c in 0..4 {
-                prop_assert!(got[c].is_finite(), "{} entry {k}: not finite {got:?} at {q:?}", T::NAME);
-                prop_assert!(
-                    got[c] >= hull.0[c] - 1e-6 && got[c] <= hull.1[c] + 1e-6,
-                    "{} entry {k}: {got:?} outside {hull:?} at {q:?} with {s:?}",
-                    T::NAME
-                );
-            }
-        }
-    }
-    Ok(())
-}
-
-proptest! {
-    #![proptest_config(config(512))]
-    #[test]
-    fn p2_results_lie_in_the_convex_hull(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
-        s in sampler(), queries in prop::collection::vec(query(), 8)
-    ) {
-        for_format!(format, results_in_hull(w, h, seed, s, &queries))?;
-    }
-}
+// ---- Property 2 (and 10): every result is finite and in the convex hull
+// of the texels its footprint can touch: tests/oracles.rs, where the hull
+// comes from the independent model of the footprint. ----
 
 // ---- Property 3: bilinear at a texel centre returns that texel. ----
 

@@ -141,7 +141,10 @@ impl LanePlan {
         let levels = [c0.level, c1.level, c2.level, c3.level];
         let weights = [c0.next_weight, c1.next_weight, c2.next_weight, c3.next_weight];
         let second = (weights != [0.0; 4]).then(|| {
-            let next = [levels[0] + 1, levels[1] + 1, levels[2] + 1, levels[3] + 1];
+            // A lane that reads one level "blends" with that level again, so
+            // a level it does not read cannot reach it (a NaN there times a
+            // weight of 0 would, spec section 8, item 11).
+            let next = [0, 1, 2, 3].map(|k| levels[k] + usize::from(weights[k] != 0.0));
             (LevelLanes::gather(geometry, next), f32x4::from(weights))
         });
         LanePlan {

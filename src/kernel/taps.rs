@@ -92,6 +92,14 @@ struct AxisTaps {
     outside: i32x4,
 }
 
+impl AxisTaps {
+    /// `other`'s taps in the lanes set in `mask`, these elsewhere.
+    #[inline(always)]
+    fn or_where(&self, mask: i32x4, other: &AxisTaps) -> AxisTaps {
+        AxisTaps { offset: mask.select(other.offset, self.offset), outside: mask.select(other.outside, self.outside) }
+    }
+}
+
 #[inline(always)]
 fn columns<L: Layout>(x: Wrapped) -> AxisTaps {
     AxisTaps { offset: L::column_offset4(x.index), outside: x.outside }
@@ -255,8 +263,8 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
 }
 
 /// Bilinear on the lanes' levels (SPEC section 3). Lanes set in `nearest`
-/// (all bits) take the nearest texel instead: offset 0, weights 0, which is
-/// how a batch mixes the mag and min filters.
+/// (all bits) take the nearest texel instead: offset 0, all four taps on
+/// that texel, which is how a batch mixes the mag and min filters.
 #[inline(always)]
 pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     sampler: &Sampler,
@@ -277,6 +285,11 @@ pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     let b = nearest.select(f32x4::ZERO, y - j0.float);
     let [x0, x1] = wrap_pair4(wrap_u, i0, &levels.columns).map(columns::<L>);
     let [y0, y1] = wrap_pair4(wrap_v, j0, &levels.rows).map(|w| rows::<L>(levels, w));
+    // A nearest lane reads its one texel four times, not its neighbours with
+    // weight 0: a NaN neighbour must not reach it (spec section 8, item 11).
+    // With no nearest lane (a constant zero mask) this folds away.
+    let nearest_lanes: i32x4 = cast(nearest);
+    let (x1, y1) = (x1.or_where(nearest_lanes, &x0), y1.or_where(nearest_lanes, &y0));
     let t00 = fetch4::<T, BORDER>(source, &x0, &y0, border);
     let t10 = fetch4::<T, BORDER>(source, &x1, &y0, border);
     let t01 = fetch4::<T, BORDER>(source, &x0, &y1, border);

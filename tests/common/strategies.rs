@@ -33,16 +33,27 @@ pub fn derivative() -> impl Strategy<Value = f32> {
     ]
 }
 
+/// Border colours, mostly in [0, 1], some outside it (reachable by 8-bit
+/// textures only through the border, spec section 8, item 2).
+pub fn border() -> impl Strategy<Value = [f32; 4]> {
+    prop_oneof![
+        3 => [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
+        1 => [-2.0f32..3.0, -2.0f32..3.0, -2.0f32..3.0, -2.0f32..3.0],
+    ]
+}
+
+/// Samplers over every filter, mip mode, wrap and anisotropy method, with
+/// LOD biases and ranges that include negative values.
 pub fn sampler() -> impl Strategy<Value = Sampler> {
     (
         0u32..48,
         0usize..5,
         0usize..5,
-        [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
+        border(),
         1.0f32..=16.0,
-        -1.0f32..1.0,
-        0.0f32..3.0,
-        0.0f32..12.0,
+        prop_oneof![3 => -1.0f32..1.0, 1 => -4.0f32..4.0],
+        prop_oneof![3 => 0.0f32..3.0, 1 => -3.0f32..0.0],
+        prop_oneof![3 => 0.0f32..12.0, 1 => -2.0f32..2.0],
     )
         .prop_map(|(choice, wu, wv, border, aniso, bias, min_lod, max_lod)| {
             sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias).with_lod_range(min_lod, max_lod)
