@@ -127,34 +127,184 @@ fn srgb_tables_match_the_transfer_function() {
     assert_eq!((srgb::encode(-1.0), srgb::encode(2.0), srgb::encode(f32::INFINITY)), (0, 255, 255));
 }
 
-#[test]
-fn every_format_builds_every_odd_and_non_square_chain_in_both_layouts() {
-    // Independent check of the odd-size weights: a float texture's level 1 is
-    // the exact area integral of the base, computed here by supersampling.
-    for (w, h) in [(1, 1), (1, 9), (7, 1), (5, 3), (9, 7), (3, 3), (17, 6)] {
-        let mut owned = Owned::<R32F>::random::<Linear>(w, h, u64::from(w * 100 + h));
-        let base = owned.base.clone();
-        let texture = owned.build::<Linear>(BuildOptions::default());
-        let (lw, lh) = level_size(w, h, 1);
-        if texture.level_count() < 2 {
-            continue;
-        }
-        for y in 0..lh {
-            for x in 0..lw {
-                // Integrate the base over the destination texel's area with a fine grid.
-                let n = 420; // divisible by every level ratio here
-                let mut sum = 0.0f64;
-                for sy in 0..n {
-                    for sx in 0..n {
-                        let fx = (f64::from(x) + (f64::from(sx) + 0.5) / f64::from(n)) * f64::from(w) / f64::from(lw);
-                        let fy = (f64::from(y) + (f64::from(sy) + 0.5) / f64::from(n)) * f64::from(h) / f64::from(lh);
-                        sum += f64::from(base[fy as usize * w as usize + fx as usize].0);
-                    }
-                }
-                let expected = sum / f64::from(n * n);
-                let got = f64::from(texture.texel(1, x, y).unwrap().0);
-                assert!((got - expected).abs() < 2e-3, "{w}x{h} ({x},{y}): {got} vs {expected}");
+/// The overlap, in units of `1 / (src * dst)` of the source axis, of source
+/// texel `k` with destination texel `i` when `src` texels halve to `dst`:
+/// destination `i` covers `[i src, (i + 1) src)`, source `k` covers
+/// `[k dst, (k + 1) dst)` in those units. Exact integers, so the area average
+/// below is exact too.
+fn overlap(k: u64, i: u64, src: u64, dst: u64) -> u64 {
+    let (lo, hi) = ((i * src).max(k * dst), ((i + 1) * src).min((k + 1) * dst));
+    hi.saturating_sub(lo)
+}
+
+/// `numerator / denominator` rounded to nearest, ties to even.
+fn round_ties_even(numerator: u64, denominator: u64) -> u64 {
+    let (q, r) = (numerator / denominator, numerator % denominator);
+    if 2 * r > denominator || (2 * r == denominator && q % 2 == 1) { q + 1 } else { q }
+}
+
+/// What level `k` (>= 1) must hold, computed from level `k - 1` as stored
+/// (spec section 4: each level is the exact area average of the one above,
+/// rounded once): per destination texel, `(weight, source texel)` pairs
+/// with exact integer weights, and their total.
+fn area_taps<T: Texel, L: Layout>(t: &Texture<'_, T, L>, k: usize, x: u32, y: u32) -> (Vec<(u64, T)>, u64) {
+    let (src, dst) = (t.geometry().level(k - 1).unwrap(), t.geometry().level(k).unwrap());
+    let (sw, sh, dw, dh) = (u64::from(src.width), u64::from(src.height), u64::from(dst.width), u64::from(dst.height));
+    let mut taps = vec![];
+    for sy in 0..src.height {
+        let wy = overlap(u64::from(sy), u64::from(y), sh, dh);
+        for sx in 0..src.width {
+            let wx = overlap(u64::from(sx), u64::from(x), sw, dw);
+            if wx * wy > 0 {
+                taps.push((wx * wy, t.texel(k - 1, sx, sy).unwrap()));
             }
+        }
+    }
+    (taps, sw * sh)
+}
+
+/// Every level of every format and both layouts against the exact area
+/// average of the level above: 8-bit channels the one correctly rounded
+/// value (ties to even; sRGB colour: the nearest code to the exact linear
+/// mean), floats within 1e-6 relative; straight alpha too.
+fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(
+    w: u32,
+    h: u32,
+    alpha: AlphaMode,
+    check: fn(&[(u64, T)], u64, T, AlphaMode) -> Result<(), String>,
+) {
+    let mut owned = Owned::<T>::random::<L>(w, h, u64::from(w * 1000 + h));
+    let t = owned.build::<L>(BuildOptions { alpha });
+    for (k, level) in t.geometry().levels().iter().enumerate().skip(1) {
+        for y in 0..level.height {
+            for x in 0..level.width {
+                let (taps, total) = area_taps(&t, k, x, y);
+                if let Err(e) = check(&taps, total, t.texel(k, x, y).unwrap(), alpha) {
+                    panic!("{} {w}x{h} {alpha:?} level {k} ({x}, {y}): {e}", T::NAME);
+                }
+            }
+        }
+    }
+}
+
+fn unorm_channels(
+    taps: &[(u64, [u8; 4])],
+    total: u64,
+    got: [u8; 4],
+    channels: usize,
+    alpha: AlphaMode,
+) -> Result<(), String> {
+    let sum = |f: &dyn Fn([u8; 4]) -> u64| taps.iter().map(|&(w, t)| w * f(t)).sum::<u64>();
+    let alpha_sum = sum(&|t| u64::from(t[3]));
+    for c in 0..channels {
+        let want = match alpha {
+            AlphaMode::Straight if channels == 4 && c < 3 && alpha_sum > 0 => {
+                round_ties_even(sum(&|t| u64::from(t[c]) * u64::from(t[3])), alpha_sum)
+            }
+            _ => round_ties_even(sum(&|t| u64::from(t[c])), total),
+        };
+        if u64::from(got[c]) != want {
+            return Err(format!("channel {c}: {} vs exact {want}", got[c]));
+        }
+    }
+    Ok(())
+}
+
+fn float_channels(
+    taps: &[(u64, [f32; 4])],
+    total: u64,
+    got: [f32; 4],
+    channels: usize,
+    alpha: AlphaMode,
+) -> Result<(), String> {
+    let sum = |f: &dyn Fn([f32; 4]) -> f64| taps.iter().map(|&(w, t)| w as f64 * f(t)).sum::<f64>();
+    let alpha_sum = sum(&|t| f64::from(t[3]));
+    for c in 0..channels {
+        let want = match alpha {
+            AlphaMode::Straight if channels == 4 && c < 3 && alpha_sum > 0.0 => {
+                sum(&|t| f64::from(t[c]) * f64::from(t[3])) / alpha_sum
+            }
+            _ => sum(&|t| f64::from(t[c])) / total as f64,
+        };
+        if (f64::from(got[c]) - want).abs() > 1e-6 * want.abs().max(1e-30) && (f64::from(got[c]) - want).abs() > 1e-12 {
+            return Err(format!("channel {c}: {} vs exact {want}", got[c]));
+        }
+    }
+    Ok(())
+}
+
+fn check_rgba8(taps: &[(u64, Rgba8)], total: u64, got: Rgba8, alpha: AlphaMode) -> Result<(), String> {
+    unorm_channels(&taps.iter().map(|&(w, t)| (w, t.0)).collect::<Vec<_>>(), total, got.0, 4, alpha)
+}
+fn check_r8(taps: &[(u64, R8)], total: u64, got: R8, alpha: AlphaMode) -> Result<(), String> {
+    unorm_channels(
+        &taps.iter().map(|&(w, t)| (w, [t.0, 0, 0, 0])).collect::<Vec<_>>(),
+        total,
+        [got.0, 0, 0, 0],
+        1,
+        alpha,
+    )
+}
+fn check_rgba32f(taps: &[(u64, Rgba32F)], total: u64, got: Rgba32F, alpha: AlphaMode) -> Result<(), String> {
+    float_channels(&taps.iter().map(|&(w, t)| (w, t.0)).collect::<Vec<_>>(), total, got.0, 4, alpha)
+}
+fn check_r32f(taps: &[(u64, R32F)], total: u64, got: R32F, alpha: AlphaMode) -> Result<(), String> {
+    float_channels(
+        &taps.iter().map(|&(w, t)| (w, [t.0, 0.0, 0.0, 0.0])).collect::<Vec<_>>(),
+        total,
+        [got.0, 0.0, 0.0, 0.0],
+        1,
+        alpha,
+    )
+}
+fn check_srgb(taps: &[(u64, Rgba8Srgb)], total: u64, got: Rgba8Srgb, alpha: AlphaMode) -> Result<(), String> {
+    // sRGB transfer functions in f64, from the spec (IEC 61966-2-1).
+    let decode = |b: u8| {
+        let c = f64::from(b) / 255.0;
+        if c <= 0.04045 { c / 12.92 } else { ((c + 0.055) / 1.055).powf(2.4) }
+    };
+    let encode = |l: f64| 255.0 * if l <= 0.0031308 { l * 12.92 } else { 1.055 * l.powf(1.0 / 2.4) - 0.055 };
+    let weight = |&(w, t): &(u64, Rgba8Srgb)| {
+        w as f64
+            * match alpha {
+                AlphaMode::Straight => f64::from(t.0[3]),
+                AlphaMode::Premultiplied => 1.0,
+            }
+    };
+    let weights: f64 = taps.iter().map(weight).sum();
+    for c in 0..3 {
+        let mean = if weights > 0.0 {
+            taps.iter().map(|tap| weight(tap) * decode(tap.1.0[c])).sum::<f64>() / weights
+        } else {
+            taps.iter().map(|&(w, t)| w as f64 * decode(t.0[c])).sum::<f64>() / total as f64
+        };
+        // The one rounding: the nearest code, or either code within f32
+        // accumulation error of the midpoint between two.
+        let exact = encode(mean);
+        if (f64::from(got.0[c]) - exact).abs() > 0.5 + 1e-4 {
+            return Err(format!("channel {c}: {} vs exact {exact}", got.0[c]));
+        }
+    }
+    let alpha_taps: Vec<(u64, [u8; 4])> = taps.iter().map(|&(w, t)| (w, [t.0[3], 0, 0, 0])).collect();
+    unorm_channels(&alpha_taps, total, [got.0[3], 0, 0, 0], 1, AlphaMode::Premultiplied)
+        .map_err(|e| format!("alpha {e}"))
+}
+
+#[test]
+fn every_level_of_every_format_is_the_exact_area_average_of_the_level_above() {
+    let sizes = [(1, 1), (1, 9), (7, 1), (5, 3), (9, 7), (3, 3), (17, 6), (16, 16), (33, 20), (48, 32), (1, 64)];
+    for (w, h) in sizes {
+        for alpha in [AlphaMode::Premultiplied, AlphaMode::Straight] {
+            chain_is_the_exact_area_average::<Rgba8, Tiled>(w, h, alpha, check_rgba8);
+            chain_is_the_exact_area_average::<Rgba8, Linear>(w, h, alpha, check_rgba8);
+            chain_is_the_exact_area_average::<Rgba8Srgb, Tiled>(w, h, alpha, check_srgb);
+            chain_is_the_exact_area_average::<Rgba8Srgb, Linear>(w, h, alpha, check_srgb);
+            chain_is_the_exact_area_average::<R8, Tiled>(w, h, alpha, check_r8);
+            chain_is_the_exact_area_average::<R8, Linear>(w, h, alpha, check_r8);
+            chain_is_the_exact_area_average::<Rgba32F, Tiled>(w, h, alpha, check_rgba32f);
+            chain_is_the_exact_area_average::<Rgba32F, Linear>(w, h, alpha, check_rgba32f);
+            chain_is_the_exact_area_average::<R32F, Tiled>(w, h, alpha, check_r32f);
+            chain_is_the_exact_area_average::<R32F, Linear>(w, h, alpha, check_r32f);
         }
     }
 }
@@ -174,36 +324,42 @@ mod fast_generation {
     ) -> Result<(), TestCaseError> {
         let mut owned = Owned::<T>::random::<L>(w, h, seed);
         let options = BuildOptions { alpha };
-        let fast = owned.build::<L>(options);
-        let geometry = *fast.geometry();
+        // Level 0 placed by the layout's index, independently of the build.
+        let geometry = Geometry::new::<L>(w, h).unwrap();
         let mut scalar = vec![T::default(); geometry.len()];
         let level0 = geometry.level(0).unwrap();
         for y in 0..h {
             for x in 0..w {
-                scalar[L::texel_index(level0, x, y)] = fast.texel(0, x, y).unwrap();
+                scalar[L::texel_index(level0, x, y)] = owned.base[(y * w + x) as usize];
             }
         }
         reference::generate_levels::<T, L>(&mut scalar, w, h, options).unwrap();
-        let spec = Texture::<T, L>::from_levels(&scalar, w, h).unwrap();
-        for (k, level) in geometry.levels().iter().enumerate() {
-            for y in 0..level.height {
-                for x in 0..level.width {
-                    let (a, b) = (fast.texel(k, x, y).unwrap(), spec.texel(k, x, y).unwrap());
-                    prop_assert!(
-                        bytemuck::bytes_of(&a) == bytemuck::bytes_of(&b),
-                        "{} {w}x{h} level {k} ({x},{y}): {a:?} vs {b:?}",
-                        T::NAME
-                    );
-                }
-            }
+        let fast = owned.build::<L>(options);
+        // The whole buffer, level 0 and padding included.
+        prop_assert_eq!(fast.texels().len(), scalar.len());
+        for (index, (a, b)) in fast.texels().iter().zip(&scalar).enumerate() {
+            prop_assert!(
+                bytemuck::bytes_of(a) == bytemuck::bytes_of(b),
+                "{} {w}x{h} texel {index} of the buffer: {a:?} vs {b:?}",
+                T::NAME
+            );
         }
         Ok(())
     }
 
     fn sizes() -> impl Strategy<Value = (u32, u32)> {
         // Whole 16x16 tiles (level 1 made while level 0 is laid out) too.
-        let whole_tiles = (1u32..=6, 1u32..=6).prop_map(|(a, b)| (16 * a, 16 * b));
-        prop_oneof![(1u32..=9, 1u32..=9), (1u32..=80, 1u32..=80), (60u32..=140, 1u32..=4), whole_tiles]
+        // Whole 16x16 tiles up to 256 (the fused level-0/level-1 path), odd,
+        // non-square and 1xN sizes.
+        let whole_tiles = (1u32..=16, 1u32..=16).prop_map(|(a, b)| (16 * a, 16 * b));
+        prop_oneof![
+            (1u32..=9, 1u32..=9),
+            (1u32..=80, 1u32..=80),
+            (60u32..=140, 1u32..=4),
+            (1u32..=2, 1u32..=300),
+            whole_tiles.clone(),
+            whole_tiles
+        ]
     }
 
     proptest! {
