@@ -33,12 +33,13 @@ fn sampling_corpus_passes_its_checks() {
     assert!(count >= 10, "only {count} sampling inputs");
 }
 
-/// The checks can fail: a hand-made input whose expected error the check
-/// derives independently still passes, and a corrupted expectation would not.
+/// Degenerate inputs (all zero bytes: format 0, zero sizes; all 0xff bytes:
+/// NaN floats, sizes past the limit) go through the checks without a panic:
+/// the checks handle the edges of their own input space.
 #[test]
-fn checks_accept_hand_made_inputs() {
-    // All-zero bytes: format 0, zero sizes, and so on.
+fn checks_handle_all_zero_and_all_ones_inputs() {
     checks::check_construction(&[0; 64]);
+    checks::check_construction(&[0xff; 64]);
     checks::check_sampling(&[0; 256]);
     checks::check_sampling(&[0xff; 256]);
 }

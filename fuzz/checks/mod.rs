@@ -239,13 +239,44 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
         Texture::<T, L>::build(&base, w, h, w as usize, &mut storage, BuildOptions::default()).expect("valid");
     let filter = |nearest: bool| if nearest { Filter::Nearest } else { Filter::Linear };
     let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][usize::from(input.mip % 3)];
-    let sampler = Sampler::new(filter(input.mag_nearest), filter(input.min_nearest), mip)
-        .with_wrap(WRAPS[usize::from(input.wrap_u % 5)], WRAPS[usize::from(input.wrap_v % 5)])
-        .with_border(input.border)
-        .with_max_anisotropy(input.max_anisotropy)
-        .with_anisotropy(if input.ewa { Anisotropy::Ewa } else { Anisotropy::Footprint })
-        .with_lod_bias(input.lod_bias)
-        .with_lod_range(input.min_lod, input.max_lod);
+    let sampler = |border: [f32; 4]| {
+        Sampler::new(filter(input.mag_nearest), filter(input.min_nearest), mip)
+            .with_wrap(WRAPS[usize::from(input.wrap_u % 5)], WRAPS[usize::from(input.wrap_v % 5)])
+            .with_border(border)
+            .with_max_anisotropy(input.max_anisotropy)
+            .with_anisotropy(if input.ewa { Anisotropy::Ewa } else { Anisotropy::Footprint })
+            .with_lod_bias(input.lod_bias)
+            .with_lod_range(input.min_lod, input.max_lod)
+    };
+    // The main check: a border in [-4, 4], so every value read is within 4
+    // of 0 and the tolerance is that of f32 blending on such data.
+    let bounded = input.border.map(|b| b.clamp(-BOUNDED_BORDER, BOUNDED_BORDER));
+    sample_with(&texture, &sampler(bounded), input, w, h, 1e-5 * BOUNDED_BORDER);
+    // Extreme border colours (up to MAX_BORDER) on their own: the results
+    // that blend one are as exact as f32 is at its magnitude.
+    if input.border.iter().any(|b| b.abs() > BOUNDED_BORDER) {
+        let extreme = sampler(input.border);
+        let scale = extreme.border().iter().fold(1.0f32, |m, b| m.max(b.abs()));
+        sample_with(&texture, &extreme, input, w, h, 1e-5 * scale);
+    }
+}
+
+/// Border channels of the main sampling check lie within this of 0.
+const BOUNDED_BORDER: f32 = 4.0;
+
+/// Every entry point against the reference within `tolerance`, and inside the
+/// convex hull of the chain and the border (the fuzz target's coarse hull;
+/// tests/oracles.rs holds the footprint's own).
+fn sample_with<T: UnitTexel, L: Layout>(
+    texture: &Texture<'_, T, L>,
+    sampler: &Sampler,
+    input: &SamplingInput,
+    w: u32,
+    h: u32,
+    tolerance: f32,
+) {
+    let sampler = *sampler;
+    let texture = *texture;
     // The convex hull: every texel of every level, plus a reachable border.
     let (mut low, mut high) = ([f32::INFINITY; 4], [f32::NEG_INFINITY; 4]);
     let mut widen = |c: [f32; 4]| {
@@ -265,8 +296,6 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
     if wu == Wrap::ClampToBorder || wv == Wrap::ClampToBorder {
         widen(sampler.border());
     }
-    let scale = (0..4).map(|k| low[k].abs().max(high[k].abs())).fold(1.0f32, f32::max);
-    let tolerance = 1e-5 * scale;
     let check = |fast: [f32; 4], spec: [f32; 4], what: &str, q: &Query| {
         for k in 0..4 {
             assert!(fast[k].is_finite(), "{what}: not finite {fast:?} at {q:?}");
