@@ -156,6 +156,21 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(config(16))]
+    /// Textures of 128 to 1024 texels a side (the sizes of real textures; the
+    /// whole-tile build paths; level offsets beyond 2^16), both layouts: few
+    /// cases, many queries each.
+    #[test]
+    fn large_textures_equal_the_reference(
+        w in prop_oneof![128u32..=1024, Just(256u32), Just(1024u32)], h in prop_oneof![128u32..=1024, Just(512u32)],
+        format in 0u8..5, tiled in any::<bool>(), seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 24..40)
+    ) {
+        for_format_and_layout!(format, tiled, kernels_match_reference(w, h, seed, s, &queries))?;
+    }
+}
+
 #[test]
 fn batch_length_errors() {
     let mut owned = Owned::<R8>::random::<Tiled>(4, 4, 1);
