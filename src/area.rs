@@ -1,4 +1,4 @@
-//! Exact area (box) weights of one downsampling step, per axis (SPEC section 4).
+//! Exact area (box) weights of one downsampling step, per axis (spec section 4).
 //!
 //! A destination texel `i` of a level `dst = max(1, src / 2)` texels long covers
 //! the source interval `[i * src / dst, (i + 1) * src / dst)`. For an even `src`
@@ -54,7 +54,7 @@ impl AxisWeights {
     }
 }
 
-/// `numerator / denominator` rounded to nearest, ties to even (SPEC section 4:
+/// `numerator / denominator` rounded to nearest, ties to even (spec section 4:
 /// the one rounding rule that does not drift). A zero `denominator` gives 0
 /// (no panic: it is only reachable with hand-made weights).
 ///

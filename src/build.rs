@@ -1,5 +1,5 @@
 //! Mip generation: each level from the one above with the exact area filter
-//! (SPEC section 4), written straight into the layout.
+//! (spec section 4), written straight into the layout.
 
 use crate::area::AxisWeights;
 use crate::layout::{Layout, Level};

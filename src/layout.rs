@@ -1,6 +1,6 @@
 //! Where texel `(level, x, y)` lives in the one storage buffer.
 //!
-//! Level geometry (SPEC section 4): level `k` of a `w x h` base is
+//! Level geometry (spec section 4): level `k` of a `w x h` base is
 //! `max(1, w >> k) x max(1, h >> k)`, and there are `floor(log2(max(w, h))) + 1`
 //! levels. Levels are stored one after another, level 0 first, each padded to
 //! whole tiles.
@@ -54,7 +54,7 @@ pub struct Level {
 /// How the texels of a level are ordered in memory.
 ///
 /// The texture and the filters are generic over it; the results do not depend
-/// on it (SPEC section 8, item 9), only the speed does.
+/// on it (spec section 8, item 9), only the speed does.
 ///
 /// ```
 /// use mipfilter::{Layout, Linear, Tiled, Level};

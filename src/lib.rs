@@ -30,14 +30,17 @@
 //! * [`Layout`] places texel `(level, x, y)` in the buffer: [`Tiled`] (16x16
 //!   Morton tiles, the default) or [`Linear`] (row-major).
 //! * [`Texture`] borrows the buffer; [`Texture::build`] generates levels with
-//!   an exact area filter (SPEC section 4).
+//!   an exact area filter (spec section 4).
 //! * [`Sampler`] describes filtering and is the entry point for sampling.
 //! * [`reference`](mod@reference) is the executable spec every fast path is tested against.
+//!
+//! The behaviour contract, section by section (the docs cite it as "spec
+//! section N"), is `docs/spec.md` in the repository.
 //!
 //! ## Bad input
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
-//! [`Error`]; sampling has a defined, finite result for every input (SPEC.md
+//! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
 //! section 8, item 10). Each row has a test in `tests/bad_input.rs`.
 //!
 //! | input | what it gets |
@@ -60,7 +63,7 @@
 //! | a footprint more anisotropic than `max_anisotropy` | `max_anisotropy` taps, LOD `log2(P_max / max_anisotropy)` |
 //! | NaN sampler settings | the defaults: bias 0, `max_anisotropy` 1, LOD range `[0, MAX_LOD]`, border channel 0 |
 //! | out-of-range sampler settings | clamped: anisotropy to [1, 16], bias and LODs to ±`MAX_LOD`, border to ±`MAX_BORDER`; `max_lod < min_lod` is raised to `min_lod` |
-//! | NaN or infinite texels in a float texture | data, not coordinates: they propagate wherever they have weight |
+//! | NaN or infinite texels in a float texture | data: a tap that reads one makes that channel of the result non-finite, whatever its weight (even 0); other channels and other samples stay finite |
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.

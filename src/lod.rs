@@ -1,4 +1,4 @@
-//! Level of detail: from derivatives to a footprint (SPEC sections 5 and 7),
+//! Level of detail: from derivatives to a footprint (spec sections 5 and 7),
 //! with the guards that keep degenerate input defined.
 
 use crate::sampler::{Filter, MipMode, Sampler};
@@ -16,7 +16,7 @@ pub struct Footprint {
     pub rho_y: f32,
 }
 
-/// What the anisotropic filter does for one sample (SPEC section 7).
+/// What the anisotropic filter does for one sample (spec section 7).
 ///
 /// ```
 /// use mipfilter::{Sampler, lod::anisotropic_plan};
@@ -68,7 +68,7 @@ impl Footprint {
 }
 
 /// Unclamped LOD `log2(rho)`: `-inf` for 0, `+inf` for a non-finite rho (so a
-/// NaN or infinite derivative reads the coarsest level, SPEC 8 item 10).
+/// NaN or infinite derivative reads the coarsest level, spec section 8, item 10).
 ///
 /// ```
 /// use mipfilter::lod::log2_rho;
@@ -82,7 +82,7 @@ pub fn log2_rho(rho: f32) -> f32 {
     if rho.is_finite() { libm::log2f(rho) } else { f32::INFINITY }
 }
 
-/// Isotropic LOD of a footprint, bias and clamps applied (SPEC section 5).
+/// Isotropic LOD of a footprint, bias and clamps applied (spec section 5).
 ///
 /// ```
 /// use mipfilter::{Sampler, lod::{Footprint, isotropic_lambda}};
@@ -100,7 +100,7 @@ pub fn isotropic_lambda(sampler: &Sampler, footprint: Footprint) -> f32 {
 }
 
 /// The anisotropic plan for derivatives on a `width x height` level 0 with
-/// `levels` levels (SPEC section 7). `N = 1` (and the isotropic LOD of the
+/// `levels` levels (spec section 7). `N = 1` (and the isotropic LOD of the
 /// major axis clamped to `max_anisotropy`) when the footprint is isotropic,
 /// degenerate, or so large that the taps would all read the last level.
 #[must_use]
@@ -179,7 +179,7 @@ pub struct LevelChoice {
 }
 
 impl LevelChoice {
-    /// SPEC sections 5 and 6 for a lambda already biased and clamped.
+    /// spec sections 5 and 6 for a lambda already biased and clamped.
     #[inline]
     #[must_use]
     pub fn new(sampler: &Sampler, lambda: f32, levels: usize) -> Self {

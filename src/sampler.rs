@@ -12,7 +12,7 @@ use crate::wrap::Wrap;
 pub enum Filter {
     /// The texel containing the point.
     Nearest,
-    /// Bilinear: the four nearest texels, weighted (SPEC section 3).
+    /// Bilinear: the four nearest texels, weighted (spec section 3).
     #[default]
     Linear,
 }
@@ -43,7 +43,7 @@ pub enum MipMode {
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Anisotropy {
-    /// Vulkan's formulation (SPEC section 7): `N` trilinear taps along the
+    /// Vulkan's formulation (spec section 7): `N` trilinear taps along the
     /// major axis, `N` adapting to the footprint up to `max_anisotropy`.
     #[default]
     Footprint,
@@ -349,7 +349,7 @@ impl Sampler {
         self.mip_mode != MipMode::None
     }
 
-    /// SPEC section 5: `clamp(lambda + bias, min_lod, max_lod)`; a NaN lambda
+    /// spec section 5: `clamp(lambda + bias, min_lod, max_lod)`; a NaN lambda
     /// reads as +infinity (the coarsest allowed level).
     ///
     /// ```
@@ -408,7 +408,7 @@ impl Sampler {
         self.sample_lod(texture, u, v, 0.0)
     }
 
-    /// The notes' `(u, v, d)` query: filter at LOD `lod` (bias and clamps apply;
+    /// The textbook `(u, v, d)` query: filter at LOD `lod` (bias and clamps apply;
     /// a NaN LOD reads the coarsest allowed level).
     ///
     /// ```

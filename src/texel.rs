@@ -89,7 +89,7 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
         box_2x2_by_area_average(src, dst, alpha);
     }
 
-    /// The area-weighted average of `taps` (SPEC section 4): weight
+    /// The area-weighted average of `taps` (spec section 4): weight
     /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
     /// `wx.total * wy.total`.
     #[must_use]

@@ -1,4 +1,4 @@
-//! Wrap (address) modes on integer tap indices (SPEC section 2, Vulkan's
+//! Wrap (address) modes on integer tap indices (spec section 2, Vulkan's
 //! definitions), and the clamp that keeps texel coordinates integral-safe.
 
 /// How an integer texel index outside `[0, size)` is brought back, per axis.

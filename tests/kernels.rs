@@ -1,4 +1,4 @@
-//! SPEC section 8, item 8: every fast path (single sample, batch, quad, the
+//! spec section 8, item 8: every fast path (single sample, batch, quad, the
 //! anisotropic gather) equals the scalar reference within 1e-5 on data in
 //! [0, 1], for every format, wrap mode (border too), filter and mip mode, over
 //! coordinates far outside [0, 1], exact edges, NaN and infinities, LODs below

@@ -1,4 +1,4 @@
-//! Mip generation statistics (SPEC section 4, section 8 item 6) and the sRGB
+//! Mip generation statistics (spec section 4, section 8 item 6) and the sRGB
 //! tables against an independent computation.
 
 mod common;

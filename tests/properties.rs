@@ -1,4 +1,4 @@
-//! SPEC section 8's properties (1 to 7, 9, 10) as proptest properties over
+//! spec section 8's properties (1 to 7, 9, 10) as proptest properties over
 //! random sizes (1x1, 1xN, odd, non-square), every format, every wrap mode,
 //! every filter and mip mode, and coordinates, LODs and derivatives that
 //! include far-away values, exact edges, NaN and infinities.

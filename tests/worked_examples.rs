@@ -1,4 +1,4 @@
-//! The lecture notes' worked examples (with SPEC.md's corrections) and cases
+//! The textbook worked examples (with docs/spec.md's corrections) and cases
 //! computed by hand.
 
 mod common;
@@ -30,9 +30,9 @@ fn level_sizes_of_non_square_and_odd_bases() {
     assert_eq!(Linear::required_len(16384, 16384), expected);
 }
 
-/// The notes' bilinear example at texel-space (2.65, 2.23), with the weights
-/// corrected as SPEC section 3 says: each belongs to the texel diagonally
-/// opposite the one the notes give it to.
+/// The textbook bilinear example at texel-space (2.65, 2.23), with the weights
+/// corrected as spec section 3 says: each belongs to the texel diagonally
+/// opposite the one the textbook formula gives it to.
 #[test]
 fn seed_bilinear_example_with_corrected_weights() {
     // Distinct powers of ten per texel make every weight readable from the sum.
@@ -48,7 +48,7 @@ fn seed_bilinear_example_with_corrected_weights() {
     let got = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge).sample_texel(&texture, 2.65, 2.23)[0];
     let expected = 0.35 * 0.77 * 1.0 + 0.65 * 0.77 * 10.0 + 0.35 * 0.23 * 100.0 + 0.65 * 0.23 * 1000.0;
     assert!((got - expected).abs() < 1e-3, "got {got}, expected {expected}");
-    // The notes' (uncorrected) assignment would give this instead:
+    // The textbook's (uncorrected) assignment would give this instead:
     let wrong = 0.65 * 0.23 * 1.0 + 0.35 * 0.23 * 10.0 + 0.65 * 0.77 * 100.0 + 0.35 * 0.77 * 1000.0;
     assert!((got - wrong).abs() > 100.0);
     // The reference's texel-space function gives the same.

@@ -56,7 +56,7 @@ fn expected_error(
     None
 }
 
-/// The chain's texel count by the SPEC's formula (level k is
+/// The chain's texel count by the spec's formula (level k is
 /// max(1, w >> k) x max(1, h >> k), padded to whole tiles of `tile`).
 fn chain_len(w: u32, h: u32, tile: u64) -> usize {
     let levels = 32 - w.max(h).leading_zeros();
@@ -196,7 +196,7 @@ struct SamplingInput {
 const WRAPS: [Wrap; 5] =
     [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
 
-/// A texel from bytes with its values in [0, 1] (SPEC 8 item 8's data range).
+/// A texel from bytes with its values in [0, 1] (spec section 8, item 8's data range).
 trait UnitTexel: Texel {
     fn from_bytes(bytes: [u8; 4]) -> Self;
 }

@@ -98,7 +98,7 @@ fn next_mod(r: i32x4, n: i32x4) -> i32x4 {
 }
 
 /// A wrapped tap per lane: the in-range index, and a mask of the lanes that
-/// read the border colour instead (SPEC section 2, Vulkan).
+/// read the border colour instead (spec section 2, Vulkan).
 #[derive(Clone, Copy)]
 pub(crate) struct Wrapped {
     pub index: i32x4,

@@ -1,6 +1,6 @@
 //! `libm`'s `hypotf` and `log2f`, four lanes at a time, bit for bit.
 //!
-//! The footprint and LOD of SPEC sections 5 and 7 go through these two
+//! The footprint and LOD of spec sections 5 and 7 go through these two
 //! functions (`lod.rs`). The kernels compute the plans of four samples at
 //! once, and every decision (tap count, levels, weights) must be the
 //! reference's, so these are not approximations: they are the same IEEE

@@ -14,7 +14,7 @@
 //!   texels decoded and blended channel-major (`taps`). A batch whose samples
 //!   share one level choice (a uniform LOD, or a run of one LOD) runs one
 //!   loop with the filter, the border and the level fixed outside it;
-//! * the anisotropic gather (SPEC section 7): for one sample, its `N` taps
+//! * the anisotropic gather (spec section 7): for one sample, its `N` taps
 //!   four at a time (lanes = taps), so 16x costs four 4-wide trilinear
 //!   steps; in a derivative batch, the taps of four samples are packed four
 //!   to a step whichever sample they belong to;
@@ -25,7 +25,7 @@
 //! pay: moving eight indices out of a register and eight texels in costs more
 //! than it saves (measured: `experiments/f32x8-bilinear.patch`). Blends use
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
-//! the reference within 1e-5 (SPEC section 8, item 8).
+//! the reference within 1e-5 (spec section 8, item 8).
 
 mod lanes;
 mod libm4;
@@ -181,7 +181,7 @@ fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LaneP
     blend_levels(first, level(next), *weights)
 }
 
-/// The anisotropic gather (SPEC section 7): the plan's `N` taps along the
+/// The anisotropic gather (spec section 7): the plan's `N` taps along the
 /// major axis, four at a time (lanes = taps), all at the plan's level choice;
 /// their mean, raw units.
 fn anisotropic_gather<T: Texel, L: Layout>(
@@ -434,7 +434,7 @@ fn grad4<T: Texel, L: Layout>(
     tap_stream4(s, t, ua, va, &plans, &choices)
 }
 
-/// Four samples' taps (SPEC section 7; an isotropic sample is its one tap)
+/// Four samples' taps (spec section 7; an isotropic sample is its one tap)
 /// packed four to a filter call, lanes from whichever samples come next, so
 /// three samples of three taps take three calls, not one per sample plus an
 /// isotropic pass. Each sample's taps are summed in order, then averaged.

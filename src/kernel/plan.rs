@@ -1,4 +1,4 @@
-//! The anisotropic plans of four samples at once (SPEC sections 5 and 7):
+//! The anisotropic plans of four samples at once (spec sections 5 and 7):
 //! lane for lane what `lod::anisotropic_plan` computes, with `libm4`'s
 //! `hypotf` and `log2f`, so the tap counts, LODs and axes are the
 //! reference's. Scalar, the plan was most of a derivative sample's cost: a

@@ -218,7 +218,7 @@ pub(crate) fn border_of<T: Texel>(sampler: &Sampler) -> Option<f32x4> {
     (wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler))
 }
 
-/// The nearest taps of four samples (SPEC section 1): texel `floor(u W), floor(v H)`.
+/// The nearest taps of four samples (spec section 1): texel `floor(u W), floor(v H)`.
 #[inline(always)]
 fn nearest_taps<L: Layout>(sampler: &Sampler, levels: &LevelLanes, u: f32x4, v: f32x4) -> (AxisTaps, AxisTaps) {
     let (wrap_u, wrap_v) = sampler.wrap();
@@ -262,7 +262,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
     [texel(0), texel(1), texel(2), texel(3)]
 }
 
-/// Bilinear on the lanes' levels (SPEC section 3). Lanes set in `nearest`
+/// Bilinear on the lanes' levels (spec section 3). Lanes set in `nearest`
 /// (all bits) take the nearest texel instead: offset 0, all four taps on
 /// that texel, which is how a batch mixes the mag and min filters.
 #[inline(always)]

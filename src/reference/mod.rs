@@ -1,8 +1,8 @@
 //! The executable specification: one plain scalar function per filter,
-//! written to be read beside SPEC.md, section by section.
+//! written to be read beside docs/spec.md, section by section.
 //!
 //! Every fast path in [`kernel`](crate::kernel) is held to these functions by
-//! property tests (SPEC section 8, item 8). They are public so users can check
+//! property tests (spec section 8, item 8). They are public so users can check
 //! their own expectations against them; they are slower than the kernels.
 //!
 //! ```
@@ -28,7 +28,7 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use crate::wrap::texel_space;
 
-/// Texel `(i, j)` of `level` after wrapping (SPEC section 2): the border colour
+/// Texel `(i, j)` of `level` after wrapping (spec section 2): the border colour
 /// where `ClampToBorder` sends a tap outside.
 ///
 /// ```
@@ -95,7 +95,7 @@ pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
     [lerp(a[0], b[0], t), lerp(a[1], b[1], t), lerp(a[2], b[2], t), lerp(a[3], b[3], t)]
 }
 
-/// Nearest on one level (SPEC section 1): texel `(floor(u W), floor(v H))`, wrapped.
+/// Nearest on one level (spec section 1): texel `(floor(u W), floor(v H))`, wrapped.
 ///
 /// ```
 /// # use mipfilter::*;
@@ -120,18 +120,18 @@ pub fn nearest<T: Texel, L: Layout>(
 }
 
 /// Bilinear on one level at texel-space `(x, y)`, where texel `(i, j)`'s value
-/// sits at the integer point `(i, j)` (SPEC section 3):
+/// sits at the integer point `(i, j)` (spec section 3):
 ///
 /// ```text
 /// i0 = floor(x), a = x - i0        j0 = floor(y), b = y - j0
 /// I = (1-a)(1-b) T[i0,j0] + a(1-b) T[i0+1,j0] + (1-a) b T[i0,j0+1] + a b T[i0+1,j0+1]
 /// ```
 ///
-/// **Correction to the lecture notes**: the notes give the texel containing
-/// the point (their Q) the weight `frac u * frac v` and the diagonally
-/// opposite one (T) `(1 - frac u)(1 - frac v)`. That is reversed: each weight
-/// belongs to the texel diagonally opposite the one the notes name. At their
-/// point (2.65, 2.23) the weights are Q = (2,2): 0.35 * 0.77,
+/// **Correction to the textbook formula** (spec section 3): a common
+/// statement of it gives the texel containing the point (its Q) the weight
+/// `frac u * frac v` and the diagonally opposite one (T)
+/// `(1 - frac u)(1 - frac v)`. That is reversed: each weight belongs to the
+/// texel diagonally opposite the one it names. At its example point (2.65, 2.23) the weights are Q = (2,2): 0.35 * 0.77,
 /// R = (3,2): 0.65 * 0.77, S = (2,3): 0.35 * 0.23, T = (3,3): 0.65 * 0.23.
 ///
 /// Computed as two lerps along x and one along y, which is the same sum.
@@ -158,7 +158,7 @@ pub fn bilinear_texel_space<T: Texel, L: Layout>(
 }
 
 /// Bilinear on one level at normalised `(u, v)`: texel space `x = u W - 0.5`,
-/// `y = v H - 0.5` (SPEC section 1), then [`bilinear_texel_space`].
+/// `y = v H - 0.5` (spec section 1), then [`bilinear_texel_space`].
 ///
 /// ```
 /// # use mipfilter::*;
@@ -206,7 +206,7 @@ pub fn filter_level<T: Texel, L: Layout>(
     }
 }
 
-/// Filter at a lambda already biased and clamped (SPEC sections 5 and 6):
+/// Filter at a lambda already biased and clamped (spec sections 5 and 6):
 /// magnification below or at 0; otherwise the mip mode picks one level or
 /// blends two by `f = lambda - floor(lambda)` (trilinear, with linear filters).
 ///
@@ -235,7 +235,7 @@ pub fn sample_at_lambda<T: Texel, L: Layout>(
     lerp4(first, second, choice.next_weight)
 }
 
-/// The notes' `(u, v, d)` query: filter at LOD `lod` (bias and clamps applied;
+/// The textbook `(u, v, d)` query: filter at LOD `lod` (bias and clamps applied;
 /// NaN reads as the coarsest allowed level).
 ///
 /// ```
@@ -270,7 +270,7 @@ pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L
     sample_lod(sampler, texture, u, v, 0.0)
 }
 
-/// The anisotropic filter of SPEC section 7 for a plan: `N` taps at the
+/// The anisotropic filter of spec section 7 for a plan: `N` taps at the
 /// plan's lambda along its major axis, averaged with weights `1/N`, the result
 /// kept inside the taps' range.
 ///
@@ -313,7 +313,7 @@ pub fn anisotropic_taps<T: Texel, L: Layout>(
 }
 
 /// Filter with LOD (and anisotropy) from the screen-space derivatives
-/// `ddx = (du/dx, dv/dx)`, `ddy = (du/dy, dv/dy)`: SPEC section 5 when
+/// `ddx = (du/dx, dv/dx)`, `ddy = (du/dy, dv/dy)`: spec section 5 when
 /// `max_anisotropy` is 1, section 7 above it, EWA when the sampler asks.
 ///
 /// ```
@@ -336,12 +336,12 @@ pub fn sample_grad<T: Texel, L: Layout>(
     if sampler.anisotropy() == Anisotropy::Ewa {
         return ewa(sampler, texture, u, v, ddx, ddy);
     }
-    // With max_anisotropy 1 the plan is one tap at log2(P_max): SPEC section 5.
+    // With max_anisotropy 1 the plan is one tap at log2(P_max): spec section 5.
     let plan = anisotropic_plan(sampler, ddx, ddy, texture.width(), texture.height(), texture.level_count());
     anisotropic_taps(sampler, texture, u, v, &plan)
 }
 
-/// Mip generation as the spec states it (SPEC section 4), one texel at a time
+/// Mip generation as the spec states it (spec section 4), one texel at a time
 /// through [`Texel::area_average`]: generate levels 1 and below of `storage`
 /// (level 0 already in place, layout `L`). [`Texture::build`] and
 /// [`Texture::generate_in_place`] produce the same texels, faster.
