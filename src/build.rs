@@ -2,7 +2,7 @@
 //! (spec section 4), written straight into the layout.
 
 use crate::area::AxisWeights;
-use crate::layout::{Layout, Level};
+use crate::layout::{Geometry, Layout, Level};
 use crate::texel::{AlphaMode, AreaTaps, Texel};
 
 /// Options for generating mip levels.
@@ -171,3 +171,190 @@ fn generate_level_2x2<T: Texel, L: Layout>(
         }
     }
 }
+
+/// Lay a row-major base (rows `stride` texels apart) into level 0 of
+/// `storage` and generate every level below it.
+pub(crate) fn build_chain<T: Texel, L: Layout>(
+    base: &[T],
+    stride: usize,
+    storage: &mut [T],
+    geometry: &Geometry,
+    options: BuildOptions,
+) {
+    let levels = geometry.levels();
+    match levels {
+        // Whole 16x16 tiles: level 1 from each level-0 tile while it is
+        // in cache, so the base is read once, not laid out and read again.
+        [level0, level1, ..]
+            if L::TILE_LOG2 == 4 && level0.width.is_multiple_of(16) && level0.height.is_multiple_of(16) =>
+        {
+            lay_out_level0_with_level1::<T, L>(base, stride, storage, level0, level1, options);
+            generate_chain::<T, L>(storage, &levels[1..], options);
+        }
+        _ => {
+            if let Some(level0) = geometry.level(0) {
+                lay_out_level::<T, L>(base, stride, storage, level0, |_, _, _| {});
+            }
+            generate_chain::<T, L>(storage, levels, options);
+        }
+    }
+}
+
+/// Copy a row-major image (rows `stride` texels apart) into `level` of
+/// `storage` in layout `L`. Morton tiles are filled one tile at a time, each
+/// of its rows as pairs of texels (x = 2k, 2k + 1 are neighbours in Morton
+/// order), so the writes sweep each tile's bytes once, in order. Each whole
+/// 16x16 tile, once filled, is handed to `tile_done(tile_x, tile_y, tile)`
+/// while it is still in cache.
+fn lay_out_level<T: Texel, L: Layout>(
+    base: &[T],
+    stride: usize,
+    storage: &mut [T],
+    level: &Level,
+    mut tile_done: impl FnMut(usize, usize, &[T]),
+) {
+    let (width, height) = (level.width as usize, level.height as usize);
+    let row = |y: usize| base.get(y * stride..y * stride + width);
+    if !L::MORTON_TILES {
+        for y in 0..height {
+            let (Some(row), row_base) = (row(y), level.offset + L::row_offset(level.pitch, y as u32)) else { return };
+            for (x, texel) in (0u32..).zip(row) {
+                if let Some(slot) = storage.get_mut(row_base + L::column_offset(x)) {
+                    *slot = *texel;
+                }
+            }
+        }
+        return;
+    }
+    let tile = 1usize << L::TILE_LOG2;
+    for tile_y in (0..height).step_by(tile) {
+        for tile_x in (0..width).step_by(tile) {
+            let tile_base = level.offset + L::row_offset(level.pitch, tile_y as u32) + L::column_offset(tile_x as u32);
+            let whole = tile_x + tile <= width && tile_y + tile <= height;
+            let segment = |r: usize| row(tile_y + r).and_then(|row| row.get(tile_x..tile_x + tile));
+            if whole
+                && L::TILE_LOG2 == 3
+                && let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 64).map(<&mut [T; 64]>::try_from)
+            {
+                fill_tile_8x8(dst, segment);
+                continue;
+            }
+            if whole
+                && L::TILE_LOG2 == 4
+                && let Some(Ok(dst)) = storage.get_mut(tile_base..tile_base + 256).map(<&mut [T; 256]>::try_from)
+            {
+                fill_tile_16x16(dst, segment);
+                tile_done(tile_x, tile_y, dst);
+                continue;
+            }
+            for y in tile_y..(tile_y + tile).min(height) {
+                let Some(row) = row(y) else { return };
+                // Within the tile: the row's Morton bits (the tile's own offset removed).
+                let row_in_tile =
+                    tile_base + L::row_offset(level.pitch, y as u32) - L::row_offset(level.pitch, tile_y as u32);
+                let end = (tile_x + tile).min(width);
+                let segment = row.get(tile_x..end).unwrap_or(&[]);
+                let mut pairs = segment.chunks_exact(2);
+                for (k, pair) in (&mut pairs).enumerate() {
+                    let at = row_in_tile + L::column_offset(2 * k as u32);
+                    if let Some(slot) = storage.get_mut(at..at + 2) {
+                        slot.copy_from_slice(pair);
+                    }
+                }
+                if let ([last], Some(slot)) =
+                    (pairs.remainder(), storage.get_mut(row_in_tile + L::column_offset((end - tile_x - 1) as u32)))
+                {
+                    *slot = *last;
+                }
+            }
+        }
+    }
+}
+
+/// [`lay_out_level`] for a level 0 of whole 16x16 Morton tiles, making level
+/// 1 as it goes: each tile, once filled, is boxed into its quadrant of a
+/// level-1 tile (Morton order keeps both contiguous), exactly what the
+/// level-by-level generation computes from it.
+fn lay_out_level0_with_level1<T: Texel, L: Layout>(
+    base: &[T],
+    stride: usize,
+    storage: &mut [T],
+    level0: &Level,
+    level1: &Level,
+    options: BuildOptions,
+) {
+    // Level 0 lies before level 1: level 1 is written while level 0 is filled.
+    let (before, after) = storage.split_at_mut(level1.offset.min(storage.len()));
+    lay_out_level::<T, L>(base, stride, before, level0, |tile_x, tile_y, tile| {
+        // Quadrant (x, y) of the level-1 tile holding this tile's 8x8 box.
+        let (x1, y1) = ((tile_x / 32 * 16) as u32, (tile_y / 32 * 16) as u32);
+        let quadrant = (tile_x / 16 % 2) + 2 * (tile_y / 16 % 2);
+        let at = L::row_offset(level1.pitch, y1) + L::column_offset(x1) + 64 * quadrant;
+        if let Some(target) = after.get_mut(at..at + 64) {
+            T::box_2x2(tile, target, options.alpha);
+        }
+    });
+}
+
+/// Fill one whole Morton tile of `$edge` texels square from its row segments,
+/// one 4x4 block (one 64-byte line of RGBA8) at a time: Morton order stores a
+/// block as its four 2x2 quads, each quad's texels together (`(x, y)`,
+/// `(x + 1, y)`, `(x, y + 1)`, `(x + 1, y + 1)`), so the tile is written front
+/// to back, each block read from four rows. Fixed-size arrays and masked
+/// coordinates let the compiler drop the bounds checks. A tile with a row
+/// missing (never, for a checked base) is left as it is.
+macro_rules! fill_tile {
+    ($name:ident, $edge:literal) => {
+        #[inline(always)]
+        fn $name<'b, T: Texel>(dst: &mut [T; $edge * $edge], row: impl Fn(usize) -> Option<&'b [T]>) {
+            // BLOCKS[b]: the top-left texel of 4x4 block b (Morton order), (x, y).
+            const BLOCKS: [(u8, u8); $edge * $edge / 16] = {
+                let mut blocks = [(0, 0); $edge * $edge / 16];
+                let mut b = 0;
+                while b < blocks.len() {
+                    let (mut x, mut y, mut bit) = (0, 0, 0);
+                    while bit < 4 {
+                        x |= ((b >> (2 * bit)) & 1) << bit;
+                        y |= ((b >> (2 * bit + 1)) & 1) << bit;
+                        bit += 1;
+                    }
+                    blocks[b] = (4 * x as u8, 4 * y as u8);
+                    b += 1;
+                }
+                blocks
+            };
+            let Some(Ok(first)) = row(0).map(<&[T; $edge]>::try_from) else { return };
+            let mut rows: [&[T; $edge]; $edge] = [first; $edge];
+            for (r, slot) in rows.iter_mut().enumerate().skip(1) {
+                match row(r).map(<&[T; $edge]>::try_from) {
+                    Some(Ok(segment)) => *slot = segment,
+                    _ => return,
+                }
+            }
+            for (block, &(x, y)) in dst.chunks_exact_mut(16).zip(BLOCKS.iter()) {
+                let (x, y) = (x as usize & ($edge - 4), y as usize & ($edge - 4));
+                let [r0, r1, r2, r3] = [rows[y], rows[y + 1], rows[y + 2], rows[y + 3]];
+                block.copy_from_slice(&[
+                    r0[x],
+                    r0[x + 1],
+                    r1[x],
+                    r1[x + 1],
+                    r0[x + 2],
+                    r0[x + 3],
+                    r1[x + 2],
+                    r1[x + 3],
+                    r2[x],
+                    r2[x + 1],
+                    r3[x],
+                    r3[x + 1],
+                    r2[x + 2],
+                    r2[x + 3],
+                    r3[x + 2],
+                    r3[x + 3],
+                ]);
+            }
+        }
+    };
+}
+fill_tile!(fill_tile_8x8, 8);
+fill_tile!(fill_tile_16x16, 16);

@@ -79,6 +79,7 @@ pub mod kernel;
 mod layout;
 pub mod lod;
 pub mod reference;
+mod sample;
 mod sampler;
 pub mod srgb;
 mod texel;

@@ -71,11 +71,11 @@ fn check(name: &str, picture: &Picture) {
 /// A texture with detail at every scale: a 4-texel checker crossed by lines
 /// every 32 texels, tinted by position.
 fn pattern(x: u32, y: u32) -> Rgba8Srgb {
-    if x % 32 == 0 || y % 32 == 0 {
+    if x.is_multiple_of(32) || y.is_multiple_of(32) {
         return Rgba8Srgb([230, 40, 30, 255]);
     }
     let tint = (x * 255 / 128) as u8;
-    if (x / 4 + y / 4) % 2 == 0 {
+    if (x / 4 + y / 4).is_multiple_of(2) {
         Rgba8Srgb([245, 245 - tint / 2, 200, 255])
     } else {
         Rgba8Srgb([20, tint / 3, 60, 255])

@@ -163,6 +163,9 @@ fn area_taps<T: Texel, L: Layout>(t: &Texture<'_, T, L>, k: usize, x: u32, y: u3
     (taps, sw * sh)
 }
 
+/// Checks one destination texel against its weighted taps and their total.
+type LevelCheck<T> = fn(&[(u64, T)], u64, T, AlphaMode) -> Result<(), String>;
+
 /// Every level of every format and both layouts against the exact area
 /// average of the level above: 8-bit channels the one correctly rounded
 /// value (ties to even; sRGB colour: the nearest code to the exact linear
@@ -171,7 +174,7 @@ fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(
     w: u32,
     h: u32,
     alpha: AlphaMode,
-    check: fn(&[(u64, T)], u64, T, AlphaMode) -> Result<(), String>,
+    check: LevelCheck<T>,
 ) {
     let mut owned = Owned::<T>::random::<L>(w, h, u64::from(w * 1000 + h));
     let t = owned.build::<L>(BuildOptions { alpha });

@@ -13,6 +13,8 @@
 //!   at the levels it can read (spec section 8, item 2), computed from a box
 //!   around the footprint that does not depend on those decisions.
 #![allow(dead_code)]
+// Channel loops index several arrays at once; iterators would hide that.
+#![allow(clippy::needless_range_loop)]
 
 use mipfilter::{Anisotropy, Filter, Layout, MipMode, Sampler, Texel, Texture, Wrap};
 

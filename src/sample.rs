@@ -1,0 +1,271 @@
+//! The public sampling entry points, as methods of [`Sampler`]: above the
+//! kernels and the reference they call (the settings live in `sampler.rs`,
+//! below both).
+
+use crate::error::Error;
+use crate::kernel::Lods;
+use crate::layout::Layout;
+use crate::reference;
+use crate::sampler::Sampler;
+use crate::texel::Texel;
+use crate::texture::Texture;
+
+/// Batch lengths: every input as long as `u`, the output at least as long.
+fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {
+    if let Some(&got) = others.iter().find(|&&len| len != expected) {
+        return Err(Error::LengthMismatch { expected, got });
+    }
+    if out < expected {
+        return Err(Error::OutputTooShort { needed: expected, got: out });
+    }
+    Ok(())
+}
+
+/// Texel-space `x` (texel `i` at `x = i`) to normalised `u` on `size` texels.
+#[inline]
+fn texel_to_normalised(x: f32, size: u32) -> f32 {
+    (x + 0.5) / size as f32
+}
+
+impl Sampler {
+    /// Filter at LOD 0 (level 0 unless a bias or `min_lod` moves it).
+    /// Returns linear RGBA.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled};
+    /// let base = [Rgba8([0, 0, 0, 255]), Rgba8([255, 255, 255, 255])];
+    /// let mut storage = [Rgba8::default(); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<Rgba8>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let grey = Sampler::BILINEAR.sample(&texture, 0.5, 0.5);
+    /// assert_eq!(grey, [0.5, 0.5, 0.5, 1.0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
+        self.sample_lod(texture, u, v, 0.0)
+    }
+
+    /// The textbook `(u, v, d)` query: filter at LOD `lod` (bias and clamps apply;
+    /// a NaN LOD reads the coarsest allowed level).
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(2.0), R32F(4.0), R32F(6.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// // LOD 1 is the 1x1 level, the mean 3.0; LOD 0.5 blends it with level 0.
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.25, 0.25, 1.0)[0], 3.0);
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.25, 0.25, 0.5)[0], 1.5);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_lod<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32, lod: f32) -> [f32; 4] {
+        crate::kernel::sample_lod(self, texture, u, v, lod)
+    }
+
+    /// Filter with the LOD, and anisotropy, from screen-space derivatives
+    /// `ddx = (du/dx, dv/dx)` and `ddy = (du/dy, dv/dy)`.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(1.0); 16];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(4, 4)];
+    /// let texture = Texture::<R32F>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
+    /// let value = Sampler::anisotropic(16.0).sample_grad(&texture, 0.3, 0.7, [0.5, 0.0], [0.0, 0.05]);
+    /// assert_eq!(value[0], 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_grad<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: f32,
+        v: f32,
+        ddx: [f32; 2],
+        ddy: [f32; 2],
+    ) -> [f32; 4] {
+        crate::kernel::sample_grad(self, texture, u, v, ddx, ddy)
+    }
+
+    /// [`Sampler::sample`] at level-0 texel-space `(x, y)`: texel `(i, j)`'s
+    /// value sits at the point `(i, j)`, with no half-texel offset.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(10.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::BILINEAR.sample_texel(&texture, 0.25, 0.0)[0], 2.5);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, x: f32, y: f32) -> [f32; 4] {
+        self.sample_texel_lod(texture, x, y, 0.0)
+    }
+
+    /// [`Sampler::sample_lod`] at level-0 texel-space `(x, y)`.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::TRILINEAR.sample_texel_lod(&texture, 0.0, 0.0, 1.0)[0], 5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel_lod<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        x: f32,
+        y: f32,
+        lod: f32,
+    ) -> [f32; 4] {
+        let u = texel_to_normalised(x, texture.width());
+        let v = texel_to_normalised(y, texture.height());
+        self.sample_lod(texture, u, v, lod)
+    }
+
+    /// [`Sampler::sample_grad`] at level-0 texel-space `(x, y)`, derivatives in
+    /// level-0 texels per pixel.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// // A 2-texel footprint is LOD 1: the 1x1 level.
+    /// assert_eq!(Sampler::TRILINEAR.sample_texel_grad(&texture, 0.0, 0.0, [2.0, 0.0], [0.0, 2.0])[0], 5.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn sample_texel_grad<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        x: f32,
+        y: f32,
+        ddx: [f32; 2],
+        ddy: [f32; 2],
+    ) -> [f32; 4] {
+        let (w, h) = (texture.width() as f32, texture.height() as f32);
+        let u = texel_to_normalised(x, texture.width());
+        let v = texel_to_normalised(y, texture.height());
+        self.sample_grad(texture, u, v, [ddx[0] / w, ddx[1] / h], [ddy[0] / w, ddy[1] / h])
+    }
+
+    /// [`Sampler::sample`] for many samples: `out[k]` gets sample `(u[k], v[k])`.
+    /// Any length; four samples are filtered at a time. No allocation.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(10.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let (u, v) = ([0.25, 0.5, 0.75], [0.5; 3]);
+    /// let mut out = [[0.0; 4]; 3];
+    /// Sampler::BILINEAR.sample_batch(&texture, &u, &v, &mut out).unwrap();
+    /// assert_eq!(out.map(|c| c[0]), [0.0, 5.0, 10.0]); // repeat wrap blends the edges
+    /// # assert_eq!(out[1], Sampler::BILINEAR.sample(&texture, 0.5, 0.5));
+    /// ```
+    pub fn sample_batch<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: &[f32],
+        v: &[f32],
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        check_batch(u.len(), &[v.len()], out.len())?;
+        crate::kernel::sample_batch(self, texture, u, v, Lods::Uniform(0.0), &mut out[..u.len()]);
+        Ok(())
+    }
+
+    /// [`Sampler::sample_lod`] for many samples, one LOD each.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [[0.0; 4]; 2];
+    /// Sampler::TRILINEAR.sample_lod_batch(&texture, &[0.25, 0.25], &[0.5, 0.5], &[0.0, 1.0], &mut out).unwrap();
+    /// assert_eq!((out[0][0], out[1][0]), (0.0, 5.0));
+    /// ```
+    pub fn sample_lod_batch<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: &[f32],
+        v: &[f32],
+        lod: &[f32],
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        check_batch(u.len(), &[v.len(), lod.len()], out.len())?;
+        crate::kernel::sample_batch(self, texture, u, v, Lods::PerSample(lod), &mut out[..u.len()]);
+        Ok(())
+    }
+
+    /// [`Sampler::sample_grad`] for many samples, derivatives each.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [[0.0; 4]; 1];
+    /// let s = Sampler::anisotropic(4.0);
+    /// s.sample_grad_batch(&texture, &[0.25], &[0.5], &[[1.0, 0.0]], &[[0.0, 0.5]], &mut out).unwrap();
+    /// assert_eq!(out[0], s.sample_grad(&texture, 0.25, 0.5, [1.0, 0.0], [0.0, 0.5]));
+    /// ```
+    pub fn sample_grad_batch<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: &[f32],
+        v: &[f32],
+        ddx: &[[f32; 2]],
+        ddy: &[[f32; 2]],
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        check_batch(u.len(), &[v.len(), ddx.len(), ddy.len()], out.len())?;
+        crate::kernel::sample_batch(self, texture, u, v, Lods::Gradients(ddx, ddy), &mut out[..u.len()]);
+        Ok(())
+    }
+
+    /// A 2x2 pixel quad, `uv` in the order top-left, top-right, bottom-left,
+    /// bottom-right: the derivatives come from the quad as a GPU derives them
+    /// (`ddx = uv[1] - uv[0]`, `ddy = uv[2] - uv[0]`, one pair for the quad),
+    /// for rasterisers without analytic derivatives.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::TRILINEAR;
+    /// let quad = s.sample_quad(&texture, [[0.1, 0.5], [0.6, 0.5], [0.1, 1.0], [0.6, 1.0]]);
+    /// assert_eq!(quad[1], s.sample_grad(&texture, 0.6, 0.5, [0.5, 0.0], [0.0, 0.5]));
+    /// ```
+    #[must_use]
+    pub fn sample_quad<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
+        crate::kernel::sample_quad(self, texture, uv)
+    }
+
+    /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::TRILINEAR;
+    /// assert_eq!(s.reference_lod(&texture, 0.3, 0.5, 0.4), s.sample_lod(&texture, 0.3, 0.5, 0.4));
+    /// ```
+    #[must_use]
+    pub fn reference_lod<T: Texel, L: Layout>(
+        &self,
+        texture: &Texture<'_, T, L>,
+        u: f32,
+        v: f32,
+        lod: f32,
+    ) -> [f32; 4] {
+        reference::sample_lod(self, texture, u, v, lod)
+    }
+}
