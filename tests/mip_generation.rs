@@ -170,12 +170,7 @@ type LevelCheck<T> = fn(&[(u64, T)], u64, T, AlphaMode) -> Result<(), String>;
 /// average of the level above: 8-bit channels the one correctly rounded
 /// value (ties to even; sRGB colour: the nearest code to the exact linear
 /// mean), floats within 1e-6 relative; straight alpha too.
-fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(
-    w: u32,
-    h: u32,
-    alpha: AlphaMode,
-    check: LevelCheck<T>,
-) {
+fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(w: u32, h: u32, alpha: AlphaMode, check: LevelCheck<T>) {
     let mut owned = Owned::<T>::random::<L>(w, h, u64::from(w * 1000 + h));
     let t = owned.build::<L>(BuildOptions { alpha });
     for (k, level) in t.geometry().levels().iter().enumerate().skip(1) {
