@@ -85,6 +85,12 @@ pub enum Error {
         /// Elements given.
         got: usize,
     },
+    /// The allocator could not provide an owning texture's storage; nothing
+    /// was allocated.
+    AllocationFailed {
+        /// Texels asked for.
+        texels: usize,
+    },
 }
 
 impl fmt::Display for Error {
@@ -116,6 +122,9 @@ impl fmt::Display for Error {
             }
             Error::OutputTooShort { needed, got } => {
                 write!(f, "output holds {got} elements, {needed} are needed")
+            }
+            Error::AllocationFailed { texels } => {
+                write!(f, "could not allocate storage for {texels} texels")
             }
         }
     }

@@ -180,7 +180,7 @@ pub(crate) const fn check_size(width: u32, height: u32) -> Result<(), Error> {
 }
 
 /// Texels the whole chain needs in a layout with tiles of `2^tile_log2`.
-const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Error> {
+pub(crate) const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Error> {
     if let Err(e) = check_size(width, height) {
         return Err(e);
     }
@@ -196,7 +196,7 @@ const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Err
     if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok(total as usize) }
 }
 
-const fn len_or_zero(result: Result<usize, Error>) -> usize {
+pub(crate) const fn len_or_zero(result: Result<usize, Error>) -> usize {
     match result {
         Ok(len) => len,
         Err(_) => 0,

@@ -71,13 +71,20 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 mod area;
 mod box_filter;
 mod build;
 mod error;
+#[cfg(feature = "image")]
+mod image_interop;
 pub mod kernel;
 mod layout;
 pub mod lod;
+#[cfg(feature = "alloc")]
+mod owned;
 pub mod reference;
 mod sample;
 mod sampler;
@@ -89,10 +96,14 @@ pub mod wrap;
 pub use area::{AxisWeights, div_round_ties_even};
 pub use build::BuildOptions;
 pub use error::Error;
+#[cfg(feature = "image")]
+pub use image_interop::ImageTexture;
 pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
+#[cfg(feature = "alloc")]
+pub use owned::OwnedTexture;
 pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Sampler};
 pub use texel::{AlphaMode, AreaTaps, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
-pub use texture::Texture;
+pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;
 
 /// The README's example is compiled and run as a doctest.

@@ -4,11 +4,9 @@
 
 use crate::error::Error;
 use crate::kernel::Lods;
-use crate::layout::Layout;
 use crate::reference;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::texture::Texture;
+use crate::texture::AsTexture;
 
 /// Batch lengths: every input as long as `u`, the output at least as long.
 fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {
@@ -41,7 +39,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
+    pub fn sample(&self, texture: &impl AsTexture, u: f32, v: f32) -> [f32; 4] {
+        let texture = &texture.as_texture();
         self.sample_lod(texture, u, v, 0.0)
     }
 
@@ -59,7 +58,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample_lod<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, u: f32, v: f32, lod: f32) -> [f32; 4] {
+    pub fn sample_lod(&self, texture: &impl AsTexture, u: f32, v: f32, lod: f32) -> [f32; 4] {
+        let texture = &texture.as_texture();
         crate::kernel::sample_lod(self, texture, u, v, lod)
     }
 
@@ -76,14 +76,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample_grad<T: Texel, L: Layout>(
-        &self,
-        texture: &Texture<'_, T, L>,
-        u: f32,
-        v: f32,
-        ddx: [f32; 2],
-        ddy: [f32; 2],
-    ) -> [f32; 4] {
+    pub fn sample_grad(&self, texture: &impl AsTexture, u: f32, v: f32, ddx: [f32; 2], ddy: [f32; 2]) -> [f32; 4] {
+        let texture = &texture.as_texture();
         crate::kernel::sample_grad(self, texture, u, v, ddx, ddy)
     }
 
@@ -99,7 +93,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample_texel<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, x: f32, y: f32) -> [f32; 4] {
+    pub fn sample_texel(&self, texture: &impl AsTexture, x: f32, y: f32) -> [f32; 4] {
+        let texture = &texture.as_texture();
         self.sample_texel_lod(texture, x, y, 0.0)
     }
 
@@ -114,13 +109,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample_texel_lod<T: Texel, L: Layout>(
-        &self,
-        texture: &Texture<'_, T, L>,
-        x: f32,
-        y: f32,
-        lod: f32,
-    ) -> [f32; 4] {
+    pub fn sample_texel_lod(&self, texture: &impl AsTexture, x: f32, y: f32, lod: f32) -> [f32; 4] {
+        let texture = &texture.as_texture();
         let u = texel_to_normalised(x, texture.width());
         let v = texel_to_normalised(y, texture.height());
         self.sample_lod(texture, u, v, lod)
@@ -139,14 +129,15 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn sample_texel_grad<T: Texel, L: Layout>(
+    pub fn sample_texel_grad(
         &self,
-        texture: &Texture<'_, T, L>,
+        texture: &impl AsTexture,
         x: f32,
         y: f32,
         ddx: [f32; 2],
         ddy: [f32; 2],
     ) -> [f32; 4] {
+        let texture = &texture.as_texture();
         let (w, h) = (texture.width() as f32, texture.height() as f32);
         let u = texel_to_normalised(x, texture.width());
         let v = texel_to_normalised(y, texture.height());
@@ -167,13 +158,14 @@ impl Sampler {
     /// assert_eq!(out.map(|c| c[0]), [0.0, 5.0, 10.0]); // repeat wrap blends the edges
     /// # assert_eq!(out[1], Sampler::BILINEAR.sample(&texture, 0.5, 0.5));
     /// ```
-    pub fn sample_batch<T: Texel, L: Layout>(
+    pub fn sample_batch(
         &self,
-        texture: &Texture<'_, T, L>,
+        texture: &impl AsTexture,
         u: &[f32],
         v: &[f32],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
+        let texture = &texture.as_texture();
         check_batch(u.len(), &[v.len()], out.len())?;
         crate::kernel::sample_batch(self, texture, u, v, Lods::Uniform(0.0), &mut out[..u.len()]);
         Ok(())
@@ -190,14 +182,15 @@ impl Sampler {
     /// Sampler::TRILINEAR.sample_lod_batch(&texture, &[0.25, 0.25], &[0.5, 0.5], &[0.0, 1.0], &mut out).unwrap();
     /// assert_eq!((out[0][0], out[1][0]), (0.0, 5.0));
     /// ```
-    pub fn sample_lod_batch<T: Texel, L: Layout>(
+    pub fn sample_lod_batch(
         &self,
-        texture: &Texture<'_, T, L>,
+        texture: &impl AsTexture,
         u: &[f32],
         v: &[f32],
         lod: &[f32],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
+        let texture = &texture.as_texture();
         check_batch(u.len(), &[v.len(), lod.len()], out.len())?;
         crate::kernel::sample_batch(self, texture, u, v, Lods::PerSample(lod), &mut out[..u.len()]);
         Ok(())
@@ -215,15 +208,16 @@ impl Sampler {
     /// s.sample_grad_batch(&texture, &[0.25], &[0.5], &[[1.0, 0.0]], &[[0.0, 0.5]], &mut out).unwrap();
     /// assert_eq!(out[0], s.sample_grad(&texture, 0.25, 0.5, [1.0, 0.0], [0.0, 0.5]));
     /// ```
-    pub fn sample_grad_batch<T: Texel, L: Layout>(
+    pub fn sample_grad_batch(
         &self,
-        texture: &Texture<'_, T, L>,
+        texture: &impl AsTexture,
         u: &[f32],
         v: &[f32],
         ddx: &[[f32; 2]],
         ddy: &[[f32; 2]],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
+        let texture = &texture.as_texture();
         check_batch(u.len(), &[v.len(), ddx.len(), ddy.len()], out.len())?;
         crate::kernel::sample_batch(self, texture, u, v, Lods::Gradients(ddx, ddy), &mut out[..u.len()]);
         Ok(())
@@ -244,7 +238,8 @@ impl Sampler {
     /// assert_eq!(quad[1], s.sample_grad(&texture, 0.6, 0.5, [0.5, 0.0], [0.0, 0.5]));
     /// ```
     #[must_use]
-    pub fn sample_quad<T: Texel, L: Layout>(&self, texture: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
+    pub fn sample_quad(&self, texture: &impl AsTexture, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
+        let texture = &texture.as_texture();
         crate::kernel::sample_quad(self, texture, uv)
     }
 
@@ -259,13 +254,8 @@ impl Sampler {
     /// assert_eq!(s.reference_lod(&texture, 0.3, 0.5, 0.4), s.sample_lod(&texture, 0.3, 0.5, 0.4));
     /// ```
     #[must_use]
-    pub fn reference_lod<T: Texel, L: Layout>(
-        &self,
-        texture: &Texture<'_, T, L>,
-        u: f32,
-        v: f32,
-        lod: f32,
-    ) -> [f32; 4] {
+    pub fn reference_lod(&self, texture: &impl AsTexture, u: f32, v: f32, lod: f32) -> [f32; 4] {
+        let texture = &texture.as_texture();
         reference::sample_lod(self, texture, u, v, lod)
     }
 }

@@ -20,7 +20,6 @@ use core::marker::PhantomData;
 /// let texture = Texture::<Rgba8>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(texture.level_count(), 3);
 /// ```
-#[derive(Debug)]
 pub struct Texture<'a, T: Texel, L: Layout = Tiled> {
     texels: &'a [T],
     geometry: Geometry,
@@ -35,7 +34,7 @@ impl<T: Texel, L: Layout> Clone for Texture<'_, T, L> {
 impl<T: Texel, L: Layout> Copy for Texture<'_, T, L> {}
 
 /// Check a row-major base image: stride, and that every row is there.
-fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(), Error> {
+pub(crate) fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(), Error> {
     let width_texels = width as usize;
     if stride < width_texels {
         return Err(Error::StrideTooSmall { stride, width });
@@ -48,7 +47,190 @@ fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(
     Ok(())
 }
 
+impl<T: Texel, L: Layout> core::fmt::Debug for Texture<'_, T, L> {
+    /// A summary (size, format, layout, levels), never the texels.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        summary::<T, L>(f, "Texture", &self.geometry)
+    }
+}
+
+/// The `Debug` text of a texture: size, format, layout and level count.
+pub(crate) fn summary<T, L>(f: &mut core::fmt::Formatter<'_>, name: &str, geometry: &Geometry) -> core::fmt::Result {
+    let level0 = geometry.level_clamped(0);
+    let short = |full: &'static str| full.rsplit("::").next().unwrap_or(full);
+    write!(
+        f,
+        "{name}<{}, {}> {{ {}x{}, {} levels, {} texels }}",
+        short(core::any::type_name::<T>()),
+        short(core::any::type_name::<L>()),
+        level0.width,
+        level0.height,
+        geometry.level_count(),
+        geometry.len()
+    )
+}
+
+/// Anything the [`Sampler`](crate::Sampler) entry points can sample: the
+/// borrowed [`Texture`] and, with the `alloc` feature, the owning
+/// `OwnedTexture`. Sealed: the fast paths trust what it hands them.
+///
+/// ```
+/// use mipfilter::{AsTexture, BuildOptions, R8, Texture, Linear};
+/// let mut storage = [R8(0); Linear::required_len(2, 1)];
+/// let texture = Texture::<R8, Linear>::build(&[R8(0), R8(255)], 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+/// assert_eq!(texture.as_texture().level_count(), 2);
+/// ```
+pub trait AsTexture: sealed::Sealed {
+    /// The texel format.
+    type Texel: Texel;
+    /// The storage layout.
+    type Layout: Layout;
+    /// The borrowed view that sampling reads.
+    fn as_texture(&self) -> Texture<'_, Self::Texel, Self::Layout>;
+}
+
+pub(crate) mod sealed {
+    /// Implemented for the crate's texture types only.
+    pub trait Sealed {}
+}
+
+impl<T: Texel, L: Layout> sealed::Sealed for Texture<'_, T, L> {}
+
+impl<T: Texel, L: Layout> AsTexture for Texture<'_, T, L> {
+    type Texel = T;
+    type Layout = L;
+    #[inline(always)]
+    fn as_texture(&self) -> Texture<'_, T, L> {
+        *self
+    }
+}
+
+/// The shape of a mip chain for one format and layout, without its storage:
+/// size the buffer from it, build into the buffer, and view the buffer as a
+/// [`Texture`] whenever needed. Nothing stays borrowed between the steps, so
+/// an engine can keep the buffer and the chain side by side in one struct.
+///
+/// ```
+/// use mipfilter::{BuildOptions, Chain, R8, Sampler, Tiled};
+/// struct Material { chain: Chain<R8, Tiled>, storage: Vec<R8> }
+/// let chain = Chain::<R8, Tiled>::new(4, 4)?;
+/// let mut material = Material { chain, storage: vec![R8(0); chain.required_len()] };
+/// material.chain.build(&[R8(200); 16], 4, &mut material.storage, BuildOptions::default())?;
+/// let value = Sampler::TRILINEAR.sample(&material.chain.texture(&material.storage), 0.5, 0.5);
+/// assert!((value[0] - 200.0 / 255.0).abs() < 1e-6);
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
+pub struct Chain<T: Texel, L: Layout = Tiled> {
+    geometry: Geometry,
+    marker: PhantomData<(fn() -> T, L)>,
+}
+
+impl<T: Texel, L: Layout> Clone for Chain<T, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Texel, L: Layout> Copy for Chain<T, L> {}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for Chain<T, L> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        summary::<T, L>(f, "Chain", &self.geometry)
+    }
+}
+
+impl<T: Texel, L: Layout> Chain<T, L> {
+    /// The chain of a `width x height` base; an `Error` for a size the crate
+    /// rejects.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Chain::<mipfilter::R8, mipfilter::Linear>::new(2, 2).unwrap().required_len(), 5);
+    /// ```
+    pub fn new(width: u32, height: u32) -> Result<Self, Error> {
+        Ok(Chain { geometry: Geometry::new::<L>(width, height)?, marker: PhantomData })
+    }
+
+    /// Texels the storage needs.
+    #[inline]
+    #[must_use]
+    pub fn required_len(&self) -> usize {
+        self.geometry.len()
+    }
+
+    /// The chain's geometry.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Chain::<mipfilter::R8>::new(8, 2).unwrap().geometry().level_count(), 4);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// Lay a row-major base (rows `stride` texels apart) into `storage` and
+    /// generate every level, as [`Texture::build`] does, keeping no borrow.
+    pub fn build(&self, base: &[T], stride: usize, storage: &mut [T], options: BuildOptions) -> Result<(), Error> {
+        let level0 = self.geometry.level_clamped(0);
+        let (width, height) = (level0.width, level0.height);
+        if storage.len() < self.geometry.len() {
+            return Err(Error::StorageTooShort { needed: self.geometry.len(), got: storage.len() });
+        }
+        check_base(base, width, height, stride)?;
+        build_chain::<T, L>(base, stride, storage, &self.geometry, options);
+        Ok(())
+    }
+
+    /// Regenerate levels 1 and below of `storage` from its level 0 (after
+    /// editing level 0 in place, at the indices [`Chain::texel_index`] gives).
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Chain, R32F, Linear};
+    /// let chain = Chain::<R32F, Linear>::new(2, 1)?;
+    /// let mut storage = vec![R32F(0.0); chain.required_len()];
+    /// storage[chain.texel_index(1, 0).unwrap()] = R32F(4.0);
+    /// chain.generate(&mut storage, BuildOptions::default())?;
+    /// assert_eq!(chain.texture(&storage).texel(1, 0, 0), Some(R32F(2.0)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn generate(&self, storage: &mut [T], options: BuildOptions) -> Result<(), Error> {
+        if storage.len() < self.geometry.len() {
+            return Err(Error::StorageTooShort { needed: self.geometry.len(), got: storage.len() });
+        }
+        generate_chain::<T, L>(storage, self.geometry.levels(), options);
+        Ok(())
+    }
+
+    /// Where texel `(x, y)` of level 0 lives in the storage, if it is inside.
+    #[must_use]
+    pub fn texel_index(&self, x: u32, y: u32) -> Option<usize> {
+        let level0 = self.geometry.level(0)?;
+        (x < level0.width && y < level0.height).then(|| L::texel_index(level0, x, y))
+    }
+
+    /// The storage viewed as a texture of this chain. Never fails: pass the
+    /// buffer built into; texels past the end of a shorter one read as zero.
+    #[inline]
+    #[must_use]
+    pub fn texture<'a>(&self, storage: &'a [T]) -> Texture<'a, T, L> {
+        Texture { texels: storage, geometry: self.geometry, layout: PhantomData }
+    }
+}
+
 impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
+    /// Texels a `width x height` chain of this texture type needs (0 for a
+    /// size the crate rejects): asked of the type that will use the storage,
+    /// so sizing and building cannot disagree on the layout.
+    ///
+    /// ```
+    /// use mipfilter::{R8, Texture, Tiled, Linear};
+    /// assert_eq!(Texture::<R8, Linear>::required_len(4, 4), 21);
+    /// assert_eq!(Texture::<R8>::required_len(4, 4), Tiled::required_len(4, 4));
+    /// ```
+    #[must_use]
+    pub const fn required_len(width: u32, height: u32) -> usize {
+        crate::layout::len_or_zero(crate::layout::chain_len(width, height, L::TILE_LOG2))
+    }
+
     /// Geometry checked against a storage length.
     fn geometry_for(width: u32, height: u32, storage_len: usize) -> Result<Geometry, Error> {
         let geometry = Geometry::new::<L>(width, height)?;

@@ -1,0 +1,72 @@
+//! Conversions between owning textures and `image` buffers (feature `image`).
+//! The colour space is chosen by the texel type: an `RgbaImage` becomes an
+//! `OwnedTexture<Rgba8>` (linear) or an `OwnedTexture<Rgba8Srgb>` (sRGB),
+//! as the caller names it; no conversion guesses.
+
+use crate::build::BuildOptions;
+use crate::error::Error;
+use crate::layout::Layout;
+use crate::owned::OwnedTexture;
+use crate::texel::{R8, Rgba8, Rgba8Srgb, Rgba32F};
+use image::{GrayImage, ImageBuffer, Rgba32FImage, RgbaImage};
+
+macro_rules! image_conversions {
+    ($texel:ty, $image:ty, $from:ident, $subpixel:ty, $what:literal) => {
+        impl<L: Layout> OwnedTexture<$texel, L> {
+            #[doc = concat!("Build from an `", stringify!($image), "`, its pixels read as ", $what, ".")]
+            ///
+            /// ```
+            /// # use mipfilter::*;
+            #[doc = concat!("let image = image::", stringify!($image), "::new(4, 2);")]
+            #[doc = concat!("let texture = OwnedTexture::<", stringify!($texel), ">::", stringify!($from), "(&image, BuildOptions::default()).unwrap();")]
+            /// assert_eq!((texture.width(), texture.height(), texture.level_count()), (4, 2, 3));
+            /// let level1 = texture.level_image(1).unwrap();
+            /// assert_eq!(level1.dimensions(), (2, 1));
+            /// ```
+            pub fn $from(image: &$image, options: BuildOptions) -> Result<Self, Error> {
+                let (width, height) = image.dimensions();
+                // The buffer may be longer than its pixels; take exactly those.
+                let needed = width as usize * height as usize;
+                let channels = core::mem::size_of::<$texel>() / core::mem::size_of::<$subpixel>();
+                let raw = image.as_raw();
+                let pixels = raw.get(..needed * channels).unwrap_or(raw);
+                let base: &[$texel] = bytemuck::try_cast_slice(pixels)
+                    .map_err(|_| Error::BaseTooShort { needed, got: pixels.len() / channels })?;
+                OwnedTexture::new(base, width, height, width as usize, options)
+            }
+
+            /// Level `level` as an image buffer of the same kind.
+            pub fn level_image(&self, level: usize) -> Result<ImageBuffer<<$image as ImageTexture>::Pixel, Vec<$subpixel>>, Error> {
+                let levels = self.level_count();
+                let info = *self.geometry().level(level).ok_or(Error::LevelOutOfRange { level, levels })?;
+                let texels = self.level_to_vec(level)?;
+                let raw: Vec<$subpixel> = bytemuck::cast_slice(&texels).to_vec();
+                // The buffer holds exactly width * height pixels.
+                ImageBuffer::from_raw(info.width, info.height, raw)
+                    .ok_or(Error::OutputTooShort { needed: texels.len(), got: 0 })
+            }
+        }
+    };
+}
+
+/// The pixel type of each supported image buffer.
+pub trait ImageTexture {
+    /// The buffer's pixel type.
+    type Pixel: image::Pixel;
+}
+impl ImageTexture for RgbaImage {
+    type Pixel = image::Rgba<u8>;
+}
+impl ImageTexture for GrayImage {
+    type Pixel = image::Luma<u8>;
+}
+impl ImageTexture for Rgba32FImage {
+    type Pixel = image::Rgba<f32>;
+}
+
+use alloc::vec::Vec;
+
+image_conversions!(Rgba8, RgbaImage, from_rgba_image, u8, "linear 8-bit RGBA");
+image_conversions!(Rgba8Srgb, RgbaImage, from_rgba_image, u8, "sRGB-encoded colour with linear alpha");
+image_conversions!(R8, GrayImage, from_gray_image, u8, "linear 8-bit grey");
+image_conversions!(Rgba32F, Rgba32FImage, from_rgba32f_image, f32, "linear float RGBA");
