@@ -50,7 +50,8 @@ fn bench_chain(c: &mut criterion::Criterion, size: u32) {
     let geometry = Geometry::new::<Tiled>(size, size).unwrap();
     let mut storage = vec![Rgba8::default(); geometry.len()];
     Texture::<Rgba8>::build(&texels, size, size, size as usize, &mut storage, BuildOptions::default()).unwrap();
-    let level0_len = geometry.level(1).unwrap().offset;
+    // Level 0 alone: the chain less the chain of level 1 (a square power of two).
+    let level0_len = geometry.len() - Tiled::required_len(size / 2, size / 2);
     let chain_bytes = (geometry.len() * 4) as u64;
 
     let mut g = c.benchmark_group(format!("mipgen-rgba8-{size}/from-level0"));

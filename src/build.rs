@@ -1,9 +1,10 @@
 //! Mip generation: each level from the one above with the exact area filter
 //! (spec section 4), written straight into the layout.
 
+use crate::area::AreaTaps;
 use crate::area::AxisWeights;
 use crate::layout::{Geometry, Layout, Level};
-use crate::texel::{AlphaMode, AreaTaps, Texel};
+use crate::texel::{AlphaMode, Texel};
 
 /// Options for generating mip levels.
 ///

@@ -33,10 +33,11 @@ pub const MAX_LEVELS: usize = 17;
 /// One mip level's size and place in the buffer.
 ///
 /// ```
-/// use mipfilter::{Geometry, Linear};
+/// use mipfilter::{Geometry, Layout, Linear};
 /// let geometry = Geometry::new::<Linear>(5, 3).unwrap();
 /// let level = geometry.level(1).unwrap();
-/// assert_eq!((level.width, level.height, level.offset), (2, 1, 15));
+/// assert_eq!((level.width, level.height), (2, 1));
+/// assert_eq!(Linear::texel_index(level, 0, 0), 15); // after level 0's 15 texels
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Level {
@@ -45,10 +46,26 @@ pub struct Level {
     /// Height in texels.
     pub height: u32,
     /// Index of the level's first texel in the buffer.
-    pub offset: usize,
+    pub(crate) offset: usize,
     /// Layout-defined row pitch: texels per row for `Linear`, tiles per tile-row
     /// for `Tiled`.
-    pub pitch: u32,
+    pub(crate) pitch: u32,
+}
+
+pub(crate) mod sealed {
+    use wide::i32x4;
+
+    /// The lane-wise index math of the kernels (four columns or rows at
+    /// once). Implemented by the crate's layouts only, which seals
+    /// [`Layout`](super::Layout): the fast build and the kernels trust its
+    /// invariants (Morton tiles are whole, indices additive).
+    pub trait LayoutLanes {
+        /// `Layout::column_offset` of four columns (lanes are `u32` values;
+        /// a level holds at most 2^32 texels, so wrapping never wraps).
+        fn column_offset4(x: i32x4) -> i32x4;
+        /// `Layout::row_offset` of four rows, each with its own pitch.
+        fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4;
+    }
 }
 
 /// How the texels of a level are ordered in memory.
@@ -56,15 +73,17 @@ pub struct Level {
 /// The texture and the filters are generic over it; the results do not depend
 /// on it (spec section 8, item 9), only the speed does.
 ///
+/// Sealed: the crate's layouts are [`Linear`] and [`TiledN`] ([`Tiled`]).
+///
 /// ```
-/// use mipfilter::{Layout, Linear, Tiled, Level};
-/// let level = Level { width: 32, height: 32, offset: 0, pitch: Tiled::pitch(32) };
+/// use mipfilter::{Geometry, Layout, Linear, Tiled};
+/// let level = *Geometry::new::<Tiled>(32, 32).unwrap().level(0).unwrap();
 /// assert_eq!(Tiled::texel_index(&level, 1, 1), 3);   // Morton: (1,1) is the 4th texel
 /// assert_eq!(Tiled::texel_index(&level, 16, 0), 256); // the second tile
-/// let level = Level { pitch: Linear::pitch(32), ..level };
+/// let level = *Geometry::new::<Linear>(32, 32).unwrap().level(0).unwrap();
 /// assert_eq!(Linear::texel_index(&level, 1, 1), 33);
 /// ```
-pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
+pub trait Layout: sealed::LayoutLanes + Copy + Default + core::fmt::Debug + Send + Sync + 'static {
     /// Log2 of the tile edge in texels (0 for row-major).
     const TILE_LOG2: u32;
 
@@ -94,24 +113,6 @@ pub trait Layout: Copy + Default + core::fmt::Debug + Send + Sync + 'static {
     #[must_use]
     fn texel_index(level: &Level, x: u32, y: u32) -> usize {
         level.offset + Self::column_offset(x) + Self::row_offset(level.pitch, y)
-    }
-
-    /// [`Layout::column_offset`] of four columns (lanes are `u32` values; a
-    /// level holds at most 2^32 texels, so wrapping arithmetic never wraps).
-    #[inline(always)]
-    #[must_use]
-    fn column_offset4(x: i32x4) -> i32x4 {
-        let [a, b, c, d] = x.to_array().map(|x| Self::column_offset(x as u32) as u32 as i32);
-        i32x4::from([a, b, c, d])
-    }
-
-    /// [`Layout::row_offset`] of four rows, each with its own pitch.
-    #[inline(always)]
-    #[must_use]
-    fn row_offset4(pitch: i32x4, y: i32x4) -> i32x4 {
-        let (p, y) = (pitch.to_array(), y.to_array());
-        let row = |k: usize| Self::row_offset(p[k] as u32, y[k] as u32) as u32 as i32;
-        i32x4::from([row(0), row(1), row(2), row(3)])
     }
 }
 
@@ -263,6 +264,9 @@ impl Layout for Linear {
     fn row_offset(pitch: u32, y: u32) -> usize {
         y as usize * pitch as usize
     }
+}
+
+impl sealed::LayoutLanes for Linear {
     #[inline(always)]
     fn column_offset4(x: i32x4) -> i32x4 {
         x
@@ -316,6 +320,9 @@ impl<const TILE_LOG2: u32> Layout for TiledN<TILE_LOG2> {
         let mask = (1u32 << log2) - 1;
         (((y >> log2) as usize * pitch as usize) << (2 * log2)) + morton(0, y & mask) as usize
     }
+}
+
+impl<const TILE_LOG2: u32> sealed::LayoutLanes for TiledN<TILE_LOG2> {
     #[inline(always)]
     fn column_offset4(x: i32x4) -> i32x4 {
         let log2 = <Self as Layout>::TILE_LOG2;
@@ -394,7 +401,7 @@ impl Geometry {
     ///
     /// ```
     /// let g = mipfilter::Geometry::new::<mipfilter::Linear>(2, 2).unwrap();
-    /// assert_eq!(g.level(1).map(|l| l.offset), Some(4));
+    /// assert_eq!(g.level(1).map(|l| (l.width, l.height)), Some((1, 1)));
     /// assert!(g.level(2).is_none());
     /// ```
     #[inline]

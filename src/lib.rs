@@ -74,13 +74,13 @@
 #[cfg(feature = "alloc")]
 extern crate alloc;
 
-mod area;
+pub mod area;
 mod box_filter;
 mod build;
 mod error;
 #[cfg(feature = "image")]
 mod image_interop;
-pub mod kernel;
+mod kernel;
 mod layout;
 pub mod lod;
 #[cfg(feature = "alloc")]
@@ -93,7 +93,6 @@ mod texel;
 mod texture;
 pub mod wrap;
 
-pub use area::{AxisWeights, div_round_ties_even};
 pub use build::BuildOptions;
 pub use error::Error;
 #[cfg(feature = "image")]
@@ -102,7 +101,7 @@ pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Til
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
 pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Sampler};
-pub use texel::{AlphaMode, AreaTaps, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
+pub use texel::{AlphaMode, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;
 

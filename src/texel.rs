@@ -4,7 +4,7 @@
 //! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
 //! `[r, 0, 0, 1]`.
 
-use crate::area::{AxisWeights, div_round_ties_even};
+use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
 use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
@@ -30,11 +30,6 @@ pub enum AlphaMode {
     Straight,
 }
 
-/// The 3x3 neighbourhood of source texels one destination texel is averaged
-/// from, `taps[row][column]`; only the first `wy.len` rows and `wx.len` columns
-/// are meaningful.
-pub type AreaTaps<T> = [[T; 3]; 3];
-
 /// A texel format.
 ///
 /// Implement it to add a format: `to_linear` and `from_linear` are all that is
@@ -57,26 +52,32 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     /// Encode linear RGBA (rounding to nearest; out-of-range values saturate).
     fn from_linear(linear: [f32; 4]) -> Self;
 
-    /// For the SIMD kernels: the texel in "raw" units, where linear light is
-    /// `raw * RAW_SCALE` lane by lane. Unorm formats keep the integer code so
-    /// the scale is applied once per sample, after blending, not per texel.
+    /// For the kernels: the texel in "raw" units, where linear light is
+    /// `raw * RAW_SCALE` channel by channel. Unorm formats keep the integer
+    /// code so the scale is applied once per sample, after blending. The
+    /// default is [`Texel::to_linear`] (scale 1); only the built-in formats
+    /// need more.
+    #[doc(hidden)]
     #[inline]
-    fn to_raw(self) -> f32x4 {
-        f32x4::from(self.to_linear())
+    fn to_raw(self) -> [f32; 4] {
+        self.to_linear()
     }
 
-    /// For the SIMD kernels: four texels in raw units, structure of arrays:
-    /// `[red, green, blue, alpha]`, lane `k` from `texels[k]`.
+    /// For the kernels: four texels in raw units, structure of arrays:
+    /// `[red, green, blue, alpha]`, element `k` of each from `texels[k]`.
+    #[doc(hidden)]
     #[inline]
-    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
-        f32x4::transpose(texels.map(Self::to_raw))
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+        f32x4::transpose(texels.map(|t| f32x4::from(t.to_raw()))).map(|channel| channel.to_array())
     }
 
     /// Per-channel factor from [`Texel::to_raw`] units to linear light.
+    #[doc(hidden)]
     const RAW_SCALE: [f32; 4] = [1.0; 4];
 
     /// Whether every decoded value lies in `[0, 1]` (the 8-bit formats): the
     /// kernels then clamp results there, so rounding never leaves the range.
+    #[doc(hidden)]
     const UNIT_RANGE: bool = false;
 
     /// The 2x2 box of mip generation for many destination texels at once:
@@ -84,7 +85,8 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     /// `(1,0)`, `(0,1)`, `(1,1)` of its footprint (the order a Morton tile
     /// stores them in). Must equal [`Texel::area_average`] with weights
     /// `[1, 1]` on both axes bit for bit; the default calls it. The built-in
-    /// formats override it with `wide` code (a property test holds them equal).
+    /// formats override it with SIMD code (a property test holds them equal).
+    #[doc(hidden)]
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         box_2x2_by_area_average(src, dst, alpha);
     }
@@ -234,19 +236,19 @@ impl Texel for Rgba8 {
     const RAW_SCALE: [f32; 4] = [INV_255; 4];
     const UNIT_RANGE: bool = true;
     #[inline]
-    fn to_raw(self) -> f32x4 {
-        bytes_to_lanes(self.0)
+    fn to_raw(self) -> [f32; 4] {
+        bytes_to_lanes(self.0).to_array()
     }
     #[inline]
-    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
         // One 32-bit word per texel, channels separated with shifts and masks.
         let words = i32x4::from(texels.map(|t| i32::from_le_bytes(t.0)));
         let byte = i32x4::splat(0xff);
         [
-            (words & byte).round_float(),
-            ((words >> 8_i32) & byte).round_float(),
-            ((words >> 16_i32) & byte).round_float(),
-            ((words >> 24_i32) & byte).round_float(),
+            (words & byte).round_float().to_array(),
+            ((words >> 8_i32) & byte).round_float().to_array(),
+            ((words >> 16_i32) & byte).round_float().to_array(),
+            ((words >> 24_i32) & byte).round_float().to_array(),
         ]
     }
     #[inline]
@@ -273,14 +275,14 @@ impl Texel for Rgba8Srgb {
     const RAW_SCALE: [f32; 4] = [1.0, 1.0, 1.0, INV_255];
     const UNIT_RANGE: bool = true;
     #[inline]
-    fn to_raw(self) -> f32x4 {
+    fn to_raw(self) -> [f32; 4] {
         let [r, g, b, a] = self.0;
-        f32x4::from([srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a)])
+        [srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a)]
     }
     #[inline]
-    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
-        let channel = |c: usize| f32x4::from(texels.map(|t| srgb::decode(t.0[c])));
-        let alpha = i32x4::from(texels.map(|t| i32::from(t.0[3]))).round_float();
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+        let channel = |c: usize| texels.map(|t| srgb::decode(t.0[c]));
+        let alpha = i32x4::from(texels.map(|t| i32::from(t.0[3]))).round_float().to_array();
         [channel(0), channel(1), channel(2), alpha]
     }
     #[inline]
@@ -326,13 +328,13 @@ impl Texel for R8 {
     const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
     const UNIT_RANGE: bool = true;
     #[inline]
-    fn to_raw(self) -> f32x4 {
-        f32x4::from([f32::from(self.0), 0.0, 0.0, 1.0])
+    fn to_raw(self) -> [f32; 4] {
+        [f32::from(self.0), 0.0, 0.0, 1.0]
     }
     #[inline]
-    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
-        let red = i32x4::from(texels.map(|t| i32::from(t.0))).round_float();
-        [red, f32x4::ZERO, f32x4::ZERO, f32x4::ONE]
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+        let red = i32x4::from(texels.map(|t| i32::from(t.0))).round_float().to_array();
+        [red, [0.0; 4], [0.0; 4], [1.0; 4]]
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
@@ -373,8 +375,8 @@ impl Texel for Rgba32F {
 impl Texel for R32F {
     const CHANNELS: usize = 1;
     #[inline]
-    fn to_raw_lanes(texels: [Self; 4]) -> [f32x4; 4] {
-        [f32x4::from(texels.map(|t| t.0)), f32x4::ZERO, f32x4::ZERO, f32x4::ONE]
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+        [texels.map(|t| t.0), [0.0; 4], [0.0; 4], [1.0; 4]]
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {

@@ -17,7 +17,7 @@ use wide::f32x4;
 fn texel<T: Texel>(texels: &[T], column: Option<usize>, row: Option<usize>, border: Option<f32x4>) -> f32x4 {
     match (column, row) {
         // In bounds for every texture the crate builds or wraps; zero otherwise.
-        (Some(c), Some(r)) => texels.get(c + r).copied().unwrap_or_else(T::zeroed).to_raw(),
+        (Some(c), Some(r)) => f32x4::from(texels.get(c + r).copied().unwrap_or_else(T::zeroed).to_raw()),
         _ => border.unwrap_or(f32x4::ZERO),
     }
 }

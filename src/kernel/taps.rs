@@ -200,7 +200,7 @@ fn fetch4<T: Texel, const BORDER: bool>(
     // Local offsets are u32 values (a level holds at most 2^32 texels).
     let local = (x.offset + y.offset).to_array();
     let texel = |k: usize| source.texel(k, local[k] as u32);
-    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]);
+    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]).map(f32x4::from);
     match border {
         Some(border) if BORDER => {
             let outside: f32x4 = cast(x.outside | y.outside);
@@ -257,7 +257,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
     let outside = (x.outside | y.outside).to_array();
     let texel = |k: usize| match border {
         Some(colour) if BORDER && outside[k] != 0 => colour,
-        _ => source.texel(k, local[k] as u32).to_raw(),
+        _ => f32x4::from(source.texel(k, local[k] as u32).to_raw()),
     };
     [texel(0), texel(1), texel(2), texel(3)]
 }
