@@ -140,7 +140,9 @@ pub fn anisotropic_plan(
     let lambda = sampler.clamp_lambda(log2_rho(p_max / eta));
     let last_level = levels.saturating_sub(1) as f32;
     if lambda >= last_level && sampler.uses_mips() {
-        // Every tap would read the 1x1 (or last) level: one tap gives the same.
+        // Every tap would read the last level: one tap, at the centre (spec
+        // section 7). Under ClampToBorder the N taps might have mixed in the
+        // border around a 1x1 level; the rule gives that up on purpose.
         taps = 1;
     }
     AnisotropicPlan { taps: taps.clamp(1, 16), lambda, major }

@@ -95,7 +95,7 @@ impl Default for Sampler {
 
 /// `x` if it is not NaN, else `fallback`, then clamped to `[lo, hi]`.
 #[inline]
-fn sanitize(x: f32, fallback: f32, lo: f32, hi: f32) -> f32 {
+const fn sanitize(x: f32, fallback: f32, lo: f32, hi: f32) -> f32 {
     if x.is_nan() { fallback } else { x.max(lo).min(hi) }
 }
 
@@ -133,12 +133,16 @@ impl Sampler {
     }
 
     /// Trilinear with anisotropic filtering up to `max_anisotropy` (1 to 16).
+    /// Every builder is a `const fn`, so a configured sampler can be a `const`.
     ///
     /// ```
+    /// use mipfilter::{Sampler, Wrap};
+    /// const TERRAIN: Sampler = Sampler::anisotropic(8.0).with_wrap(Wrap::Repeat, Wrap::ClampToEdge).with_lod_bias(-0.25);
+    /// assert_eq!(TERRAIN.max_anisotropy(), 8.0);
     /// assert_eq!(mipfilter::Sampler::anisotropic(32.0).max_anisotropy(), 16.0);
     /// ```
     #[must_use]
-    pub fn anisotropic(max_anisotropy: f32) -> Self {
+    pub const fn anisotropic(max_anisotropy: f32) -> Self {
         Sampler::TRILINEAR.with_max_anisotropy(max_anisotropy)
     }
 
@@ -150,7 +154,7 @@ impl Sampler {
     /// assert_eq!(s.mag_filter(), Filter::Nearest);
     /// ```
     #[must_use]
-    pub fn with_filters(mut self, mag_filter: Filter, min_filter: Filter) -> Self {
+    pub const fn with_filters(mut self, mag_filter: Filter, min_filter: Filter) -> Self {
         self.mag_filter = mag_filter;
         self.min_filter = min_filter;
         self
@@ -163,7 +167,7 @@ impl Sampler {
     /// assert_eq!(Sampler::BILINEAR.with_mip_mode(MipMode::Nearest).mip_mode(), MipMode::Nearest);
     /// ```
     #[must_use]
-    pub fn with_mip_mode(mut self, mip_mode: MipMode) -> Self {
+    pub const fn with_mip_mode(mut self, mip_mode: MipMode) -> Self {
         self.mip_mode = mip_mode;
         self
     }
@@ -175,7 +179,7 @@ impl Sampler {
     /// assert_eq!(Sampler::BILINEAR.with_wrap(Wrap::ClampToBorder, Wrap::Repeat).wrap().0, Wrap::ClampToBorder);
     /// ```
     #[must_use]
-    pub fn with_wrap(mut self, wrap_u: Wrap, wrap_v: Wrap) -> Self {
+    pub const fn with_wrap(mut self, wrap_u: Wrap, wrap_v: Wrap) -> Self {
         self.wrap_u = wrap_u;
         self.wrap_v = wrap_v;
         self
@@ -189,8 +193,12 @@ impl Sampler {
     /// assert_eq!(s.border(), [1.0, 0.0, 0.0, 1.0]);
     /// ```
     #[must_use]
-    pub fn with_border(mut self, border: [f32; 4]) -> Self {
-        self.border = border.map(|c| sanitize(c, 0.0, -MAX_BORDER, MAX_BORDER));
+    pub const fn with_border(mut self, border: [f32; 4]) -> Self {
+        let mut channel = 0;
+        while channel < 4 {
+            self.border[channel] = sanitize(border[channel], 0.0, -MAX_BORDER, MAX_BORDER);
+            channel += 1;
+        }
         self
     }
 
@@ -200,7 +208,7 @@ impl Sampler {
     /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_max_anisotropy(f32::NAN).max_anisotropy(), 1.0);
     /// ```
     #[must_use]
-    pub fn with_max_anisotropy(mut self, max_anisotropy: f32) -> Self {
+    pub const fn with_max_anisotropy(mut self, max_anisotropy: f32) -> Self {
         self.max_anisotropy = sanitize(max_anisotropy, 1.0, 1.0, 16.0);
         self
     }
@@ -212,7 +220,7 @@ impl Sampler {
     /// assert_eq!(Sampler::TRILINEAR.with_anisotropy(Anisotropy::Ewa).anisotropy(), Anisotropy::Ewa);
     /// ```
     #[must_use]
-    pub fn with_anisotropy(mut self, anisotropy: Anisotropy) -> Self {
+    pub const fn with_anisotropy(mut self, anisotropy: Anisotropy) -> Self {
         self.anisotropy = anisotropy;
         self
     }
@@ -223,7 +231,7 @@ impl Sampler {
     /// assert_eq!(mipfilter::Sampler::TRILINEAR.with_lod_bias(1.5).lod_bias(), 1.5);
     /// ```
     #[must_use]
-    pub fn with_lod_bias(mut self, lod_bias: f32) -> Self {
+    pub const fn with_lod_bias(mut self, lod_bias: f32) -> Self {
         self.lod_bias = sanitize(lod_bias, 0.0, -MAX_LOD, MAX_LOD);
         self
     }
@@ -236,7 +244,7 @@ impl Sampler {
     /// assert_eq!((s.min_lod(), s.max_lod()), (2.0, 2.0));
     /// ```
     #[must_use]
-    pub fn with_lod_range(mut self, min_lod: f32, max_lod: f32) -> Self {
+    pub const fn with_lod_range(mut self, min_lod: f32, max_lod: f32) -> Self {
         self.min_lod = sanitize(min_lod, 0.0, -MAX_LOD, MAX_LOD);
         self.max_lod = sanitize(max_lod, MAX_LOD, -MAX_LOD, MAX_LOD).max(self.min_lod);
         self
@@ -245,7 +253,7 @@ impl Sampler {
     /// The magnification filter.
     #[inline]
     #[must_use]
-    pub fn mag_filter(&self) -> Filter {
+    pub const fn mag_filter(&self) -> Filter {
         self.mag_filter
     }
     /// The minification filter.
@@ -255,7 +263,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn min_filter(&self) -> Filter {
+    pub const fn min_filter(&self) -> Filter {
         self.min_filter
     }
     /// The mip mode.
@@ -265,7 +273,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn mip_mode(&self) -> MipMode {
+    pub const fn mip_mode(&self) -> MipMode {
         self.mip_mode
     }
     /// The wrap modes `(u, v)`.
@@ -275,7 +283,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn wrap(&self) -> (Wrap, Wrap) {
+    pub const fn wrap(&self) -> (Wrap, Wrap) {
         (self.wrap_u, self.wrap_v)
     }
     /// The border colour.
@@ -285,7 +293,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn border(&self) -> [f32; 4] {
+    pub const fn border(&self) -> [f32; 4] {
         self.border
     }
     /// The maximum anisotropy (1 to 16).
@@ -295,7 +303,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn max_anisotropy(&self) -> f32 {
+    pub const fn max_anisotropy(&self) -> f32 {
         self.max_anisotropy
     }
     /// The anisotropic method.
@@ -305,7 +313,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn anisotropy(&self) -> Anisotropy {
+    pub const fn anisotropy(&self) -> Anisotropy {
         self.anisotropy
     }
     /// The LOD bias.
@@ -315,7 +323,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn lod_bias(&self) -> f32 {
+    pub const fn lod_bias(&self) -> f32 {
         self.lod_bias
     }
     /// The lower LOD clamp.
@@ -325,7 +333,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn min_lod(&self) -> f32 {
+    pub const fn min_lod(&self) -> f32 {
         self.min_lod
     }
     /// The upper LOD clamp.
@@ -335,7 +343,7 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn max_lod(&self) -> f32 {
+    pub const fn max_lod(&self) -> f32 {
         self.max_lod
     }
 
@@ -346,8 +354,8 @@ impl Sampler {
     /// ```
     #[inline]
     #[must_use]
-    pub fn uses_mips(&self) -> bool {
-        self.mip_mode != MipMode::None
+    pub const fn uses_mips(&self) -> bool {
+        !matches!(self.mip_mode, MipMode::None)
     }
 
     /// spec section 5: `clamp(lambda + bias, min_lod, max_lod)`; a NaN lambda

@@ -2,7 +2,8 @@
 //!
 //! Sampling decodes an sRGB byte with one table load (never a `powf` per
 //! texel); mip generation encodes a linear value back to the nearest sRGB byte
-//! with a branch-free binary search over the 255 decision thresholds, which is
+//! with a bucket table (exponent and top mantissa bits give the byte to within
+//! one) and one comparison with that byte's decision threshold, which is
 //! exact (it is the rounding of the true curve) and also needs no `powf`.
 //!
 //! `core` has no `powf` in `const fn`, so the curve is evaluated here with

@@ -172,8 +172,8 @@ fn unorm8_from_f32(x: f32) -> u8 {
     (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
 }
 
-/// Exact area average of 8-bit RGBA channels, rounded once (ties to even).
-/// `colour_is_linear` false means: average colour bytes as they are.
+/// Exact area average of 8-bit RGBA channels (the bytes as they are),
+/// rounded once (ties to even).
 fn area_average_rgba8(taps: &AreaTaps<[u8; 4]>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> [u8; 4] {
     let denominator = u64::from(wx.total) * u64::from(wy.total);
     let sum = |c: usize| weighted_sum_u64(|j, i| u64::from(taps[j][i][c]), wx, wy);

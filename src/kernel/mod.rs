@@ -406,8 +406,9 @@ fn by_chunks<T: Texel>(out: &mut [[f32; 4]], bounds: Bounds, mut chunk: impl FnM
     }
 }
 
-/// Four samples with derivatives: isotropic lanes share one 4-wide filter
-/// call; anisotropic lanes each run the gather.
+/// Four samples with derivatives: their four plans at once; if every sample
+/// is one tap, one 4-wide filter call, else their taps streamed four to a
+/// call (`tap_stream4`). EWA samples run the scalar reference.
 fn grad4<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,

@@ -49,7 +49,7 @@ pub(crate) fn anisotropic_plans(
     let rho = p_max / eta;
     let lambda = clamp_lambda4(s, rho.is_finite().select(log2f4(rho), f32x4::splat(f32::INFINITY)));
     let last_level = f32x4::splat(levels.saturating_sub(1) as f32);
-    // Every tap would read the last level: one tap gives the same.
+    // Every tap would read the last level: one tap (as `anisotropic_plan`).
     let at_last: i32x4 = cast(lambda.simd_ge(last_level));
     let taps = if s.uses_mips() { at_last.select(i32x4::ONE, taps) } else { taps };
     let taps = taps.max(i32x4::ONE).min(i32x4::splat(16));

@@ -69,9 +69,10 @@ impl EwaAxes {
 /// then bias and clamps. The mip mode and the mag filter are honoured as by
 /// every filter: `lambda <= 0` is the mag filter on level 0; otherwise
 /// `MipMode::None` reads level 0, `Nearest` one level, `Linear` blends two,
-/// with EWA in place of the min filter. A degenerate footprint (zero, NaN or infinite)
-/// falls back to the footprint filter's rules: bilinear on level 0 for zero,
-/// the coarsest allowed level for NaN or infinity.
+/// with EWA in place of the min filter. A degenerate footprint (a zero minor
+/// axis, NaN or infinite derivatives) falls back to the isotropic rule of
+/// spec section 5: the LOD of the major axis (magnification when it is zero
+/// too), or the coarsest allowed level for NaN or infinity.
 ///
 /// ```
 /// # use mipfilter::*;
@@ -94,8 +95,9 @@ pub fn ewa<T: Texel, L: Layout>(
     let Some(EwaAxes { major, mut minor, major_len, mut minor_len }) =
         EwaAxes::new(ddx, ddy, texture.width(), texture.height())
     else {
-        // NaN, infinite or a line/point footprint: the footprint filter's
-        // answer (coarsest level, or the isotropic LOD of the major axis).
+        // NaN, infinite, or a zero minor axis (a line or a point): the
+        // isotropic rule of spec section 5 (the coarsest level, or the LOD
+        // of the major axis, magnification for a point).
         let isotropic = sampler.with_max_anisotropy(1.0);
         let (w, h, count) = (texture.width(), texture.height(), texture.level_count());
         let plan = crate::lod::anisotropic_plan(&isotropic, ddx, ddy, w, h, count);
