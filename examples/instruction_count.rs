@@ -45,6 +45,7 @@ fn main() {
         v.push((0.5 + (sin * dx + cos * dy) * scale).rem_euclid(1.0));
     }
     let lod = vec![1.5f32; POOL];
+    let uv: Vec<[f32; 2]> = u.iter().zip(&v).map(|(&u, &v)| [u, v]).collect();
     let mut out = vec![[0.0f32; 4]; POOL];
     let n = n.min(POOL);
     let mut checksum = 0.0f32;
@@ -65,10 +66,8 @@ fn main() {
             continue;
         }
         match filter.as_str() {
-            "trilinear" => {
-                sampler.sample_lod_batch(&texture, &u[r.clone()], &v[r.clone()], &lod[r.clone()], &mut out[r.clone()])
-            }
-            _ => sampler.sample_batch(&texture, &u[r.clone()], &v[r.clone()], &mut out[r.clone()]),
+            "trilinear" => sampler.sample_lod_batch(&texture, &uv[r.clone()], &lod[r.clone()], &mut out[r.clone()]),
+            _ => sampler.sample_batch(&texture, &uv[r.clone()], &mut out[r.clone()]),
         }
         .unwrap();
         checksum += out[r].iter().map(|c| c[0]).sum::<f32>();

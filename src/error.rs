@@ -73,7 +73,7 @@ pub enum Error {
     },
     /// The input slices of a batch call have different lengths.
     LengthMismatch {
-        /// Length of the `u` slice, which the others must match.
+        /// Length of the `uv` slice, which the others must match.
         expected: usize,
         /// The length of the first slice that differs.
         got: usize,

@@ -8,7 +8,7 @@ use crate::reference;
 use crate::sampler::Sampler;
 use crate::texture::AsTexture;
 
-/// Batch lengths: every input as long as `u`, the output at least as long.
+/// Batch lengths: every input as long as `uv`, the output at least as long.
 fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {
     if let Some(&got) = others.iter().find(|&&len| len != expected) {
         return Err(Error::LengthMismatch { expected, got });
@@ -144,30 +144,52 @@ impl Sampler {
         self.sample_grad(texture, u, v, [ddx[0] / w, ddx[1] / h], [ddy[0] / w, ddy[1] / h])
     }
 
-    /// [`Sampler::sample`] for many samples: `out[k]` gets sample `(u[k], v[k])`.
-    /// Any length; four samples are filtered at a time. No allocation.
+    /// [`Sampler::sample`] for many samples: `out[k]` gets the sample at
+    /// `uv[k] = [u, v]`. Any length; four samples are filtered at a time; no
+    /// allocation.
+    ///
+    /// Every batch entry point takes the same shapes: points and derivative
+    /// vectors as `[f32; 2]` (`[u, v]`, `[du, dv]`), one slice per quantity,
+    /// all as long as `uv`; results into `out`, which may be longer (its
+    /// tail is left alone). Mismatched lengths are an `Error`, never a panic.
     ///
     /// ```
     /// use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
     /// let base = [R32F(0.0), R32F(10.0)];
     /// let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
     /// let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
-    /// let (u, v) = ([0.25, 0.5, 0.75], [0.5; 3]);
+    /// let uv = [[0.25, 0.5], [0.5, 0.5], [0.75, 0.5]];
     /// let mut out = [[0.0; 4]; 3];
-    /// Sampler::BILINEAR.sample_batch(&texture, &u, &v, &mut out).unwrap();
+    /// Sampler::BILINEAR.sample_batch(&texture, &uv, &mut out).unwrap();
     /// assert_eq!(out.map(|c| c[0]), [0.0, 5.0, 10.0]); // repeat wrap blends the edges
     /// # assert_eq!(out[1], Sampler::BILINEAR.sample(&texture, 0.5, 0.5));
     /// ```
-    pub fn sample_batch(
+    pub fn sample_batch(&self, texture: &impl AsTexture, uv: &[[f32; 2]], out: &mut [[f32; 4]]) -> Result<(), Error> {
+        self.sample_batch_at_lod(texture, uv, 0.0, out)
+    }
+
+    /// [`Sampler::sample_lod`] for many samples sharing one LOD: the level
+    /// choice is made once for the whole batch (the fastest form).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [[0.0; 4]; 2];
+    /// Sampler::TRILINEAR.sample_batch_at_lod(&texture, &[[0.25, 0.5], [0.75, 0.5]], 1.0, &mut out).unwrap();
+    /// assert_eq!((out[0][0], out[1][0]), (5.0, 5.0)); // the 1x1 level
+    /// ```
+    pub fn sample_batch_at_lod(
         &self,
         texture: &impl AsTexture,
-        u: &[f32],
-        v: &[f32],
+        uv: &[[f32; 2]],
+        lod: f32,
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
         let texture = &texture.as_texture();
-        check_batch(u.len(), &[v.len()], out.len())?;
-        crate::kernel::sample_batch(self, texture, u, v, Lods::Uniform(0.0), &mut out[..u.len()]);
+        check_batch(uv.len(), &[], out.len())?;
+        crate::kernel::sample_batch(self, texture, uv, Lods::Uniform(lod), &mut out[..uv.len()]);
         Ok(())
     }
 
@@ -179,20 +201,19 @@ impl Sampler {
     /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
     /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
     /// let mut out = [[0.0; 4]; 2];
-    /// Sampler::TRILINEAR.sample_lod_batch(&texture, &[0.25, 0.25], &[0.5, 0.5], &[0.0, 1.0], &mut out).unwrap();
+    /// Sampler::TRILINEAR.sample_lod_batch(&texture, &[[0.25, 0.5], [0.25, 0.5]], &[0.0, 1.0], &mut out).unwrap();
     /// assert_eq!((out[0][0], out[1][0]), (0.0, 5.0));
     /// ```
     pub fn sample_lod_batch(
         &self,
         texture: &impl AsTexture,
-        u: &[f32],
-        v: &[f32],
+        uv: &[[f32; 2]],
         lod: &[f32],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
         let texture = &texture.as_texture();
-        check_batch(u.len(), &[v.len(), lod.len()], out.len())?;
-        crate::kernel::sample_batch(self, texture, u, v, Lods::PerSample(lod), &mut out[..u.len()]);
+        check_batch(uv.len(), &[lod.len()], out.len())?;
+        crate::kernel::sample_batch(self, texture, uv, Lods::PerSample(lod), &mut out[..uv.len()]);
         Ok(())
     }
 
@@ -205,21 +226,20 @@ impl Sampler {
     /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
     /// let mut out = [[0.0; 4]; 1];
     /// let s = Sampler::anisotropic(4.0);
-    /// s.sample_grad_batch(&texture, &[0.25], &[0.5], &[[1.0, 0.0]], &[[0.0, 0.5]], &mut out).unwrap();
+    /// s.sample_grad_batch(&texture, &[[0.25, 0.5]], &[[1.0, 0.0]], &[[0.0, 0.5]], &mut out).unwrap();
     /// assert_eq!(out[0], s.sample_grad(&texture, 0.25, 0.5, [1.0, 0.0], [0.0, 0.5]));
     /// ```
     pub fn sample_grad_batch(
         &self,
         texture: &impl AsTexture,
-        u: &[f32],
-        v: &[f32],
+        uv: &[[f32; 2]],
         ddx: &[[f32; 2]],
         ddy: &[[f32; 2]],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
         let texture = &texture.as_texture();
-        check_batch(u.len(), &[v.len(), ddx.len(), ddy.len()], out.len())?;
-        crate::kernel::sample_batch(self, texture, u, v, Lods::Gradients(ddx, ddy), &mut out[..u.len()]);
+        check_batch(uv.len(), &[ddx.len(), ddy.len()], out.len())?;
+        crate::kernel::sample_batch(self, texture, uv, Lods::Gradients(ddx, ddy), &mut out[..uv.len()]);
         Ok(())
     }
 

@@ -76,11 +76,11 @@ fn batch_length_mismatch_and_short_output_are_errors() {
     let t = owned.build::<Tiled>(BuildOptions::default());
     let mut out = [[0.0; 4]; 1];
     assert_eq!(
-        Sampler::BILINEAR.sample_batch(&t, &[0.0; 2], &[0.0; 3], &mut out),
+        Sampler::BILINEAR.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 3], &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 3 })
     );
     assert_eq!(
-        Sampler::BILINEAR.sample_batch(&t, &[0.0; 2], &[0.0; 2], &mut out),
+        Sampler::BILINEAR.sample_batch(&t, &[[0.0; 2]; 2], &mut out),
         Err(Error::OutputTooShort { needed: 2, got: 1 })
     );
 }

@@ -54,13 +54,13 @@ fn every_entry_point<L: Layout>(w: u32, h: u32, seed: u64, s: Sampler, queries: 
     let t = owned.build::<L>(BuildOptions::default());
     let oracle = Oracle::new(&t, &s);
     let n = queries.len();
-    let (u, v): (Vec<f32>, Vec<f32>) = queries.iter().map(|q| (q.u, q.v)).unzip();
+    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
     let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
     let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
     let (mut plain, mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_batch(&t, &u, &v, &mut plain).unwrap();
-    s.sample_lod_batch(&t, &u, &v, &lods, &mut by_lod).unwrap();
-    s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut by_grad).unwrap();
+    s.sample_batch(&t, &uv, &mut plain).unwrap();
+    s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
+    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
     for (k, q) in queries.iter().enumerate() {
         let spec = reference::sample(&s, &t, q.u, q.v);
         close(s.sample(&t, q.u, q.v), spec, "sample")?;

@@ -100,13 +100,13 @@ fn ground_plane(sampler: &Sampler, texture: &Texture<'_, Rgba8Srgb, Tiled>) -> P
         }
         let scale = 0.25;
         let u: Vec<f32> = (0..w).map(|x| (x as f32 + 0.5 - w as f32 / 2.0) / below * scale).collect();
-        let v = vec![focal / below * scale; w as usize];
+        let uv: Vec<[f32; 2]> = u.iter().map(|&u| [u, focal / below * scale]).collect();
         let ddx = vec![[scale / below, 0.0]; w as usize];
         let ddy: Vec<[f32; 2]> = (0..w)
             .map(|x| [-(x as f32 + 0.5 - w as f32 / 2.0) / (below * below) * scale, -focal / (below * below) * scale])
             .collect();
         let mut out = vec![[0.0; 4]; w as usize];
-        sampler.sample_grad_batch(texture, &u, &v, &ddx, &ddy, &mut out).unwrap();
+        sampler.sample_grad_batch(texture, &uv, &ddx, &ddy, &mut out).unwrap();
         for (x, rgba) in out.into_iter().enumerate() {
             picture.set(x as u32, y, rgba);
         }

@@ -45,17 +45,16 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     }
     // Batches, with a length that is not a multiple of four.
     let n = queries.len();
-    let u: Vec<f32> = queries.iter().map(|q| q.u).collect();
-    let v: Vec<f32> = queries.iter().map(|q| q.v).collect();
+    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
     let lod: Vec<f32> = queries.iter().map(|q| q.lod).collect();
     let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
     let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
     let mut out = vec![[f32::NAN; 4]; n];
-    s.sample_batch(&t, &u, &v, &mut out).unwrap();
+    s.sample_batch(&t, &uv, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample(&s, &t, q.u, q.v), "sample_batch", q)?;
     }
-    s.sample_lod_batch(&t, &u, &v, &lod, &mut out).unwrap();
+    s.sample_lod_batch(&t, &uv, &lod, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod_batch", q)?;
     }
@@ -65,14 +64,14 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     let long = 3 * 17 + n;
     let at = |k: usize| &queries[k % n];
     let run_lod = |k: usize| if k < 3 * 17 { queries[(k / 17) % n].lod } else { at(k).lod };
-    let (u2, v2): (Vec<f32>, Vec<f32>) = (0..long).map(|k| (at(k).u, at(k).v)).unzip();
+    let uv2: Vec<[f32; 2]> = (0..long).map(|k| [at(k).u, at(k).v]).collect();
     let lod2: Vec<f32> = (0..long).map(run_lod).collect();
     let mut out2 = vec![[f32::NAN; 4]; long];
-    s.sample_lod_batch(&t, &u2, &v2, &lod2, &mut out2).unwrap();
+    s.sample_lod_batch(&t, &uv2, &lod2, &mut out2).unwrap();
     for (k, got) in out2.iter().enumerate() {
-        close(*got, reference::sample_lod(&s, &t, u2[k], v2[k], lod2[k]), "sample_lod_batch (runs)", at(k))?;
+        close(*got, reference::sample_lod(&s, &t, uv2[k][0], uv2[k][1], lod2[k]), "sample_lod_batch (runs)", at(k))?;
     }
-    s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut out).unwrap();
+    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q)?;
     }
@@ -177,20 +176,23 @@ fn batch_length_errors() {
     let t = owned.build::<Tiled>(BuildOptions::default());
     let mut out = [[0.0; 4]; 2];
     let s = Sampler::TRILINEAR;
-    assert_eq!(s.sample_batch(&t, &[0.0; 3], &[0.0; 3], &mut out), Err(Error::OutputTooShort { needed: 3, got: 2 }));
-    assert_eq!(s.sample_batch(&t, &[0.0; 2], &[0.0; 1], &mut out), Err(Error::LengthMismatch { expected: 2, got: 1 }));
+    assert_eq!(s.sample_batch(&t, &[[0.0; 2]; 3], &mut out), Err(Error::OutputTooShort { needed: 3, got: 2 }));
     assert_eq!(
-        s.sample_lod_batch(&t, &[0.0; 2], &[0.0; 2], &[0.0; 3], &mut out),
+        s.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 1], &mut out),
+        Err(Error::LengthMismatch { expected: 2, got: 1 })
+    );
+    assert_eq!(
+        s.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 3], &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 3 })
     );
     assert_eq!(
-        s.sample_grad_batch(&t, &[0.0; 1], &[0.0; 1], &[[0.0; 2]; 1], &[], &mut out),
+        s.sample_grad_batch(&t, &[[0.0; 2]; 1], &[[0.0; 2]; 1], &[], &mut out),
         Err(Error::LengthMismatch { expected: 1, got: 0 })
     );
     // Empty batches are fine, and a longer output keeps its tail.
-    assert_eq!(s.sample_batch(&t, &[], &[], &mut out), Ok(()));
+    assert_eq!(s.sample_batch(&t, &[], &mut out), Ok(()));
     out[1] = [9.0; 4];
-    s.sample_batch(&t, &[0.5], &[0.5], &mut out).unwrap();
+    s.sample_batch(&t, &[[0.5, 0.5]], &mut out).unwrap();
     assert_eq!(out[1], [9.0; 4]);
 }
 
@@ -206,7 +208,7 @@ fn border_colours_outside_unit_range_reach_8bit_results() {
         for (u, v) in [(0.0f32, 0.0f32), (0.3, -0.2), (0.9, 1.1)] {
             let (fast, spec) = (s.sample(&t, u, v), reference::sample(&s, &t, u, v));
             let mut out = [[0.0; 4]; 1];
-            s.sample_batch(&t, &[u], &[v], &mut out).unwrap();
+            s.sample_batch(&t, &[[u, v]], &mut out).unwrap();
             for c in 0..4 {
                 let tolerance = 1e-5 * spec[c].abs().max(1.0);
                 assert!((fast[c] - spec[c]).abs() <= tolerance, "{fast:?} vs {spec:?}");

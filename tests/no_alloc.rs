@@ -42,6 +42,7 @@ fn exercise<T: Texel>(base: &[T], storage: &mut [T], scratch: &mut [T], out: &mu
     ];
     let u = [0.1f32, 0.5, f32::NAN, 2.5, -1.0e30];
     let v = [0.9f32, 0.25, 0.5, f32::INFINITY, 0.0];
+    let uv: [[f32; 2]; 5] = core::array::from_fn(|k| [u[k], v[k]]);
     let lod = [0.0f32, 1.5, f32::NAN, 9.0, -3.0];
     let ddx = [[0.3f32, 0.0], [0.01, 0.02], [f32::NAN, 0.0], [1e30, 0.0], [0.0, 0.0]];
     let ddy = [[0.0f32, 0.02], [0.0, 0.2], [0.0, 0.1], [0.0, 1e-30], [0.0, 0.0]];
@@ -55,9 +56,10 @@ fn exercise<T: Texel>(base: &[T], storage: &mut [T], scratch: &mut [T], out: &mu
             sum += s.sample_texel_grad(&texture, u[k], v[k], ddx[k], ddy[k])[0];
             sum += reference::sample_grad(&s, &texture, u[k], v[k], ddx[k], ddy[k])[3];
         }
-        s.sample_batch(&texture, &u, &v, out).expect("lengths");
-        s.sample_lod_batch(&texture, &u, &v, &lod, out).expect("lengths");
-        s.sample_grad_batch(&texture, &u, &v, &ddx, &ddy, out).expect("lengths");
+        s.sample_batch(&texture, &uv, out).expect("lengths");
+        s.sample_batch_at_lod(&texture, &uv, 2.5, out).expect("lengths");
+        s.sample_lod_batch(&texture, &uv, &lod, out).expect("lengths");
+        s.sample_grad_batch(&texture, &uv, &ddx, &ddy, out).expect("lengths");
         sum += out[4][0];
         sum += s.sample_quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.3], [0.2, 0.3]])[3][0];
     }

@@ -67,12 +67,12 @@ proptest! {
         let t = owned.build::<Tiled>(BuildOptions::default());
         let oracle = Oracle::new(&t, &s);
         let n = queries.len();
-        let (u, v): (Vec<f32>, Vec<f32>) = queries.iter().map(|q| (q.u, q.v)).unzip();
+        let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
         let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
         let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
         let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-        s.sample_lod_batch(&t, &u, &v, &lods, &mut by_lod).unwrap();
-        s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut by_grad).unwrap();
+        s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
+        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
         for (k, q) in queries.iter().enumerate() {
             let spec = reference::sample_lod(&s, &t, q.u, q.v, q.lod);
             matches_oracle(spec, &oracle.sample_lod(q.u, q.v, q.lod), "reference::sample_lod")?;
@@ -109,7 +109,7 @@ fn a_non_finite_texel_of_weight_zero_still_reaches_the_result() {
         // The centre of texel (1, 1): texel (2, 1) has weight 0 in the footprint.
         let (u, v) = (1.5 / 4.0, 1.5 / 4.0);
         let mut batch = [[0.0; 4]; 1];
-        s.sample_batch(&t, &[u], &[v], &mut batch).unwrap();
+        s.sample_batch(&t, &[[u, v]], &mut batch).unwrap();
         for got in [reference::sample(&s, &t, u, v), s.sample(&t, u, v), batch[0]] {
             assert!(!got[1].is_finite(), "{poison}: {got:?}");
             assert!(got[0].is_finite() && got[2].is_finite() && got[3].is_finite(), "{poison}: {got:?}");

@@ -225,7 +225,7 @@ fn nearest_mip_tie_reads_the_finer_level() {
         assert_eq!(level_of(above), k as f32 + 1.0, "above {tie}");
         assert_eq!(reference::sample_lod(&s, &t, 0.3, 0.5, tie)[0], 10.0 * k as f32);
         let mut out = [[0.0; 4]; 5];
-        s.sample_lod_batch(&t, &[0.3; 5], &[0.5; 5], &[below, tie, above, tie, tie], &mut out).unwrap();
+        s.sample_lod_batch(&t, &[[0.3, 0.5]; 5], &[below, tie, above, tie, tie], &mut out).unwrap();
         assert_eq!(out.map(|o| o[0] / 10.0), [k as f32, k as f32, k as f32 + 1.0, k as f32, k as f32]);
     }
 }
@@ -243,12 +243,12 @@ fn every_result_in_the_footprint_hull<T: TestTexel, L: Layout>(
     let t = owned.build::<L>(BuildOptions::default());
     let oracle = Oracle::new(&t, &s);
     let n = queries.len();
-    let (u, v): (Vec<f32>, Vec<f32>) = queries.iter().map(|q| (q.u, q.v)).unzip();
+    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
     let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
     let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
     let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_lod_batch(&t, &u, &v, &lods, &mut by_lod).unwrap();
-    s.sample_grad_batch(&t, &u, &v, &ddx, &ddy, &mut by_grad).unwrap();
+    s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
+    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
     for (k, q) in queries.iter().enumerate() {
         let lod = oracle.sample_lod(q.u, q.v, q.lod);
         in_hull(s.sample_lod(&t, q.u, q.v, q.lod), &lod, "sample_lod")?;

@@ -20,6 +20,7 @@ fn an_owned_texture_samples_like_the_borrowed_one() {
     assert_eq!(owned.texels(), borrowed.texels());
     let s = Sampler::anisotropic(8.0).with_wrap(Wrap::Repeat, Wrap::ClampToEdge);
     let (u, v) = ([0.1f32, 0.5, 0.93], [0.2f32, 0.7, 0.4]);
+    let uv = [[u[0], v[0]], [u[1], v[1]], [u[2], v[2]]];
     for k in 0..3 {
         assert_eq!(s.sample(&owned, u[k], v[k]), s.sample(&borrowed, u[k], v[k]));
         assert_eq!(s.sample_lod(&owned, u[k], v[k], 1.3), s.sample_lod(&borrowed, u[k], v[k], 1.3));
@@ -27,8 +28,8 @@ fn an_owned_texture_samples_like_the_borrowed_one() {
         assert_eq!(s.sample_grad(&owned, u[k], v[k], ddx, ddy), s.sample_grad(&borrowed, u[k], v[k], ddx, ddy));
     }
     let (mut a, mut b) = ([[0.0; 4]; 3], [[0.0; 4]; 3]);
-    s.sample_lod_batch(&owned, &u, &v, &[0.5, 1.5, 2.5], &mut a).unwrap();
-    s.sample_lod_batch(&borrowed, &u, &v, &[0.5, 1.5, 2.5], &mut b).unwrap();
+    s.sample_lod_batch(&owned, &uv, &[0.5, 1.5, 2.5], &mut a).unwrap();
+    s.sample_lod_batch(&borrowed, &uv, &[0.5, 1.5, 2.5], &mut b).unwrap();
     assert_eq!(a, b);
     let quad = [[0.1, 0.1], [0.12, 0.1], [0.1, 0.13], [0.12, 0.13]];
     assert_eq!(s.sample_quad(&owned, quad), s.sample_quad(&borrowed, quad));

@@ -332,21 +332,20 @@ fn sample_with<T: UnitTexel, L: Layout>(
             q,
         );
     }
-    let u: Vec<f32> = queries.iter().map(|q| q.u).collect();
-    let v: Vec<f32> = queries.iter().map(|q| q.v).collect();
+    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
     let lod: Vec<f32> = queries.iter().map(|q| q.lod).collect();
     let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
     let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
     let mut out = vec![[0.0f32; 4]; queries.len()];
-    sampler.sample_batch(&texture, &u, &v, &mut out).expect("lengths match");
+    sampler.sample_batch(&texture, &uv, &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample(&sampler, &texture, q.u, q.v), "sample_batch", q);
     }
-    sampler.sample_lod_batch(&texture, &u, &v, &lod, &mut out).expect("lengths match");
+    sampler.sample_lod_batch(&texture, &uv, &lod, &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_lod(&sampler, &texture, q.u, q.v, q.lod), "sample_lod_batch", q);
     }
-    sampler.sample_grad_batch(&texture, &u, &v, &ddx, &ddy, &mut out).expect("lengths match");
+    sampler.sample_grad_batch(&texture, &uv, &ddx, &ddy, &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
     }

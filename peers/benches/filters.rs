@@ -25,10 +25,14 @@ fn group<'a>(c: &'a mut criterion::Criterion, name: &str, samples: usize) -> Ben
 }
 
 /// Run a batch entry point over the whole pattern, row by row (a rasteriser's order).
-fn rows(p: &Pattern, out: &mut [[f32; 4]], mut f: impl FnMut(&[f32], &[f32], std::ops::Range<usize>, &mut [[f32; 4]])) {
+fn rows(
+    uv: &[[f32; 2]],
+    out: &mut [[f32; 4]],
+    mut f: impl FnMut(&[[f32; 2]], std::ops::Range<usize>, &mut [[f32; 4]]),
+) {
     for row in 0..SCREEN {
         let r = row * SCREEN..(row + 1) * SCREEN;
-        f(&p.u[r.clone()], &p.v[r.clone()], r.clone(), &mut out[r]);
+        f(&uv[r.clone()], r.clone(), &mut out[r]);
     }
 }
 
@@ -45,9 +49,11 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     let trilinear = Sampler::TRILINEAR.with_wrap(clamp, clamp);
 
     let rotated = Pattern::rotated_minified(SIZE);
+
+    let rotated_uv = rotated.uv();
     let mut g = group(c, "rgba8-rotated-minified", rotated.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
     });
     g.bench_function("bilinear-kernel-single", |b| {
         b.iter(|| {
@@ -74,11 +80,11 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         })
     });
     g.bench_function("nearest-kernel-batch", |b| {
-        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| nearest.sample_batch(&texture, u, v, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
     });
     let lods = vec![1.5f32; SCREEN];
     g.bench_function("trilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| trilinear.sample_lod_batch(&texture, u, v, &lods, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
     });
     g.bench_function("trilinear-kernel-single", |b| {
         b.iter(|| {
@@ -100,8 +106,8 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     for (name, sampler) in [("trilinear-grad-batch", trilinear), ("aniso16-isotropic-grad-batch", aniso)] {
         g.bench_function(name, |b| {
             b.iter(|| {
-                rows(&rotated, &mut out, |u, v, r, o| {
-                    sampler.sample_grad_batch(&texture, u, v, &rotated.ddx[r.clone()], &rotated.ddy[r], o).unwrap()
+                rows(&rotated_uv, &mut out, |uv, r, o| {
+                    sampler.sample_grad_batch(&texture, uv, &rotated.ddx[r.clone()], &rotated.ddy[r], o).unwrap()
                 })
             })
         });
@@ -109,14 +115,16 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.finish();
 
     let ground = Pattern::ground_plane(SIZE);
+
+    let ground_uv = ground.uv();
     let mut g = group(c, "rgba8-ground-plane", ground.len());
     for (name, sampler) in
         [("trilinear-grad-batch", Sampler::TRILINEAR), ("aniso16-grad-batch", Sampler::anisotropic(16.0))]
     {
         g.bench_function(name, |b| {
             b.iter(|| {
-                rows(&ground, &mut out, |u, v, r, o| {
-                    sampler.sample_grad_batch(&texture, u, v, &ground.ddx[r.clone()], &ground.ddy[r], o).unwrap()
+                rows(&ground_uv, &mut out, |uv, r, o| {
+                    sampler.sample_grad_batch(&texture, uv, &ground.ddx[r.clone()], &ground.ddy[r], o).unwrap()
                 })
             })
         });
@@ -140,12 +148,14 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.finish();
 
     let magnified = Pattern::magnified(SIZE);
+
+    let magnified_uv = magnified.uv();
     let mut g = group(c, "rgba8-magnified", magnified.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&magnified, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
     });
     g.bench_function("nearest-kernel-batch", |b| {
-        b.iter(|| rows(&magnified, &mut out, |u, v, _, o| nearest.sample_batch(&texture, u, v, o).unwrap()))
+        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
     });
     g.finish();
     stats(&ground);
@@ -160,9 +170,10 @@ fn bench_r8(c: &mut criterion::Criterion) {
     let bilinear = Sampler::BILINEAR.with_wrap(clamp, clamp);
     let trilinear = Sampler::TRILINEAR.with_wrap(clamp, clamp);
     let rotated = Pattern::rotated_minified(SIZE);
+    let rotated_uv = rotated.uv();
     let mut g = group(c, "r8-rotated-minified", rotated.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| bilinear.sample_batch(&texture, u, v, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
     });
     g.bench_function("bilinear-reference", |b| {
         b.iter(|| {
@@ -173,7 +184,7 @@ fn bench_r8(c: &mut criterion::Criterion) {
     });
     let lods = vec![1.5f32; SCREEN];
     g.bench_function("trilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated, &mut out, |u, v, _, o| trilinear.sample_lod_batch(&texture, u, v, &lods, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
     });
     g.finish();
 }

@@ -14,15 +14,21 @@ const SIZE: u32 = 4096;
 /// Rounds of the interleaved measurement (one frame per layout each).
 const ROUNDS: usize = 15;
 
-fn run<L: Layout>(texture: &Texture<'_, Rgba8, L>, pattern: &Pattern, ground: bool, out: &mut [[f32; 4]]) {
+fn run<L: Layout>(
+    texture: &Texture<'_, Rgba8, L>,
+    pattern: &Pattern,
+    uv: &[[f32; 2]],
+    ground: bool,
+    out: &mut [[f32; 4]],
+) {
     let sampler = Sampler::TRILINEAR.with_wrap(Wrap::Repeat, Wrap::Repeat);
     for row in 0..SCREEN {
         let r = row * SCREEN..(row + 1) * SCREEN;
-        let (u, v, o) = (&pattern.u[r.clone()], &pattern.v[r.clone()], &mut out[r.clone()]);
+        let (uv, o) = (&uv[r.clone()], &mut out[r.clone()]);
         if ground {
-            sampler.sample_grad_batch(texture, u, v, &pattern.ddx[r.clone()], &pattern.ddy[r], o).unwrap();
+            sampler.sample_grad_batch(texture, uv, &pattern.ddx[r.clone()], &pattern.ddy[r], o).unwrap();
         } else {
-            Sampler::BILINEAR.sample_batch(texture, u, v, o).unwrap();
+            Sampler::BILINEAR.sample_batch(texture, uv, o).unwrap();
         }
     }
 }
@@ -58,12 +64,13 @@ fn main() {
         (Pattern::ground_plane_turned(SIZE), true),
         (Pattern::random(SIZE), false),
     ] {
+        let uv = pattern.uv();
         let mut g = c.benchmark_group(format!("layout-rgba8-4096/{}", pattern.name));
         g.throughput(Throughput::Elements(pattern.len() as u64));
-        g.bench_function("tiled", |b| b.iter(|| run(&tiled, &pattern, ground, &mut out)));
-        g.bench_function("linear", |b| b.iter(|| run(&linear, &pattern, ground, &mut out)));
-        g.bench_function("tiled-4x4", |b| b.iter(|| run(&tiled4, &pattern, ground, &mut out)));
-        g.bench_function("tiled-8x8", |b| b.iter(|| run(&tiled8, &pattern, ground, &mut out)));
+        g.bench_function("tiled", |b| b.iter(|| run(&tiled, &pattern, &uv, ground, &mut out)));
+        g.bench_function("linear", |b| b.iter(|| run(&linear, &pattern, &uv, ground, &mut out)));
+        g.bench_function("tiled-4x4", |b| b.iter(|| run(&tiled4, &pattern, &uv, ground, &mut out)));
+        g.bench_function("tiled-8x8", |b| b.iter(|| run(&tiled8, &pattern, &uv, ground, &mut out)));
         g.finish();
         // The same four, interleaved: one frame of each in turn, rounds
         // over, so a machine that drifts (a neighbour's load coming and
@@ -78,10 +85,10 @@ fn main() {
         for round in 0..ROUNDS {
             for k in (0..4).map(|k| (k + round) % 4) {
                 match k {
-                    0 => timed(0, &mut || run(&tiled, &pattern, ground, &mut out)),
-                    1 => timed(1, &mut || run(&linear, &pattern, ground, &mut out)),
-                    2 => timed(2, &mut || run(&tiled8, &pattern, ground, &mut out)),
-                    _ => timed(3, &mut || run(&tiled4, &pattern, ground, &mut out)),
+                    0 => timed(0, &mut || run(&tiled, &pattern, &uv, ground, &mut out)),
+                    1 => timed(1, &mut || run(&linear, &pattern, &uv, ground, &mut out)),
+                    2 => timed(2, &mut || run(&tiled8, &pattern, &uv, ground, &mut out)),
+                    _ => timed(3, &mut || run(&tiled4, &pattern, &uv, ground, &mut out)),
                 }
             }
         }

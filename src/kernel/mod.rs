@@ -227,10 +227,11 @@ pub(crate) enum Lods<'a> {
     Gradients(&'a [[f32; 2]], &'a [[f32; 2]]),
 }
 
-/// The coordinates of samples `start..start + 4` as lanes.
+/// The coordinates of samples `start..start + 4` as lanes (`u`, `v`).
 #[inline(always)]
-fn coordinates4(u: &[f32], v: &[f32], start: usize) -> (f32x4, f32x4) {
-    (f32x4::from(lanes_of(u, start, 0.0)), f32x4::from(lanes_of(v, start, 0.0)))
+fn coordinates4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
+    let [a, b, c, d] = lanes_of(uv, start, [0.0; 2]);
+    (f32x4::from([a[0], b[0], c[0], d[0]]), f32x4::from([a[1], b[1], c[1], d[1]]))
 }
 
 /// Four lanes of a slice starting at `start`, the last element repeated past its end.
@@ -248,16 +249,15 @@ fn lanes_of<X: Copy>(slice: &[X], start: usize, fallback: X) -> [X; 4] {
 pub(crate) fn sample_batch<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
-    u: &[f32],
-    v: &[f32],
+    uv: &[[f32; 2]],
     lods: Lods<'_>,
     out: &mut [[f32; 4]],
 ) {
     let count = t.level_count();
     let bounds = Bounds::of::<T>(s);
-    let coordinates = |start: usize| coordinates4(u, v, start);
+    let coordinates = |start: usize| coordinates4(uv, start);
     match lods {
-        Lods::Uniform(lod) => uniform_lod_batch(s, t, u, v, lod, out, bounds),
+        Lods::Uniform(lod) => uniform_lod_batch(s, t, uv, lod, out, bounds),
         Lods::PerSample(lod) => {
             // Runs of one LOD (a constant-LOD draw, a row of equal depth) take
             // the uniform loop; mixed stretches go four at a time, keeping the
@@ -268,11 +268,11 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                 let first = lod.get(start).map_or(0, |l| l.to_bits());
                 let run = lod.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
                 if run >= UNIFORM_RUN {
-                    // In range: the caller checked that u, v, lod and out have one length.
+                    // In range: the caller checked that uv, lod and out have one length.
                     let r = start..start + run;
-                    let (us, vs) = (u.get(r.clone()).unwrap_or(&[]), v.get(r.clone()).unwrap_or(&[]));
+                    let run_uv = uv.get(r.clone()).unwrap_or(&[]);
                     if let Some(results) = out.get_mut(r) {
-                        uniform_lod_batch(s, t, us, vs, f32::from_bits(first), results, bounds);
+                        uniform_lod_batch(s, t, run_uv, f32::from_bits(first), results, bounds);
                     }
                     start += run;
                     continue;
@@ -309,8 +309,7 @@ const UNIFORM_RUN: usize = 16;
 fn uniform_lod_batch<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
-    u: &[f32],
-    v: &[f32],
+    uv: &[[f32; 2]],
     lod: f32,
     out: &mut [[f32; 4]],
     bounds: Bounds,
@@ -322,7 +321,7 @@ fn uniform_lod_batch<T: Texel, L: Layout>(
         (true, false) => uniform_batch::<T, L, true, false>,
         (true, true) => uniform_batch::<T, L, true, true>,
     };
-    batch(s, t, &plan, u, v, out, bounds);
+    batch(s, t, &plan, uv, out, bounds);
 }
 
 /// The batch loop when every sample shares one level choice (a uniform
@@ -333,8 +332,7 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     plan: &LanePlan,
-    u: &[f32],
-    v: &[f32],
+    uv: &[[f32; 2]],
     out: &mut [[f32; 4]],
     bounds: Bounds,
 ) {
@@ -344,7 +342,7 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
         // Point sampling blends nothing: texels go straight out, no
         // channel-major detour.
         for (chunk, results) in out.chunks_mut(4).enumerate() {
-            let (us, vs) = coordinates4(u, v, chunk * 4);
+            let (us, vs) = coordinates4(uv, chunk * 4);
             let samples = nearest4_by_sample::<T, L, BORDER>(s, &first, &plan.first, us, vs, plan.border);
             for (slot, raw) in results.iter_mut().zip(samples) {
                 *slot = finish::<T>(raw, bounds);
@@ -357,7 +355,7 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     };
     let second = plan.second.map(|(levels, weights)| (source(&levels), levels, weights));
     by_chunks::<T>(out, bounds, |start| {
-        let (us, vs) = coordinates4(u, v, start);
+        let (us, vs) = coordinates4(uv, start);
         let near = level(&first, &plan.first, us, vs);
         match &second {
             None => near,

@@ -42,6 +42,11 @@ pub struct Pattern {
 }
 
 impl Pattern {
+    /// The coordinates as `[u, v]` pairs, the batch entry points' shape.
+    pub fn uv(&self) -> Vec<[f32; 2]> {
+        self.u.iter().zip(&self.v).map(|(&u, &v)| [u, v]).collect()
+    }
+
     fn from_fn(name: &'static str, f: impl Fn(f32, f32) -> ([f32; 2], [f32; 2], [f32; 2])) -> Self {
         let mut p = Pattern { name, u: vec![], v: vec![], ddx: vec![], ddy: vec![] };
         for y in 0..SCREEN {

@@ -26,6 +26,7 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
     ];
     let u = black_box([0.1f32, 0.7, f32::NAN, 3.0]);
     let v = black_box([0.2f32, 0.4, 0.5, -1.0e30]);
+    let uv = black_box([[u[0], v[0]], [u[1], v[1]], [u[2], v[2]], [u[3], v[3]]]);
     let lod = black_box([0.0f32, 1.5, 7.0, f32::NAN]);
     let ddx = black_box([[0.1f32, 0.0], [0.02, 0.01], [0.0; 2], [f32::INFINITY, 0.0]]);
     let ddy = black_box([[0.0f32, 0.3], [0.0, 0.02], [0.0; 2], [0.0, 1.0]]);
@@ -43,9 +44,10 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
                 sum += reference::sample_grad(&s, &texture, u[k], v[k], ddx[k], ddy[k])[0];
                 sum += reference::sample_lod(&s, &texture, u[k], v[k], lod[k])[0];
             }
-            let _ = s.sample_batch(&texture, &u, &v, out);
-            let _ = s.sample_lod_batch(&texture, &u, &v, &lod, out);
-            let _ = s.sample_grad_batch(&texture, &u, &v, &ddx, &ddy, out);
+            let _ = s.sample_batch(&texture, &uv, out);
+            let _ = s.sample_batch_at_lod(&texture, &uv, 1.5, out);
+            let _ = s.sample_lod_batch(&texture, &uv, &lod, out);
+            let _ = s.sample_grad_batch(&texture, &uv, &ddx, &ddy, out);
             sum += out[3][0] + s.sample_quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.2], [0.2, 0.2]])[0][0];
         }
     }
