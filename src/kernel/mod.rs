@@ -230,8 +230,10 @@ pub(crate) enum Lods<'a> {
 /// The coordinates of samples `start..start + 4` as lanes (`u`, `v`).
 #[inline(always)]
 fn coordinates4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
-    let [a, b, c, d] = lanes_of(uv, start, [0.0; 2]);
-    (f32x4::from([a[0], b[0], c[0], d[0]]), f32x4::from([a[1], b[1], c[1], d[1]]))
+    // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then four unpacks.
+    let [first, second]: [f32x4; 2] = bytemuck::cast(lanes_of(uv, start, [0.0; 2]));
+    let (low, high) = (first.unpack_lo(second), first.unpack_hi(second)); // [u0 u2 v0 v2], [u1 u3 v1 v3]
+    (low.unpack_lo(high), low.unpack_hi(high))
 }
 
 /// Four lanes of a slice starting at `start`, the last element repeated past its end.
