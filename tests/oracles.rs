@@ -296,3 +296,45 @@ fn the_footprint_hull_excludes_far_texels() {
     let answer = Oracle::new(&t, &s).sample_lod(0.1, 0.1, 0.0);
     assert_eq!(answer.hull, ([0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]));
 }
+
+/// EWA honours the mip mode and the mag filter (spec section 7b), like every
+/// filter: `MipMode::None` reads level 0 only, `Nearest` one level, and a
+/// magnified footprint is the mag filter on level 0.
+#[test]
+fn ewa_honours_the_mip_mode_and_the_mag_filter() {
+    // Levels that are constant and distinct: level k reads 10 k.
+    let mut chain = vec![R32F(0.0); Linear::required_len(64, 64)];
+    let geometry = Geometry::new::<Linear>(64, 64).unwrap();
+    for (k, level) in geometry.levels().iter().enumerate() {
+        for y in 0..level.height {
+            for x in 0..level.width {
+                chain[Linear::texel_index(level, x, y)] = R32F(10.0 * k as f32);
+            }
+        }
+    }
+    let t = Texture::<R32F, Linear>::from_levels(&chain, 64, 64).unwrap();
+    let ewa =
+        |mag, mip| Sampler::new(mag, Filter::Linear, mip).with_max_anisotropy(4.0).with_anisotropy(Anisotropy::Ewa);
+    // A footprint of 4 texels by 2 (minor axis 2: lambda 1).
+    let (ddx, ddy) = ([4.0 / 64.0, 0.0], [0.0, 2.0 / 64.0]);
+    let at =
+        |s: Sampler| (s.sample_grad(&t, 0.5, 0.5, ddx, ddy)[0], reference::sample_grad(&s, &t, 0.5, 0.5, ddx, ddy)[0]);
+    assert_eq!(at(ewa(Filter::Linear, MipMode::None)), (0.0, 0.0), "MipMode::None reads level 0 only");
+    assert_eq!(at(ewa(Filter::Linear, MipMode::Nearest)), (10.0, 10.0), "MipMode::Nearest reads level 1");
+    assert_eq!(at(ewa(Filter::Linear, MipMode::Linear)), (10.0, 10.0), "lambda 1 exactly: level 1 alone");
+    let (ddx, ddy) = ([6.0 / 64.0, 0.0], [0.0, 3.0 / 64.0]); // lambda = log2(3): 1.585
+    let blended = ewa(Filter::Linear, MipMode::Linear).sample_grad(&t, 0.5, 0.5, ddx, ddy)[0];
+    assert!((blended - 15.849625).abs() < 1e-4, "MipMode::Linear blends levels 1 and 2: {blended}");
+    // Magnified: the mag filter on level 0. A level-0 checker shows it: nearest
+    // returns one texel exactly, where EWA's Gaussian would blend.
+    let base: Vec<R32F> = (0..64 * 64).map(|i| R32F(((i % 64 + i / 64) % 2) as f32)).collect();
+    let mut storage = vec![R32F(0.0); Linear::required_len(64, 64)];
+    let checker = Texture::<R32F, Linear>::build(&base, 64, 64, 64, &mut storage, BuildOptions::default()).unwrap();
+    let small = ([0.25 / 64.0, 0.0], [0.0, 0.25 / 64.0]);
+    for (u, v) in [(10.5 / 64.0, 20.5 / 64.0), (11.2 / 64.0, 20.7 / 64.0)] {
+        let want = reference::nearest(&Sampler::NEAREST, &checker, 0, u, v);
+        let s = ewa(Filter::Nearest, MipMode::Linear);
+        assert_eq!(s.sample_grad(&checker, u, v, small.0, small.1), want);
+        assert_eq!(reference::sample_grad(&s, &checker, u, v, small.0, small.1), want);
+    }
+}
