@@ -3,7 +3,7 @@
 
 use crate::area::AreaTaps;
 use crate::area::AxisWeights;
-use crate::layout::{Geometry, Layout, Level};
+use crate::layout::{Geometry, Layout, Level, stored_level_len};
 use crate::texel::{AlphaMode, Texel};
 
 /// Options for generating mip levels.
@@ -102,7 +102,8 @@ fn for_each_level_pair<T>(
 /// The 2x2 box for Morton tiles, straight through memory: the footprints of
 /// one quadrant of a destination tile are the consecutive groups of four
 /// texels of one source tile, in the same order. Padding texels of partial
-/// tiles are averaged too (harmlessly: they are never sampled).
+/// tiles are averaged too (harmlessly: they are never sampled); a packed
+/// tail level is read and written within its own span only.
 fn generate_level_morton<T: Texel, L: Layout>(
     src_texels: &[T],
     src: &Level,
@@ -116,6 +117,9 @@ fn generate_level_morton<T: Texel, L: Layout>(
     let tile = 1u32 << tile_log2;
     let (src_tiles_x, src_tiles_y) = (src.pitch as usize, src.height.div_ceil(tile) as usize);
     let (dst_tiles_x, dst_tiles_y) = (dst.pitch as usize, dst.height.div_ceil(tile) as usize);
+    // Both fit usize: they are parts of a chain whose length does.
+    let src_len = stored_level_len(src.width, src.height, tile_log2) as usize;
+    let dst_len = stored_level_len(dst.width, dst.height, tile_log2) as usize;
     for ty in 0..dst_tiles_y {
         for tx in 0..dst_tiles_x {
             let dst_tile = (ty * dst_tiles_x + tx) * tile_len;
@@ -129,8 +133,13 @@ fn generate_level_morton<T: Texel, L: Layout>(
                 let tiles = if sx + 1 < src_tiles_x { 2 } else { 1 };
                 let src_start = src.offset + (sy * src_tiles_x + sx) * tile_len;
                 let dst_start = dst_tile + 2 * half * quadrant_len;
-                let source = src_texels.get(src_start..src_start + tiles * tile_len);
-                let target = dst_texels.get_mut(dst_start..dst_start + tiles * quadrant_len);
+                // A packed tail level (one tile, spec section 4a) is shorter
+                // than a tile: read and write only its own span, whose length
+                // is a multiple of 4 for even sizes.
+                let dst_end = (dst_start + tiles * quadrant_len).min(dst_len).max(dst_start);
+                let src_end = (src_start + 4 * (dst_end - dst_start)).min(src.offset + src_len);
+                let source = src_texels.get(src_start..src_end);
+                let target = dst_texels.get_mut(dst_start..dst_end);
                 if let (Some(source), Some(target)) = (source, target) {
                     T::box_2x2(source, target, options.alpha);
                 }

@@ -2,8 +2,10 @@
 //!
 //! Level geometry (spec section 4): level `k` of a `w x h` base is
 //! `max(1, w >> k) x max(1, h >> k)`, and there are `floor(log2(max(w, h))) + 1`
-//! levels. Levels are stored one after another, level 0 first, each padded to
-//! whole tiles.
+//! levels. Levels are stored one after another, level 0 first; in a tiled
+//! layout each is padded to whole tiles, except the mip tail: a level that
+//! fits in one tile takes only the Morton span of its texels and the next
+//! level follows right after it.
 //!
 //! Two layouts implement [`Layout`]:
 //! * [`Linear`]: each level row-major, no padding. The baseline.
@@ -16,10 +18,27 @@
 //!   Linear"): on a 4096x4096 texture read from memory, 16x16 tiles made the
 //!   rotated-minified walk about 1.4-1.6x faster than row-major, 8x8 and 4x4
 //!   tiles less; no tile size helps the compute-bound patterns (magnified,
-//!   ground plane), where the Morton index math costs a few percent. Levels are
-//!   padded to whole tiles: a level smaller than 16x16 still takes 256
-//!   texels, so for very small textures (firmware icons) `Linear` or
-//!   `TiledN<2>` use far less memory.
+//!   ground plane), where the Morton index math costs a few percent.
+//!
+//! Storage in texels (`cargo run --example storage_table`). Square powers of
+//! two cost exactly what `Linear` costs (the tail is packed, and every larger
+//! level is whole tiles); other sizes pay the padding of the levels wider or
+//! taller than a tile, which is most for thin textures:
+//!
+//! | size | `Linear` | `Tiled` | `Tiled` / `Linear` | `TiledN<2>` |
+//! |---|---|---|---|---|
+//! | 1x1 | 1 | 1 | 1.000 | 1 |
+//! | 4x4 | 21 | 21 | 1.000 | 21 |
+//! | 16x16 | 341 | 341 | 1.000 | 341 |
+//! | 32x32 | 1365 | 1365 | 1.000 | 1365 |
+//! | 100x100 | 13315 | 17938 | 1.347 | 13710 |
+//! | 256x256 | 87381 | 87381 | 1.000 | 87381 |
+//! | 1000x1000 | 1333214 | 1365576 | 1.024 | 1335342 |
+//! | 1024x1024 | 1398101 | 1398101 | 1.000 | 1398101 |
+//! | 4096x4096 | 22369621 | 22369621 | 1.000 | 22369621 |
+//! | 256x64 | 21847 | 22145 | 1.014 | 21865 |
+//! | 64x4 | 351 | 1653 | 4.709 | 489 |
+//! | 1x256 | 511 | 7909 | 15.477 | 2031 |
 
 use crate::error::Error;
 use wide::{i16x8, i32x4};
@@ -134,9 +153,18 @@ const fn pitch_of(width: u32, tile_log2: u32) -> u32 {
     width.div_ceil(tile)
 }
 
-/// Texels a level occupies in a layout with tiles of `2^tile_log2`, padding included.
-const fn padded_level_len(width: u32, height: u32, tile_log2: u32) -> u64 {
+/// Texels a level occupies in a layout with tiles of `2^tile_log2`, padding
+/// included. A level wider or taller than one tile takes whole tiles. A level
+/// that fits in one tile (the mip tail) is packed: it takes only the Morton
+/// span of its texels, `morton(w - 1, h - 1) + 1` (exactly `w h` for a square
+/// power of two), and the next level follows right after it, so a tail
+/// costs what `Linear` costs. The index math is the same either way: a
+/// level inside one tile is tile (0, 0) in Morton order.
+pub(crate) const fn stored_level_len(width: u32, height: u32, tile_log2: u32) -> u64 {
     let tile = 1u64 << tile_log2;
+    if tile_log2 > 0 && width as u64 <= tile && height as u64 <= tile {
+        return morton(width - 1, height - 1) as u64 + 1;
+    }
     let tiles_x = (width as u64).div_ceil(tile);
     let tiles_y = (height as u64).div_ceil(tile);
     tiles_x * tiles_y * tile * tile
@@ -190,7 +218,7 @@ pub(crate) const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result
     let count = level_count(width, height);
     while level < count {
         let (w, h) = level_size(width, height, level);
-        total += padded_level_len(w, h, tile_log2);
+        total += stored_level_len(w, h, tile_log2);
         level += 1;
     }
     // total < 2^36 here, so u64 holds it; usize may not (32-bit targets).
@@ -231,12 +259,14 @@ impl Linear {
 
 impl<const TILE_LOG2: u32> TiledN<TILE_LOG2> {
     /// Texels a `width x height` chain needs in this layout (levels padded to
-    /// whole tiles); 0 for a size the crate rejects.
+    /// whole tiles, the mip tail packed); 0 for a size the crate rejects.
     ///
     /// ```
     /// use mipfilter::Tiled;
     /// const LEN: usize = Tiled::required_len(16, 16);
-    /// assert_eq!(LEN, 5 * 256); // 16, then 8, 4, 2, 1: one 16x16 tile each
+    /// assert_eq!(LEN, 256 + 64 + 16 + 4 + 1); // one tile, then the packed tail
+    /// // 48x32 and 24x16 in whole tiles, then 12x8, 6x4, 3x2, 1x1 by their Morton spans.
+    /// assert_eq!(Tiled::required_len(48, 32), 6 * 256 + 2 * 256 + 112 + 28 + 7 + 1);
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32) -> usize {
@@ -369,7 +399,7 @@ impl Geometry {
             let (w, h) = level_size(width, height, k);
             *slot = Level { width: w, height: h, offset, pitch: L::pitch(w) };
             // Fits: the sum of all levels is `len`, which fits usize.
-            offset += padded_level_len(w, h, L::TILE_LOG2) as usize;
+            offset += stored_level_len(w, h, L::TILE_LOG2) as usize;
         }
         Ok(Geometry { levels, count, len })
     }

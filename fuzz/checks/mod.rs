@@ -57,12 +57,21 @@ fn expected_error(
 }
 
 /// The chain's texel count by the spec's formula (level k is
-/// max(1, w >> k) x max(1, h >> k), padded to whole tiles of `tile`).
+/// max(1, w >> k) x max(1, h >> k), padded to whole tiles of `tile`, except
+/// that a level inside one tile takes its Morton span).
 fn chain_len(w: u32, h: u32, tile: u64) -> usize {
     let levels = 32 - w.max(h).leading_zeros();
     (0..levels)
         .map(|k| {
             let (lw, lh) = (u64::from((w >> k).max(1)), u64::from((h >> k).max(1)));
+            if tile > 1 && lw <= tile && lh <= tile {
+                // A level inside one tile is packed to its Morton span: one
+                // past the index of its last texel, x's bits at even places
+                // and y's at odd ones.
+                let (x, y) = (lw - 1, lh - 1);
+                let interleaved: u64 = (0..16).map(|b| ((x >> b) & 1) << (2 * b) | ((y >> b) & 1) << (2 * b + 1)).sum();
+                return (interleaved + 1) as usize;
+            }
             (lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile) as usize
         })
         .sum()
