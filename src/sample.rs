@@ -263,6 +263,36 @@ impl Sampler {
         crate::kernel::sample_quad(self, texture, uv)
     }
 
+    /// [`Sampler::sample_quad`] for many quads: `out[k]` gets the four pixels
+    /// of `quads[k]` (each quad's corners top-left, top-right, bottom-left,
+    /// bottom-right, its coarse derivatives shared by its pixels). The same
+    /// convention as the other batch entry points; no allocation.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::TRILINEAR;
+    /// let quads = [[[0.1, 0.5], [0.6, 0.5], [0.1, 1.0], [0.6, 1.0]]; 3];
+    /// let mut out = [[[0.0; 4]; 4]; 3];
+    /// s.sample_quad_batch(&texture, &quads, &mut out).unwrap();
+    /// assert_eq!(out[2], s.sample_quad(&texture, quads[2]));
+    /// ```
+    pub fn sample_quad_batch(
+        &self,
+        texture: &impl AsTexture,
+        quads: &[[[f32; 2]; 4]],
+        out: &mut [[[f32; 4]; 4]],
+    ) -> Result<(), Error> {
+        let texture = &texture.as_texture();
+        check_batch(quads.len(), &[], out.len())?;
+        for (result, quad) in out.iter_mut().zip(quads) {
+            *result = crate::kernel::sample_quad(self, texture, *quad);
+        }
+        Ok(())
+    }
+
     /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
     ///
     /// ```

@@ -75,7 +75,24 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q)?;
     }
-    // Quads: the four pixels of a quad around each query, one footprint each.
+    // Quads: the four pixels of a quad around each query, one footprint each,
+    // one at a time and as a batch.
+    let quads: Vec<[[f32; 2]; 4]> = queries
+        .iter()
+        .map(|q| {
+            [
+                [q.u, q.v],
+                [q.u + q.ddx[0], q.v + q.ddx[1]],
+                [q.u + q.ddy[0], q.v + q.ddy[1]],
+                [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
+            ]
+        })
+        .collect();
+    let mut by_quad = vec![[[f32::NAN; 4]; 4]; n];
+    s.sample_quad_batch(&t, &quads, &mut by_quad).unwrap();
+    for (quad, got) in quads.iter().zip(&by_quad) {
+        prop_assert_eq!(*got, s.sample_quad(&t, *quad));
+    }
     for q in queries {
         let uv = [
             [q.u, q.v],
