@@ -1,33 +1,46 @@
-//! Renders a ground plane receding to the horizon, textured with a pattern
-//! that aliases badly (a fine checker crossed by thin lines), four ways side
-//! by side: nearest, bilinear, trilinear and 16x anisotropic. Writes one PNG
-//! and prints where.
+//! Renders a ground plane from right above it to the horizon, textured with
+//! lettered tiles over a fine checker, four ways side by side: nearest,
+//! bilinear, trilinear and 16x anisotropic. Near the camera the texture is
+//! magnified (nearest shows blocks, bilinear smooths them); towards the
+//! horizon it is minified hard (nearest and bilinear alias, trilinear blurs,
+//! anisotropic keeps the lines): each panel has a 3x zoomed inset of its
+//! horizon. Writes one PNG and prints where.
 //!
 //! ```text
-//! cargo run --release --example demo [-- OUTPUT.png]
+//! cargo run --release --example demo [-- OUTPUT.png [PANEL_WIDTH]]
 //! ```
 
 use mipfilter::{BuildOptions, Rgba8Srgb, Sampler, Texture, Tiled, srgb};
 
 const TEXTURE_SIZE: u32 = 1024;
+/// The reference panel size; the picture scales with the panel width asked for.
 const PANEL_W: u32 = 640;
 const PANEL_H: u32 = 360;
 /// Screen row of the horizon inside a panel.
 const HORIZON: f32 = 60.0;
-/// Camera height and focal length (pixels); the texture repeats every world unit.
+/// Camera height and focal length (pixels); the texture repeats every
+/// `1 / TEXTURE_REPEAT` world units, so the nearest rows are magnified.
 const CAMERA_HEIGHT: f32 = 1.0;
 const FOCAL: f32 = 320.0;
-const TEXTURE_REPEAT: f32 = 0.25;
+const TEXTURE_REPEAT: f32 = 0.06;
+/// Letters on the tiles, one per 256-texel tile.
+const LETTERS: [char; 8] = ['M', 'I', 'P', 'F', 'I', 'L', 'T', 'E'];
 
-/// The procedural texture: 4-texel checker, plus 1-texel lines every 64 texels.
+/// The procedural texture: a 4-texel checker under 256-texel tiles, each
+/// with a large letter and a red border, so every scale shows something.
 fn texel(x: u32, y: u32) -> Rgba8Srgb {
-    if x.is_multiple_of(64) || y.is_multiple_of(64) {
-        return Rgba8Srgb([230, 40, 30, 255]);
+    let (cell_x, cell_y) = (x / 256, y / 256);
+    let (in_x, in_y) = (x % 256, y % 256);
+    if in_x < 6 || in_y < 6 {
+        return Rgba8Srgb([220, 40, 30, 255]);
     }
-    if x % 64 == 32 || y % 64 == 32 {
-        return Rgba8Srgb([30, 60, 220, 255]);
+    // The letter: a 5x7 glyph at 28 texels a glyph pixel, centred.
+    let letter = LETTERS[((cell_x + 3 * cell_y) % LETTERS.len() as u32) as usize];
+    let (gx, gy) = (in_x.wrapping_sub(58) / 28, in_y.wrapping_sub(30) / 28);
+    if gx < 5 && gy < 7 && glyph(letter)[gy as usize] & (0x10 >> gx) != 0 {
+        return Rgba8Srgb([25, 70, 160, 255]);
     }
-    if (x / 4 + y / 4).is_multiple_of(2) { Rgba8Srgb([245, 245, 235, 255]) } else { Rgba8Srgb([20, 20, 25, 255]) }
+    if (x / 4 + y / 4).is_multiple_of(2) { Rgba8Srgb([245, 240, 225, 255]) } else { Rgba8Srgb([150, 150, 140, 255]) }
 }
 
 /// Texture coordinates and their screen derivatives at a panel pixel, from
@@ -55,6 +68,9 @@ fn glyph(c: char) -> [u8; 7] {
         'A' => [0x0e, 0x11, 0x11, 0x1f, 0x11, 0x11, 0x11],
         'B' => [0x1e, 0x11, 0x11, 0x1e, 0x11, 0x11, 0x1e],
         'E' => [0x1f, 0x10, 0x10, 0x1e, 0x10, 0x10, 0x1f],
+        'F' => [0x1f, 0x10, 0x10, 0x1e, 0x10, 0x10, 0x10],
+        'M' => [0x11, 0x1b, 0x15, 0x15, 0x11, 0x11, 0x11],
+        'P' => [0x1e, 0x11, 0x11, 0x1e, 0x10, 0x10, 0x10],
         'I' => [0x0e, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0e],
         'L' => [0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1f],
         'N' => [0x11, 0x19, 0x15, 0x13, 0x11, 0x11, 0x11],
@@ -113,18 +129,39 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("TRILINEAR", |t, uv, dx, dy| Sampler::TRILINEAR.sample_grad(t, uv[0], uv[1], dx, dy)),
         ("ANISO 16X", |t, uv, dx, dy| Sampler::anisotropic(16.0).sample_grad(t, uv[0], uv[1], dx, dy)),
     ];
-    let mut image = image::RgbImage::new(PANEL_W * 2, PANEL_H * 2);
+    // Render at the reference panel size scaled to the width asked for.
+    let width: u32 = std::env::args().nth(2).and_then(|w| w.parse().ok()).unwrap_or(PANEL_W).clamp(160, 1920);
+    let scale = width as f32 / PANEL_W as f32;
+    let (panel_w, panel_h) = (width, (PANEL_H as f32 * scale) as u32);
+    let mut image = image::RgbImage::new(panel_w * 2, panel_h * 2);
     for (index, (label, render)) in panels.iter().enumerate() {
-        let (left, top) = ((index as u32 % 2) * PANEL_W, (index as u32 / 2) * PANEL_H);
-        for py in 0..PANEL_H {
-            for px in 0..PANEL_W {
-                let colour = match ground(px as f32 + 0.5, py as f32 + 0.5) {
-                    // Sky.
-                    None => [0.35, 0.55, 0.85, 1.0],
-                    Some((uv, ddx, ddy)) => render(&texture, uv, ddx, ddy),
+        let (left, top) = ((index as u32 % 2) * panel_w, (index as u32 / 2) * panel_h);
+        // Panel pixel (x, y) in reference-panel units, at any scale.
+        let colour_at = |x: f32, y: f32| {
+            let colour = match ground(x / scale, y / scale) {
+                None => [0.35, 0.55, 0.85, 1.0], // sky
+                Some((uv, ddx, ddy)) => render(&texture, uv, ddx.map(|d| d / scale), ddy.map(|d| d / scale)),
+            };
+            image::Rgb([srgb::encode(colour[0]), srgb::encode(colour[1]), srgb::encode(colour[2])])
+        };
+        for py in 0..panel_h {
+            for px in 0..panel_w {
+                image.put_pixel(left + px, top + py, colour_at(px as f32 + 0.5, py as f32 + 0.5));
+            }
+        }
+        // The inset: the strip just below the horizon, 3x, top right.
+        let (inset_w, inset_h) = (panel_w / 3, panel_h / 4);
+        let (inset_left, inset_top) = (left + panel_w - inset_w - 8, top + 8);
+        let (source_left, source_top) = ((panel_w - inset_w / 3) as f32 / 2.0, HORIZON * scale + 1.0);
+        for iy in 0..inset_h {
+            for ix in 0..inset_w {
+                let border = ix < 2 || iy < 2 || ix + 2 >= inset_w || iy + 2 >= inset_h;
+                let pixel = if border {
+                    image::Rgb([255, 255, 0])
+                } else {
+                    colour_at(source_left + (ix / 3) as f32 + 0.5, source_top + (iy / 3) as f32 + 0.5)
                 };
-                let encoded = [srgb::encode(colour[0]), srgb::encode(colour[1]), srgb::encode(colour[2])];
-                image.put_pixel(left + px, top + py, image::Rgb(encoded));
+                image.put_pixel(inset_left + ix, inset_top + iy, pixel);
             }
         }
         draw_label(&mut image, left + 12, top + 12, label);
