@@ -3,8 +3,9 @@
 
 use crate::area::AreaTaps;
 use crate::area::AxisWeights;
+use crate::average::AlphaMode;
 use crate::layout::{Geometry, Layout, Level, stored_level_len};
-use crate::texel::{AlphaMode, Texel};
+use crate::texel::Texel;
 
 /// Options for generating mip levels.
 ///

@@ -41,7 +41,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/bad_input.rs`.
+//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|
@@ -53,6 +53,12 @@
 //! | base image shorter than `stride * (height - 1) + width` | `Error::BaseTooShort { needed, got }` |
 //! | `read_level` of a level that does not exist / into a short slice | `Error::LevelOutOfRange { level, levels }` / `Error::OutputTooShort { needed, got }` |
 //! | batch slices of different lengths / a short output | `Error::LengthMismatch { expected, got }` / `Error::OutputTooShort { needed, got }` |
+//! | `OwnedTexture::new` with a bad size, stride or base | the same errors as `Texture::build`, checked before anything is allocated |
+//! | an owning texture's storage the allocator refuses | `Error::AllocationFailed { texels }` (never an abort) |
+//! | `OwnedTexture::write_level0` with a short base | `Error::BaseTooShort { needed, got }`; the texture is unchanged |
+//! | `Chain::build` / `Chain::generate` into short storage | `Error::StorageTooShort { needed, got }` |
+//! | `Chain::texture` over a slice shorter than the chain | texels past its end read as zero (no panic) |
+//! | an `image` buffer of zero width or height | `Error::ZeroDimension { width, height }` |
 //! | NaN `u` or `v` | reads as 0 |
 //! | infinite or huge `u`, `v` (beyond 2^24 texels) | clamped to ±2^24 texels, then wrapped as usual (the edge under clamp modes, the border under `ClampToBorder`) |
 //! | NaN, +infinite or huge LOD | the coarsest allowed level (`max_lod`, then the last level) |
@@ -75,6 +81,7 @@
 extern crate alloc;
 
 pub mod area;
+mod average;
 mod box_filter;
 mod build;
 mod error;
@@ -93,6 +100,7 @@ mod texel;
 mod texture;
 pub mod wrap;
 
+pub use average::AlphaMode;
 pub use build::BuildOptions;
 pub use error::Error;
 #[cfg(feature = "image")]
@@ -101,7 +109,7 @@ pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Til
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
 pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Sampler};
-pub use texel::{AlphaMode, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
+pub use texel::{R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;
 

@@ -196,3 +196,18 @@ pub(crate) fn allocate<T: Texel>(len: usize) -> Result<Vec<T>, Error> {
     texels.resize(len, T::zeroed());
     Ok(texels)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::allocate;
+    use crate::{Error, R8, Rgba32F};
+
+    /// A refused allocation is a typed error, not an abort (the bad-input
+    /// table's row): far more than any address space holds.
+    #[test]
+    fn a_refused_allocation_is_an_error() {
+        let texels = usize::MAX / 8;
+        assert_eq!(allocate::<Rgba32F>(texels).err(), Some(Error::AllocationFailed { texels }));
+        assert_eq!(allocate::<R8>(3).map(|v| v.len()), Ok(3));
+    }
+}

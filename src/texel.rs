@@ -1,34 +1,16 @@
-//! Texel formats: how a stored texel decodes to linear RGBA `f32`, and how a
-//! mip level's texel is averaged from the level above.
+//! Texel formats: how a stored texel decodes to linear RGBA `f32` and
+//! encodes back; the averaging of mip levels is in `average.rs`.
 //!
 //! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
 //! `[r, 0, 0, 1]`.
 
 use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
+use crate::average::{AlphaMode, area_average_rgba8, average_linear, weighted_mean_f32, weighted_sum_u64};
 use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
 use wide::{f32x4, i16x8, i32x4, u8x16};
-
-/// How colour and alpha are averaged when mip levels are generated.
-///
-/// ```
-/// use mipfilter::{AlphaMode, BuildOptions};
-/// let options = BuildOptions { alpha: AlphaMode::Straight };
-/// assert_ne!(options, BuildOptions::default());
-/// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum AlphaMode {
-    /// Colour is premultiplied by alpha (or there is no alpha): every channel is
-    /// averaged on its own. The default.
-    #[default]
-    Premultiplied,
-    /// Straight (unassociated) alpha: colour is averaged weighted by alpha, so
-    /// fully transparent texels lend no colour; alpha itself is averaged plainly.
-    /// Where all covered texels are transparent, colour is the plain average.
-    Straight,
-}
 
 /// A texel format.
 ///
@@ -42,8 +24,38 @@ pub enum AlphaMode {
 /// assert_eq!(R8(255).to_linear(), [1.0, 0.0, 0.0, 1.0]);
 /// assert!((Rgba8Srgb([188, 188, 188, 255]).to_linear()[0] - 0.5029).abs() < 1e-4);
 /// ```
+///
+/// A format of your own, RGB565 (the embedded displays' 5-6-5 bits): decode
+/// and encode are all it needs; mip generation and every filter then work.
+///
+/// ```
+/// use mipfilter::{BuildOptions, OwnedTexture, Sampler, Texel};
+///
+/// #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+/// #[repr(transparent)]
+/// struct Rgb565(u16);
+///
+/// impl Texel for Rgb565 {
+///     const CHANNELS: usize = 3;
+///     fn to_linear(self) -> [f32; 4] {
+///         let (r, g, b) = (self.0 >> 11, (self.0 >> 5) & 63, self.0 & 31);
+///         [f32::from(r) / 31.0, f32::from(g) / 63.0, f32::from(b) / 31.0, 1.0]
+///     }
+///     fn from_linear(c: [f32; 4]) -> Self {
+///         let q = |x: f32, max: f32| (x.clamp(0.0, 1.0) * max).round() as u16;
+///         Rgb565(q(c[0], 31.0) << 11 | q(c[1], 63.0) << 5 | q(c[2], 31.0))
+///     }
+/// }
+///
+/// let red = Rgb565(31 << 11);
+/// let texture = OwnedTexture::<Rgb565>::new(&[red; 16], 4, 4, 4, BuildOptions::default())?;
+/// assert_eq!(texture.texel(2, 0, 0), Some(red)); // the 1x1 level
+/// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.5, 0.5, 1.5), [1.0, 0.0, 0.0, 1.0]);
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
 pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
-    /// How many channels the format stores (1 or 4); the others are substituted.
+    /// How many channels the format stores (1 to 4); single-channel formats
+    /// read the others as Vulkan substitutes them.
     const CHANNELS: usize;
 
     /// Decode to linear RGBA.
@@ -111,82 +123,11 @@ fn box_2x2_by_area_average<T: Texel>(src: &[T], dst: &mut [T], alpha: AlphaMode)
     }
 }
 
-/// Weighted sum of one channel in a fixed order: each row left to right, then
-/// the rows top to bottom, then one division. The SIMD generation repeats this
-/// order, which is what makes it bit-identical.
-#[inline]
-pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWeights, wy: &AxisWeights) -> f32 {
-    // Each sum starts from its first term (not from 0.0, which would turn a
-    // -0.0 into +0.0), so a 2x2 box is exactly ((a + b) + (c + d)) / 4.
-    // `len` is at most 3 for weights the crate makes; `min` keeps hand-made
-    // ones in the arrays' bounds.
-    let row = |j: usize| {
-        let mut sum = wx.weights[0] as f32 * value(j, 0);
-        for i in 1..wx.len.min(3) {
-            sum += wx.weights[i] as f32 * value(j, i);
-        }
-        sum
-    };
-    let mut total = wy.weights[0] as f32 * row(0);
-    for j in 1..wy.len.min(3) {
-        total += wy.weights[j] as f32 * row(j);
-    }
-    total / (wx.total as f32 * wy.total as f32)
-}
-
-/// Weighted sum of one integer channel, exact.
-#[inline]
-fn weighted_sum_u64(value: impl Fn(usize, usize) -> u64, wx: &AxisWeights, wy: &AxisWeights) -> u64 {
-    let mut total = 0u64;
-    for (j, &weight_y) in wy.weights.iter().enumerate().take(wy.len) {
-        for (i, &weight_x) in wx.weights.iter().enumerate().take(wx.len) {
-            // Crate-made weights keep this far below 2^64; wrapping keeps
-            // hand-made ones from panicking in debug builds.
-            total = total.wrapping_add(u64::from(weight_x).wrapping_mul(u64::from(weight_y)).wrapping_mul(value(j, i)));
-        }
-    }
-    total
-}
-
-/// Average linear RGBA taps, honouring the alpha mode (alpha in lane 3).
-fn average_linear(taps: &AreaTaps<[f32; 4]>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> [f32; 4] {
-    let plain = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c], wx, wy);
-    let alpha_mean = plain(3);
-    match alpha {
-        AlphaMode::Premultiplied => [plain(0), plain(1), plain(2), alpha_mean],
-        AlphaMode::Straight => {
-            if alpha_mean > 0.0 {
-                let weighted = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c] * taps[j][i][3], wx, wy) / alpha_mean;
-                [weighted(0), weighted(1), weighted(2), alpha_mean]
-            } else {
-                [plain(0), plain(1), plain(2), alpha_mean]
-            }
-        }
-    }
-}
-
 /// `x` in `[0, 1]` to the nearest of 256 steps (NaN to 0).
 #[inline]
 fn unorm8_from_f32(x: f32) -> u8 {
     // The clamp makes the cast exact: the value is within [0.5, 255.5].
     (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
-}
-
-/// Exact area average of 8-bit RGBA channels (the bytes as they are),
-/// rounded once (ties to even).
-fn area_average_rgba8(taps: &AreaTaps<[u8; 4]>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> [u8; 4] {
-    let denominator = u64::from(wx.total) * u64::from(wy.total);
-    let sum = |c: usize| weighted_sum_u64(|j, i| u64::from(taps[j][i][c]), wx, wy);
-    let alpha_sum = sum(3);
-    let round = |s: u64, d: u64| div_round_ties_even(s, d) as u8; // s/d <= 255
-    let colour = |c: usize| match alpha {
-        AlphaMode::Straight if alpha_sum > 0 => {
-            let weighted = weighted_sum_u64(|j, i| u64::from(taps[j][i][c]) * u64::from(taps[j][i][3]), wx, wy);
-            round(weighted, alpha_sum)
-        }
-        _ => round(sum(c), denominator),
-    };
-    [colour(0), colour(1), colour(2), round(alpha_sum, denominator)]
 }
 
 macro_rules! pod_texel {

@@ -1,0 +1,107 @@
+//! Level averaging: the exact area average of spec section 4 in each
+//! format's own precision (integers rounded once, ties to even, for 8-bit
+//! channels; a fixed order of `f32` operations otherwise), and the alpha
+//! modes. The formats in `texel.rs` call these from `Texel::area_average`;
+//! nothing here knows the `Texel` trait (data flows from here to there).
+
+use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
+
+/// How colour and alpha are averaged when mip levels are generated.
+///
+/// ```
+/// use mipfilter::{AlphaMode, BuildOptions};
+/// let options = BuildOptions { alpha: AlphaMode::Straight };
+/// assert_ne!(options, BuildOptions::default());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum AlphaMode {
+    /// Colour is premultiplied by alpha (or there is no alpha): every channel is
+    /// averaged on its own. The default.
+    #[default]
+    Premultiplied,
+    /// Straight (unassociated) alpha: colour is averaged weighted by alpha, so
+    /// fully transparent texels lend no colour; alpha itself is averaged plainly.
+    /// Where all covered texels are transparent, colour is the plain average.
+    Straight,
+}
+
+/// Weighted sum of one channel in a fixed order: each row left to right, then
+/// the rows top to bottom, then one division. The SIMD generation repeats this
+/// order, which is what makes it bit-identical.
+#[inline]
+pub(crate) fn weighted_mean_f32(value: impl Fn(usize, usize) -> f32, wx: &AxisWeights, wy: &AxisWeights) -> f32 {
+    // Each sum starts from its first term (not from 0.0, which would turn a
+    // -0.0 into +0.0), so a 2x2 box is exactly ((a + b) + (c + d)) / 4.
+    // `len` is at most 3 for weights the crate makes; `min` keeps hand-made
+    // ones in the arrays' bounds.
+    let row = |j: usize| {
+        let mut sum = wx.weights[0] as f32 * value(j, 0);
+        for i in 1..wx.len.min(3) {
+            sum += wx.weights[i] as f32 * value(j, i);
+        }
+        sum
+    };
+    let mut total = wy.weights[0] as f32 * row(0);
+    for j in 1..wy.len.min(3) {
+        total += wy.weights[j] as f32 * row(j);
+    }
+    total / (wx.total as f32 * wy.total as f32)
+}
+
+/// Weighted sum of one integer channel, exact.
+#[inline]
+pub(crate) fn weighted_sum_u64(value: impl Fn(usize, usize) -> u64, wx: &AxisWeights, wy: &AxisWeights) -> u64 {
+    let mut total = 0u64;
+    for (j, &weight_y) in wy.weights.iter().enumerate().take(wy.len) {
+        for (i, &weight_x) in wx.weights.iter().enumerate().take(wx.len) {
+            // Crate-made weights keep this far below 2^64; wrapping keeps
+            // hand-made ones from panicking in debug builds.
+            total = total.wrapping_add(u64::from(weight_x).wrapping_mul(u64::from(weight_y)).wrapping_mul(value(j, i)));
+        }
+    }
+    total
+}
+
+/// Average linear RGBA taps, honouring the alpha mode (alpha in lane 3).
+pub(crate) fn average_linear(
+    taps: &AreaTaps<[f32; 4]>,
+    wx: &AxisWeights,
+    wy: &AxisWeights,
+    alpha: AlphaMode,
+) -> [f32; 4] {
+    let plain = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c], wx, wy);
+    let alpha_mean = plain(3);
+    match alpha {
+        AlphaMode::Premultiplied => [plain(0), plain(1), plain(2), alpha_mean],
+        AlphaMode::Straight => {
+            if alpha_mean > 0.0 {
+                let weighted = |c: usize| weighted_mean_f32(|j, i| taps[j][i][c] * taps[j][i][3], wx, wy) / alpha_mean;
+                [weighted(0), weighted(1), weighted(2), alpha_mean]
+            } else {
+                [plain(0), plain(1), plain(2), alpha_mean]
+            }
+        }
+    }
+}
+
+/// Exact area average of 8-bit RGBA channels (the bytes as they are),
+/// rounded once (ties to even).
+pub(crate) fn area_average_rgba8(
+    taps: &AreaTaps<[u8; 4]>,
+    wx: &AxisWeights,
+    wy: &AxisWeights,
+    alpha: AlphaMode,
+) -> [u8; 4] {
+    let denominator = u64::from(wx.total) * u64::from(wy.total);
+    let sum = |c: usize| weighted_sum_u64(|j, i| u64::from(taps[j][i][c]), wx, wy);
+    let alpha_sum = sum(3);
+    let round = |s: u64, d: u64| div_round_ties_even(s, d) as u8; // s/d <= 255
+    let colour = |c: usize| match alpha {
+        AlphaMode::Straight if alpha_sum > 0 => {
+            let weighted = weighted_sum_u64(|j, i| u64::from(taps[j][i][c]) * u64::from(taps[j][i][3]), wx, wy);
+            round(weighted, alpha_sum)
+        }
+        _ => round(sum(c), denominator),
+    };
+    [colour(0), colour(1), colour(2), round(alpha_sum, denominator)]
+}
