@@ -274,3 +274,15 @@ fn generate_in_place_matches_build() {
     let texture = Texture::<Rgba8Srgb>::generate_in_place(&mut storage, 19, 10, BuildOptions::default()).unwrap();
     assert_eq!(texture.texels(), &built[..]);
 }
+
+/// `lerp` keeps its result inside `[min(a, b), max(a, b)]` where the
+/// arithmetic rounds outside it: `1 + (1e-8 - 1)` rounds to 0, below both.
+#[test]
+fn lerp_is_clamped_where_rounding_leaves_the_hull() {
+    let (a, b) = (1.0f32, 1.0e-8f32);
+    assert_eq!(a + 1.0 * (b - a), 0.0, "the unclamped formula rounds below b");
+    assert_eq!(reference::lerp(a, b, 1.0), b);
+    assert_eq!(reference::lerp(b, a, 0.0), b);
+    assert_eq!(reference::lerp(-b, -a, 1.0), -a);
+    assert_eq!(reference::lerp(-a, -b, 1.0), -b, "and above the upper end");
+}
