@@ -44,16 +44,16 @@ pub(crate) fn generate_level_scalar<T: Texel, L: Layout>(
     }
 }
 
-/// The (up to) 3x3 source texels of one destination texel; unused taps repeat
-/// a used one, so every entry is a real texel.
+/// The (up to) 3x3 source texels of one destination texel. Taps past the
+/// weights' length are never weighted; clamped to the level, they still read
+/// real texels.
 fn gather_taps<T: Texel, L: Layout>(texels: &[T], src: &Level, wx: &AxisWeights, wy: &AxisWeights) -> AreaTaps<T> {
     let fallback = T::zeroed();
     let mut taps = [[fallback; 3]; 3];
-    for (j, row) in taps.iter_mut().enumerate() {
-        // Clamped to the level so an unused tap reads a real texel.
-        let y = (wy.first + j.min(wy.len - 1) as u32).min(src.height - 1);
-        for (i, tap) in row.iter_mut().enumerate() {
-            let x = (wx.first + i.min(wx.len - 1) as u32).min(src.width - 1);
+    for (j, row) in (0u32..).zip(taps.iter_mut()) {
+        let y = (wy.first + j).min(src.height - 1);
+        for (i, tap) in (0u32..).zip(row.iter_mut()) {
+            let x = (wx.first + i).min(src.width - 1);
             *tap = texels.get(L::texel_index(src, x, y)).copied().unwrap_or(fallback);
         }
     }
