@@ -54,9 +54,7 @@ fn every_entry_point<L: Layout>(w: u32, h: u32, seed: u64, s: Sampler, queries: 
     let t = owned.build::<L>(BuildOptions::default());
     let oracle = Oracle::new(&t, &s);
     let n = queries.len();
-    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
-    let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
-    let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+    let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(queries);
     let (mut plain, mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
     s.sample_batch(&t, &uv, &mut plain).unwrap();
     s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
@@ -81,13 +79,8 @@ fn every_entry_point<L: Layout>(w: u32, h: u32, seed: u64, s: Sampler, queries: 
         let (un, vn) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
         close(s.sample_texel_lod(&t, x, y, q.lod), reference::sample_lod(&s, &t, un, vn, q.lod), "sample_texel_lod")?;
         close(s.sample_texel(&t, x, y), reference::sample(&s, &t, un, vn), "sample_texel")?;
-        let uv = [
-            [q.u, q.v],
-            [q.u + q.ddx[0], q.v + q.ddx[1]],
-            [q.u + q.ddy[0], q.v + q.ddy[1]],
-            [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
-        ];
-        let (qx, qy) = ([uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]], [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]]);
+        let uv = q.quad();
+        let (qx, qy) = coarse_derivatives(&uv);
         let quad = s.sample_quad(&t, uv);
         for p in 0..4 {
             close(quad[p], reference::sample_grad(&s, &t, uv[p][0], uv[p][1], qx, qy), "sample_quad")?;

@@ -45,10 +45,7 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     }
     // Batches, with a length that is not a multiple of four.
     let n = queries.len();
-    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
-    let lod: Vec<f32> = queries.iter().map(|q| q.lod).collect();
-    let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
-    let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
+    let Batch { uv, lod, ddx, ddy, quads } = Batch::of(queries);
     let mut out = vec![[f32::NAN; 4]; n];
     s.sample_batch(&t, &uv, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
@@ -77,31 +74,14 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     }
     // Quads: the four pixels of a quad around each query, one footprint each,
     // one at a time and as a batch.
-    let quads: Vec<[[f32; 2]; 4]> = queries
-        .iter()
-        .map(|q| {
-            [
-                [q.u, q.v],
-                [q.u + q.ddx[0], q.v + q.ddx[1]],
-                [q.u + q.ddy[0], q.v + q.ddy[1]],
-                [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
-            ]
-        })
-        .collect();
     let mut by_quad = vec![[[f32::NAN; 4]; 4]; n];
     s.sample_quad_batch(&t, &quads, &mut by_quad).unwrap();
     for (quad, got) in quads.iter().zip(&by_quad) {
         prop_assert_eq!(*got, s.sample_quad(&t, *quad));
     }
     for q in queries {
-        let uv = [
-            [q.u, q.v],
-            [q.u + q.ddx[0], q.v + q.ddx[1]],
-            [q.u + q.ddy[0], q.v + q.ddy[1]],
-            [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
-        ];
-        let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
-        let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
+        let uv = q.quad();
+        let (ddx, ddy) = coarse_derivatives(&uv);
         let quad = s.sample_quad(&t, uv);
         for k in 0..4 {
             close(quad[k], reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx, ddy), "sample_quad", q)?;

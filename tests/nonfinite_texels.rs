@@ -67,9 +67,7 @@ proptest! {
         let t = owned.build::<Tiled>(BuildOptions::default());
         let oracle = Oracle::new(&t, &s);
         let n = queries.len();
-        let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
-        let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
-        let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+        let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(&queries);
         let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
         s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
         s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
@@ -82,13 +80,8 @@ proptest! {
             matches_oracle(spec, &oracle.sample_grad(q.u, q.v, q.ddx, q.ddy), "reference::sample_grad")?;
             same_pattern(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), spec, "sample_grad")?;
             same_pattern(by_grad[k], spec, "sample_grad_batch")?;
-            let uv = [
-                [q.u, q.v],
-                [q.u + q.ddx[0], q.v + q.ddx[1]],
-                [q.u + q.ddy[0], q.v + q.ddy[1]],
-                [q.u + q.ddx[0] + q.ddy[0], q.v + q.ddx[1] + q.ddy[1]],
-            ];
-            let (qx, qy) = ([uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]], [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]]);
+            let uv = q.quad();
+            let (qx, qy) = coarse_derivatives(&uv);
             let quad = s.sample_quad(&t, uv);
             for p in 0..4 {
                 same_pattern(quad[p], reference::sample_grad(&s, &t, uv[p][0], uv[p][1], qx, qy), "sample_quad")?;

@@ -243,9 +243,7 @@ fn every_result_in_the_footprint_hull<T: TestTexel, L: Layout>(
     let t = owned.build::<L>(BuildOptions::default());
     let oracle = Oracle::new(&t, &s);
     let n = queries.len();
-    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
-    let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
-    let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+    let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(queries);
     let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
     s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
     s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();

@@ -69,6 +69,43 @@ pub struct Query {
     pub ddy: [f32; 2],
 }
 
+impl Query {
+    /// The 2x2 quad around the query: the query at the top-left, its
+    /// derivatives to the right and down (top-left, top-right, bottom-left,
+    /// bottom-right, the order `sample_quad` takes).
+    pub fn quad(&self) -> [[f32; 2]; 4] {
+        let (q, dx, dy) = (self, self.ddx, self.ddy);
+        [[q.u, q.v], [q.u + dx[0], q.v + dx[1]], [q.u + dy[0], q.v + dy[1]], [q.u + dx[0] + dy[0], q.v + dx[1] + dy[1]]]
+    }
+}
+
+/// A quad's coarse derivatives as GPUs take them (spec section 5):
+/// top-right minus top-left, bottom-left minus top-left.
+pub fn coarse_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
+    ([uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]], [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]])
+}
+
+/// The queries as the batch entry points take them.
+pub struct Batch {
+    pub uv: Vec<[f32; 2]>,
+    pub lod: Vec<f32>,
+    pub ddx: Vec<[f32; 2]>,
+    pub ddy: Vec<[f32; 2]>,
+    pub quads: Vec<[[f32; 2]; 4]>,
+}
+
+impl Batch {
+    pub fn of(queries: &[Query]) -> Self {
+        Batch {
+            uv: queries.iter().map(|q| [q.u, q.v]).collect(),
+            lod: queries.iter().map(|q| q.lod).collect(),
+            ddx: queries.iter().map(|q| q.ddx).collect(),
+            ddy: queries.iter().map(|q| q.ddy).collect(),
+            quads: queries.iter().map(Query::quad).collect(),
+        }
+    }
+}
+
 pub fn query() -> impl Strategy<Value = Query> {
     (coordinate(), coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
         .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
