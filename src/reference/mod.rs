@@ -1,7 +1,7 @@
 //! The executable specification: one plain scalar function per filter,
 //! written to be read beside docs/spec.md, section by section.
 //!
-//! Every fast path in [`kernel`](crate::kernel) is held to these functions by
+//! Every fast path behind [`Sampler`] is held to these functions by
 //! property tests (spec section 8, item 8). They are public so users can check
 //! their own expectations against them; they are slower than the kernels.
 //!
