@@ -218,3 +218,22 @@ fn non_finite_float_texels_propagate() {
     assert!(s.sample(&t, 0.25, 0.5)[0].is_nan());
     assert_eq!(s.sample(&t, 0.75, 0.5)[0], 1.0);
 }
+
+/// The scalar mip generation checks its storage like the constructors do:
+/// too short is an error (nothing written), exactly long enough or longer is fine.
+#[test]
+fn reference_generation_into_short_storage_is_an_error() {
+    let needed = Linear::required_len(4, 4);
+    let mut short = vec![R8(7); needed - 1];
+    assert_eq!(
+        reference::generate_levels::<R8, Linear>(&mut short, 4, 4, BuildOptions::default()),
+        Err(Error::StorageTooShort { needed, got: needed - 1 })
+    );
+    assert!(short.iter().all(|&t| t == R8(7)), "nothing is written on error");
+    for len in [needed, needed + 3] {
+        // Linear: level 0 is the first 16 texels; the rest starts at 0.
+        let mut storage: Vec<R8> = (0..len).map(|k| R8(if k < 16 { 8 } else { 0 })).collect();
+        assert_eq!(reference::generate_levels::<R8, Linear>(&mut storage, 4, 4, BuildOptions::default()), Ok(()));
+        assert_eq!(storage[needed - 1], R8(8)); // the 1x1 level: the mean of 8s, generated
+    }
+}
