@@ -2,7 +2,7 @@
 //! table in the layout docs: `cargo run --example storage_table`.
 use mipfilter::{Linear, Tiled, TiledN};
 fn main() {
-    println!("| size | Linear | Tiled (16x16) | Tiled / Linear | Linear + level-0 padding | TiledN<2> (4x4) |");
+    println!("| size | Linear | Tiled (16x16) | Tiled / Linear | bound: Linear + level-0 padding | TiledN<2> (4x4) |");
     println!("|---|---|---|---|---|---|");
     for (w, h) in [
         (1, 1),

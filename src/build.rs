@@ -4,7 +4,7 @@
 use crate::area::AreaTaps;
 use crate::area::AxisWeights;
 use crate::average::AlphaMode;
-use crate::layout::{Geometry, Layout, Level, stored_level_len};
+use crate::layout::{Geometry, Layout, Level, tiled_level_len};
 use crate::texel::Texel;
 
 /// Options for generating mip levels.
@@ -65,7 +65,7 @@ fn gather_taps<T: Texel, L: Layout>(texels: &[T], src: &Level, wx: &AxisWeights,
 pub(crate) fn generate_chain<T: Texel, L: Layout>(storage: &mut [T], levels: &[Level], options: BuildOptions) {
     for_each_level_pair(storage, levels, |before, src, after, dst| {
         let even = src.width >= 2 && src.height >= 2 && src.width.is_multiple_of(2) && src.height.is_multiple_of(2);
-        if even && L::MORTON_TILES {
+        if even && L::MORTON_TILES && !src.row_major && !dst.row_major {
             generate_level_morton::<T, L>(before, src, after, dst, options);
         } else if even {
             generate_level_2x2::<T, L>(before, src, after, dst, dst.offset, options);
@@ -119,8 +119,8 @@ fn generate_level_morton<T: Texel, L: Layout>(
     let (src_tiles_x, src_tiles_y) = (src.pitch as usize, src.height.div_ceil(tile) as usize);
     let (dst_tiles_x, dst_tiles_y) = (dst.pitch as usize, dst.height.div_ceil(tile) as usize);
     // Both fit usize: they are parts of a chain whose length does.
-    let src_len = stored_level_len(src.width, src.height, tile_log2) as usize;
-    let dst_len = stored_level_len(dst.width, dst.height, tile_log2) as usize;
+    let src_len = tiled_level_len(src.width, src.height, tile_log2) as usize;
+    let dst_len = tiled_level_len(dst.width, dst.height, tile_log2) as usize;
     for ty in 0..dst_tiles_y {
         for tx in 0..dst_tiles_x {
             let dst_tile = (ty * dst_tiles_x + tx) * tile_len;
@@ -197,7 +197,10 @@ pub(crate) fn build_chain<T: Texel, L: Layout>(
         // Whole 16x16 tiles: level 1 from each level-0 tile while it is
         // in cache, so the base is read once, not laid out and read again.
         [level0, level1, ..]
-            if L::TILE_LOG2 == 4 && level0.width.is_multiple_of(16) && level0.height.is_multiple_of(16) =>
+            if L::TILE_LOG2 == 4
+                && level0.width.is_multiple_of(16)
+                && level0.height.is_multiple_of(16)
+                && !level1.row_major =>
         {
             lay_out_level0_with_level1::<T, L>(base, stride, storage, level0, level1, options);
             generate_chain::<T, L>(storage, &levels[1..], options);

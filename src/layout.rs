@@ -2,14 +2,15 @@
 //!
 //! Level geometry (spec section 4): level `k` of a `w x h` base is
 //! `max(1, w >> k) x max(1, h >> k)`, and there are `floor(log2(max(w, h))) + 1`
-//! levels. Levels are stored one after another, level 0 first; in a tiled
-//! layout each is padded to whole tiles, except the mip tail: a level that
-//! fits in one tile takes only the Morton span of its texels and the next
-//! level follows right after it.
+//! levels. Levels are stored one after another, level 0 first. In a tiled
+//! layout level 0 is padded to whole tiles; a later level is tiled only
+//! where that costs nothing (whole tiles, or a level inside one tile whose
+//! Morton span is exactly its texels) and stored row-major otherwise, so a
+//! tiled chain needs at most `Linear`'s storage plus level 0's padding.
 //!
 //! Two layouts implement [`Layout`]:
 //! * [`Linear`]: each level row-major, no padding. The baseline.
-//! * [`Tiled`] (= [`TiledN<4>`]): each level cut into 16x16-texel tiles stored
+//! * [`Tiled`] (= [`TiledN<4>`]): levels cut into 16x16-texel tiles stored
 //!   row-major, texels inside a tile in Morton (Z) order. A bilinear footprint
 //!   then touches one tile (rarely two or four) instead of two rows that are a
 //!   whole level-width apart, and a tile is 1 KiB of contiguous RGBA8: a
@@ -21,24 +22,25 @@
 //!   ground plane), where the Morton index math costs a few percent.
 //!
 //! Storage in texels (`cargo run --example storage_table`). Square powers of
-//! two cost exactly what `Linear` costs (the tail is packed, and every larger
-//! level is whole tiles); other sizes pay the padding of the levels wider or
-//! taller than a tile, which is most for thin textures:
+//! two cost exactly what `Linear` costs; other sizes pay level 0's padding
+//! to whole tiles and no more (the "bound" column), which is most for thin
+//! textures (a 64x4 level 0 takes a 64x16 strip of tiles):
 //!
-//! | size | `Linear` | `Tiled` | `Tiled` / `Linear` | `TiledN<2>` |
-//! |---|---|---|---|---|
-//! | 1x1 | 1 | 1 | 1.000 | 1 |
-//! | 4x4 | 21 | 21 | 1.000 | 21 |
-//! | 16x16 | 341 | 341 | 1.000 | 341 |
-//! | 32x32 | 1365 | 1365 | 1.000 | 1365 |
-//! | 100x100 | 13315 | 17938 | 1.347 | 13710 |
-//! | 256x256 | 87381 | 87381 | 1.000 | 87381 |
-//! | 1000x1000 | 1333214 | 1365576 | 1.024 | 1335342 |
-//! | 1024x1024 | 1398101 | 1398101 | 1.000 | 1398101 |
-//! | 4096x4096 | 22369621 | 22369621 | 1.000 | 22369621 |
-//! | 256x64 | 21847 | 22145 | 1.014 | 21865 |
-//! | 64x4 | 351 | 1653 | 4.709 | 489 |
-//! | 1x256 | 511 | 7909 | 15.477 | 2031 |
+//! | size | Linear | Tiled (16x16) | Tiled / Linear | bound: Linear + level-0 padding | TiledN<2> (4x4) |
+//! |---|---|---|---|---|---|
+//! | 1x1 | 1 | 1 | 1.000 | 256 | 1 |
+//! | 4x4 | 21 | 21 | 1.000 | 261 | 21 |
+//! | 16x16 | 341 | 341 | 1.000 | 341 | 341 |
+//! | 32x32 | 1365 | 1365 | 1.000 | 1365 | 1365 |
+//! | 64x64 | 5461 | 5461 | 1.000 | 5461 | 5461 |
+//! | 100x100 | 13315 | 15859 | 1.191 | 15859 | 13315 |
+//! | 256x256 | 87381 | 87381 | 1.000 | 87381 | 87381 |
+//! | 1000x1000 | 1333214 | 1349278 | 1.012 | 1349278 | 1333214 |
+//! | 1024x1024 | 1398101 | 1398101 | 1.000 | 1398101 | 1398101 |
+//! | 4096x4096 | 22369621 | 22369621 | 1.000 | 22369621 | 22369621 |
+//! | 256x64 | 21847 | 21847 | 1.000 | 21847 | 21847 |
+//! | 64x4 | 351 | 1119 | 3.188 | 1119 | 351 |
+//! | 1x256 | 511 | 4351 | 8.515 | 4351 | 1279 |
 
 use crate::error::Error;
 use wide::{i16x8, i32x4};
@@ -66,9 +68,12 @@ pub struct Level {
     pub height: u32,
     /// Index of the level's first texel in the buffer.
     pub(crate) offset: usize,
-    /// Layout-defined row pitch: texels per row for `Linear`, tiles per tile-row
-    /// for `Tiled`.
+    /// Layout-defined row pitch: texels per row for `Linear` and for a
+    /// row-major level of a tiled chain, tiles per tile-row for `Tiled`.
     pub(crate) pitch: u32,
+    /// A level after the first of a tiled chain that is stored row-major
+    /// (pitch = width) because whole tiles would pad it: see the module docs.
+    pub(crate) row_major: bool,
 }
 
 pub(crate) mod sealed {
@@ -131,7 +136,11 @@ pub trait Layout: sealed::LayoutLanes + Copy + Default + core::fmt::Debug + Send
     #[inline(always)]
     #[must_use]
     fn texel_index(level: &Level, x: u32, y: u32) -> usize {
-        level.offset + Self::column_offset(x) + Self::row_offset(level.pitch, y)
+        if level.row_major {
+            level.offset + Linear::column_offset(x) + Linear::row_offset(level.pitch, y)
+        } else {
+            level.offset + Self::column_offset(x) + Self::row_offset(level.pitch, y)
+        }
     }
 }
 
@@ -153,14 +162,13 @@ const fn pitch_of(width: u32, tile_log2: u32) -> u32 {
     width.div_ceil(tile)
 }
 
-/// Texels a level occupies in a layout with tiles of `2^tile_log2`, padding
-/// included. A level wider or taller than one tile takes whole tiles. A level
-/// that fits in one tile (the mip tail) is packed: it takes only the Morton
+/// Texels a level occupies when it is tiled with tiles of `2^tile_log2`,
+/// padding included. A level wider or taller than one tile takes whole
+/// tiles. A level that fits in one tile is packed: it takes only the Morton
 /// span of its texels, `morton(w - 1, h - 1) + 1` (exactly `w h` for a square
-/// power of two), and the next level follows right after it, so a tail
-/// costs what `Linear` costs. The index math is the same either way: a
-/// level inside one tile is tile (0, 0) in Morton order.
-pub(crate) const fn stored_level_len(width: u32, height: u32, tile_log2: u32) -> u64 {
+/// power of two), and the next level follows right after it. The index math
+/// is the same either way: a level inside one tile is tile (0, 0).
+pub(crate) const fn tiled_level_len(width: u32, height: u32, tile_log2: u32) -> u64 {
     let tile = 1u64 << tile_log2;
     if tile_log2 > 0 && width as u64 <= tile && height as u64 <= tile {
         return morton(width - 1, height - 1) as u64 + 1;
@@ -168,6 +176,19 @@ pub(crate) const fn stored_level_len(width: u32, height: u32, tile_log2: u32) ->
     let tiles_x = (width as u64).div_ceil(tile);
     let tiles_y = (height as u64).div_ceil(tile);
     tiles_x * tiles_y * tile * tile
+}
+
+/// How level `index` (`width x height`) of a chain is stored with tiles of
+/// `2^tile_log2`: its length in texels and whether it is row-major. Level 0
+/// is always tiled (its padding is the one cost a tiled chain pays); a later
+/// level is tiled only where that costs nothing (whole tiles, or a packed
+/// tail level whose Morton span is exactly its texels) and row-major
+/// otherwise, so a chain never needs more than `Linear`'s storage plus level
+/// 0's padding to whole tiles.
+pub(crate) const fn level_storage(width: u32, height: u32, index: usize, tile_log2: u32) -> (u64, bool) {
+    let tiled = tiled_level_len(width, height, tile_log2);
+    let texels = width as u64 * height as u64;
+    if tile_log2 == 0 || index == 0 || tiled == texels { (tiled, false) } else { (texels, true) }
 }
 
 /// Number of levels of a `width x height` chain: `floor(log2(max)) + 1`.
@@ -218,7 +239,7 @@ pub(crate) const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result
     let count = level_count(width, height);
     while level < count {
         let (w, h) = level_size(width, height, level);
-        total += stored_level_len(w, h, tile_log2);
+        total += level_storage(w, h, level, tile_log2).0;
         level += 1;
     }
     // total < 2^36 here, so u64 holds it; usize may not (32-bit targets).
@@ -258,15 +279,16 @@ impl Linear {
 }
 
 impl<const TILE_LOG2: u32> TiledN<TILE_LOG2> {
-    /// Texels a `width x height` chain needs in this layout (levels padded to
-    /// whole tiles, the mip tail packed); 0 for a size the crate rejects.
+    /// Texels a `width x height` chain needs in this layout (level 0 padded
+    /// to whole tiles, later levels tiled where that costs nothing and
+    /// row-major elsewhere); 0 for a size the crate rejects.
     ///
     /// ```
     /// use mipfilter::Tiled;
     /// const LEN: usize = Tiled::required_len(16, 16);
     /// assert_eq!(LEN, 256 + 64 + 16 + 4 + 1); // one tile, then the packed tail
-    /// // 48x32 and 24x16 in whole tiles, then 12x8, 6x4, 3x2, 1x1 by their Morton spans.
-    /// assert_eq!(Tiled::required_len(48, 32), 6 * 256 + 2 * 256 + 112 + 28 + 7 + 1);
+    /// // 40x24 pads to 3x2 tiles; 20x12, 10x6, 5x3, 2x1 and 1x1 are row-major.
+    /// assert_eq!(Tiled::required_len(40, 24), 6 * 256 + 240 + 60 + 15 + 2 + 1);
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32) -> usize {
@@ -397,9 +419,11 @@ impl Geometry {
         let mut offset = 0usize;
         for (k, slot) in levels.iter_mut().enumerate().take(count) {
             let (w, h) = level_size(width, height, k);
-            *slot = Level { width: w, height: h, offset, pitch: L::pitch(w) };
+            let (stored, row_major) = level_storage(w, h, k, L::TILE_LOG2);
+            let pitch = if row_major { w } else { L::pitch(w) };
+            *slot = Level { width: w, height: h, offset, pitch, row_major };
             // Fits: the sum of all levels is `len`, which fits usize.
-            offset += stored_level_len(w, h, L::TILE_LOG2) as usize;
+            offset += stored as usize;
         }
         Ok(Geometry { levels, count, len })
     }

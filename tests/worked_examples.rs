@@ -30,6 +30,33 @@ fn level_sizes_of_non_square_and_odd_bases() {
     assert_eq!(Linear::required_len(16384, 16384), expected);
 }
 
+/// Tiled storage is at most Linear's plus level 0's padding to whole 16x16
+/// tiles (spec section 4a), and exactly Linear's for square powers of two
+/// and whenever level 0 is whole tiles and the rest packs; both computed
+/// here from the level sizes, not by the crate.
+#[test]
+fn tiled_storage_is_at_most_linear_plus_level0_padding() {
+    let linear = |w: u32, h: u32| -> usize {
+        let levels = 32 - w.max(h).leading_zeros();
+        (0..levels).map(|k| ((w >> k).max(1) * (h >> k).max(1)) as usize).sum()
+    };
+    let padded0 = |w: u32, h: u32| (w.div_ceil(16) * 16 * h.div_ceil(16) * 16 - w * h) as usize;
+    let mut sizes: Vec<(u32, u32)> = (1..=70).flat_map(|w| [1, 2, 3, 7, 16, 17, 33, 64, 100].map(|h| (w, h))).collect();
+    sizes.extend([(100, 100), (1000, 1000), (1, 256), (64, 4), (4, 64), (1920, 1080), (4095, 3), (65_536, 1)]);
+    for (w, h) in sizes {
+        let tiled = Tiled::required_len(w, h);
+        assert_eq!(Linear::required_len(w, h), linear(w, h), "{w}x{h}");
+        assert!(tiled <= linear(w, h) + padded0(w, h), "{w}x{h}: {tiled} > {} + {}", linear(w, h), padded0(w, h));
+        assert!(tiled >= linear(w, h), "{w}x{h}");
+    }
+    for log2 in 0..=12 {
+        let n = 1u32 << log2;
+        assert_eq!(Tiled::required_len(n, n), linear(n, n), "{n}x{n}");
+    }
+    // Figures of the storage table in the layout docs.
+    assert_eq!((Tiled::required_len(100, 100), Tiled::required_len(64, 4)), (15_859, 1_119));
+}
+
 /// The textbook bilinear example at texel-space (2.65, 2.23), with the weights
 /// corrected as spec section 3 says: each belongs to the texel diagonally
 /// opposite the one the textbook formula gives it to.

@@ -64,15 +64,19 @@ fn chain_len(w: u32, h: u32, tile: u64) -> usize {
     (0..levels)
         .map(|k| {
             let (lw, lh) = (u64::from((w >> k).max(1)), u64::from((h >> k).max(1)));
-            if tile > 1 && lw <= tile && lh <= tile {
+            let tiled = if tile > 1 && lw <= tile && lh <= tile {
                 // A level inside one tile is packed to its Morton span: one
                 // past the index of its last texel, x's bits at even places
                 // and y's at odd ones.
                 let (x, y) = (lw - 1, lh - 1);
                 let interleaved: u64 = (0..16).map(|b| ((x >> b) & 1) << (2 * b) | ((y >> b) & 1) << (2 * b + 1)).sum();
-                return (interleaved + 1) as usize;
-            }
-            (lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile) as usize
+                interleaved + 1
+            } else {
+                lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile
+            };
+            // Level 0 is tiled whatever its padding; a later level only when
+            // tiles cost nothing, else it is stored row-major.
+            (if k == 0 { tiled } else { tiled.min(lw * lh) }) as usize
         })
         .sum()
 }

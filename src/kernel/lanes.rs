@@ -169,6 +169,10 @@ pub(crate) struct LevelLanes {
     pub rows: Axis4,
     pub pitch: i32x4,
     pub offset: [usize; 4],
+    /// The lanes whose level is stored row-major in a tiled chain (all bits set).
+    pub row_major: i32x4,
+    /// Whether any lane's level is.
+    pub any_row_major: bool,
     /// Every lane reads the same level.
     pub shared: bool,
 }
@@ -183,6 +187,8 @@ impl LevelLanes {
             // Pitches are at most 2^16: exact as i32.
             pitch: i32x4::from(levels.map(|l| l.pitch as i32)),
             offset: levels.map(|l| l.offset),
+            row_major: i32x4::from(levels.map(|l| -i32::from(l.row_major))),
+            any_row_major: levels.iter().any(|l| l.row_major),
             shared,
         }
     }

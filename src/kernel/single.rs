@@ -3,7 +3,7 @@
 
 use super::lanes::floor_to_int1;
 use super::taps::border_of;
-use crate::layout::Layout;
+use crate::layout::{Layout, Linear};
 use crate::sampler::{Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
@@ -39,8 +39,11 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
     let texels = texture.texels().get(level.offset..).unwrap_or(&[]);
     // A layout index is a column offset plus a row offset: two of each for
     // the four taps of a footprint.
-    let column = |x: Option<u32>| x.map(L::column_offset);
-    let row = |y: Option<u32>| y.map(|y| L::row_offset(level.pitch, y));
+    let column =
+        |x: Option<u32>| x.map(|x| if level.row_major { Linear::column_offset(x) } else { L::column_offset(x) });
+    let row = |y: Option<u32>| {
+        y.map(|y| if level.row_major { Linear::row_offset(level.pitch, y) } else { L::row_offset(level.pitch, y) })
+    };
     match filter {
         Filter::Nearest => {
             let i = floor_to_int1(texel_space(u, level.width, 0.0));

@@ -5,7 +5,8 @@
 //! 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
 use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
-use crate::layout::Layout;
+use crate::layout::sealed::LayoutLanes as _;
+use crate::layout::{Layout, Linear};
 use crate::sampler::Sampler;
 use crate::texel::Texel;
 use crate::wrap::Wrap;
@@ -100,14 +101,43 @@ impl AxisTaps {
     }
 }
 
-#[inline(always)]
-fn columns<L: Layout>(x: Wrapped) -> AxisTaps {
-    AxisTaps { offset: L::column_offset4(x.index), outside: x.outside }
+/// `$f::<A, MIXED>($args)` with the addressing of `$levels`: `A = $layout`
+/// when no lane's level is row-major, `Linear` when every lane reads one
+/// row-major level, and per-lane selects (`MIXED`) otherwise. Each is its
+/// own monomorphisation, so the common case carries no select.
+macro_rules! addressed {
+    ($layout:ty, $levels:expr, $f:ident($($args:expr),*)) => {
+        if !$levels.any_row_major {
+            $f::<$layout, false>($($args),*)
+        } else if $levels.shared {
+            $f::<Linear, false>($($args),*)
+        } else {
+            $f::<$layout, true>($($args),*)
+        }
+    };
 }
 
+/// The column offsets of four lanes in layout `L`; with `MIXED`, a lane
+/// whose level is row-major (in a tiled chain) takes `Linear`'s. Callers
+/// choose through [`addressed`], so chains without row-major levels pay
+/// nothing.
 #[inline(always)]
-fn rows<L: Layout>(levels: &LevelLanes, y: Wrapped) -> AxisTaps {
-    AxisTaps { offset: L::row_offset4(levels.pitch, y.index), outside: y.outside }
+fn columns<L: Layout, const MIXED: bool>(levels: &LevelLanes, x: Wrapped) -> AxisTaps {
+    let mut offset = L::column_offset4(x.index);
+    if MIXED {
+        offset = levels.row_major.select(Linear::column_offset4(x.index), offset);
+    }
+    AxisTaps { offset, outside: x.outside }
+}
+
+/// The row offsets of four lanes, as [`columns`].
+#[inline(always)]
+fn rows<L: Layout, const MIXED: bool>(levels: &LevelLanes, y: Wrapped) -> AxisTaps {
+    let mut offset = L::row_offset4(levels.pitch, y.index);
+    if MIXED {
+        offset = levels.row_major.select(Linear::row_offset4(levels.pitch, y.index), offset);
+    }
+    AxisTaps { offset, outside: y.outside }
 }
 
 /// Where four lanes read their texels, by offset within their level.
@@ -220,11 +250,29 @@ pub(crate) fn border_of<T: Texel>(sampler: &Sampler) -> Option<f32x4> {
 
 /// The nearest taps of four samples (spec section 1): texel `floor(u W), floor(v H)`.
 #[inline(always)]
-fn nearest_taps<L: Layout>(sampler: &Sampler, levels: &LevelLanes, u: f32x4, v: f32x4) -> (AxisTaps, AxisTaps) {
+fn nearest_taps<L: Layout, const MIXED: bool>(
+    sampler: &Sampler,
+    levels: &LevelLanes,
+    u: f32x4,
+    v: f32x4,
+) -> (AxisTaps, AxisTaps) {
     let (wrap_u, wrap_v) = sampler.wrap();
     let i = floor4(texel_space4(u, levels.columns.size_f, f32x4::ZERO));
     let j = floor4(texel_space4(v, levels.rows.size_f, f32x4::ZERO));
-    (columns::<L>(wrap4(wrap_u, i, &levels.columns)), rows::<L>(levels, wrap4(wrap_v, j, &levels.rows)))
+    (
+        columns::<L, MIXED>(levels, wrap4(wrap_u, i, &levels.columns)),
+        rows::<L, MIXED>(levels, wrap4(wrap_v, j, &levels.rows)),
+    )
+}
+
+/// The two column and two row taps of four bilinear footprints.
+#[inline(always)]
+fn footprint_taps<L: Layout, const MIXED: bool>(
+    levels: &LevelLanes,
+    x_pair: [Wrapped; 2],
+    y_pair: [Wrapped; 2],
+) -> ([AxisTaps; 2], [AxisTaps; 2]) {
+    (x_pair.map(|w| columns::<L, MIXED>(levels, w)), y_pair.map(|w| rows::<L, MIXED>(levels, w)))
 }
 
 /// Nearest on the lanes' levels, channel-major.
@@ -237,7 +285,7 @@ pub(crate) fn nearest4<T: Texel, L: Layout, const BORDER: bool>(
     v: f32x4,
     border: Option<f32x4>,
 ) -> Raw4 {
-    let (x, y) = nearest_taps::<L>(sampler, levels, u, v);
+    let (x, y) = addressed!(L, levels, nearest_taps(sampler, levels, u, v));
     fetch4::<T, BORDER>(source, &x, &y, border)
 }
 
@@ -252,7 +300,7 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
     v: f32x4,
     border: Option<f32x4>,
 ) -> [f32x4; 4] {
-    let (x, y) = nearest_taps::<L>(sampler, levels, u, v);
+    let (x, y) = addressed!(L, levels, nearest_taps(sampler, levels, u, v));
     let local = (x.offset + y.offset).to_array();
     let outside = (x.outside | y.outside).to_array();
     let texel = |k: usize| match border {
@@ -283,8 +331,8 @@ pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     // Fractions exactly as the reference: x - floor(x).
     let a = nearest.select(f32x4::ZERO, x - i0.float);
     let b = nearest.select(f32x4::ZERO, y - j0.float);
-    let [x0, x1] = wrap_pair4(wrap_u, i0, &levels.columns).map(columns::<L>);
-    let [y0, y1] = wrap_pair4(wrap_v, j0, &levels.rows).map(|w| rows::<L>(levels, w));
+    let (x_pair, y_pair) = (wrap_pair4(wrap_u, i0, &levels.columns), wrap_pair4(wrap_v, j0, &levels.rows));
+    let ([x0, x1], [y0, y1]) = addressed!(L, levels, footprint_taps(levels, x_pair, y_pair));
     // A nearest lane reads its one texel four times, not its neighbours with
     // weight 0: a NaN neighbour must not reach it (spec section 8, item 11).
     // With no nearest lane (a constant zero mask) this folds away.
