@@ -90,6 +90,7 @@ mod image_interop;
 mod kernel;
 mod layout;
 pub mod lod;
+mod lod_math;
 #[cfg(feature = "alloc")]
 mod owned;
 pub mod reference;

@@ -1,19 +1,39 @@
 //! Level of detail: from derivatives to a footprint (spec sections 5 and 7),
-//! with the guards that keep degenerate input defined.
+//! with the guards that keep degenerate input defined. The arithmetic is
+//! `lod_math`'s, shared with the kernels' lanes.
 
+use crate::lod_math;
 use crate::sampler::{Filter, MipMode, Sampler};
 
-/// Relative rounding noise ignored when the tap count is rounded up.
-pub(crate) const TAP_COUNT_SLACK: f32 = 1.0 / 1_048_576.0;
+/// The crate's own `log2` (spec section 5), used for every LOD: exponent bits
+/// plus a fixed polynomial on the mantissa, as GPUs do. Exact at every power
+/// of two, monotone, and within 2^-12 of the true `log2` (measured worst:
+/// 1.95e-5); the same operations in every build and every path, so the
+/// decisions it feeds never depend on the target's instructions.
+/// `log2(0) = -inf`, `log2(inf) = inf`; NaN or a negative input gives NaN.
+///
+/// ```
+/// use mipfilter::lod::log2;
+/// assert_eq!(log2(8.0), 3.0);
+/// assert_eq!(log2(0.25), -2.0);
+/// assert!((log2(10.0) - 10f32.log2()).abs() < 1.0 / 4096.0);
+/// assert_eq!(log2(0.0), f32::NEG_INFINITY);
+/// ```
+#[inline]
+#[must_use]
+pub fn log2(x: f32) -> f32 {
+    lod_math::log2(x)
+}
 
-/// Texel-space footprint of a pixel: the lengths of the two screen-axis
-/// derivative vectors in level-0 texels.
+/// Texel-space footprint of a pixel: the squared lengths of the two
+/// screen-axis derivative vectors in level-0 texels (spec section 5 works
+/// with the squares: no square root before the `log2`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Footprint {
-    /// `|(du/dx * W, dv/dx * H)|`.
-    pub rho_x: f32,
-    /// `|(du/dy * W, dv/dy * H)|`.
-    pub rho_y: f32,
+    /// `(du/dx * W)^2 + (dv/dx * H)^2`.
+    pub rho_x_squared: f32,
+    /// `(du/dy * W)^2 + (dv/dy * H)^2`.
+    pub rho_y_squared: f32,
 }
 
 /// What the anisotropic filter does for one sample (spec section 7).
@@ -37,72 +57,56 @@ pub struct AnisotropicPlan {
     pub major: [f32; 2],
 }
 
-/// `sqrt(x^2 + y^2)` without spurious overflow for large finite values.
-#[inline]
-fn length(x: f32, y: f32) -> f32 {
-    libm::hypotf(x, y)
-}
-
 impl Footprint {
     /// The footprint of derivatives `ddx = (du/dx, dv/dx)`, `ddy = (du/dy, dv/dy)`
-    /// on a `width x height` level 0.
+    /// on a `width x height` level 0. A huge finite derivative can square to
+    /// infinity: that reads the coarsest level, like an infinite one.
     ///
     /// ```
     /// use mipfilter::lod::Footprint;
     /// let f = Footprint::new([3.0 / 16.0, 4.0 / 16.0], [0.0, 0.0], 16, 16);
-    /// assert_eq!((f.rho_x, f.rho_y), (5.0, 0.0));
+    /// assert_eq!((f.rho_x_squared, f.rho_y_squared), (25.0, 0.0));
     /// ```
     #[inline]
     #[must_use]
     pub fn new(ddx: [f32; 2], ddy: [f32; 2], width: u32, height: u32) -> Self {
         let (w, h) = (width as f32, height as f32);
-        Footprint { rho_x: length(ddx[0] * w, ddx[1] * h), rho_y: length(ddy[0] * w, ddy[1] * h) }
+        Footprint {
+            rho_x_squared: lod_math::squared_length(ddx[0], ddx[1], w, h),
+            rho_y_squared: lod_math::squared_length(ddy[0], ddy[1], w, h),
+        }
     }
 
-    /// Whether both lengths are finite (a NaN or infinite derivative is not).
+    /// Whether both squares are finite (a NaN, infinite or overflowing
+    /// derivative is not).
     #[inline]
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        self.rho_x.is_finite() && self.rho_y.is_finite()
+        self.rho_x_squared.is_finite() && self.rho_y_squared.is_finite()
     }
 }
 
-/// Unclamped LOD `log2(rho)`: `-inf` for 0, `+inf` for a non-finite rho (so a
-/// NaN or infinite derivative reads the coarsest level, spec section 8, item 10).
-///
-/// ```
-/// use mipfilter::lod::log2_rho;
-/// assert_eq!(log2_rho(8.0), 3.0);
-/// assert_eq!(log2_rho(0.0), f32::NEG_INFINITY);
-/// assert_eq!(log2_rho(f32::NAN), f32::INFINITY);
-/// ```
-#[inline]
-#[must_use]
-pub fn log2_rho(rho: f32) -> f32 {
-    if rho.is_finite() { libm::log2f(rho) } else { f32::INFINITY }
-}
-
-/// Isotropic LOD of a footprint, bias and clamps applied (spec section 5).
+/// Isotropic LOD of a footprint, bias and clamps applied (spec section 5):
+/// `0.5 * log2(max(rho_x^2, rho_y^2))`, the coarsest allowed level for a
+/// footprint that is not finite.
 ///
 /// ```
 /// use mipfilter::{Sampler, lod::{Footprint, isotropic_lambda}};
-/// let f = Footprint { rho_x: 4.0, rho_y: 1.0 };
+/// let f = Footprint { rho_x_squared: 16.0, rho_y_squared: 1.0 };
 /// assert_eq!(isotropic_lambda(&Sampler::TRILINEAR, f), 2.0);
 /// ```
 #[inline]
 #[must_use]
 pub fn isotropic_lambda(sampler: &Sampler, footprint: Footprint) -> f32 {
-    if !footprint.is_finite() {
-        // `f32::max` would drop a NaN length: a NaN derivative is the coarsest level.
-        return sampler.clamp_lambda(f32::INFINITY);
-    }
-    sampler.clamp_lambda(log2_rho(footprint.rho_x.max(footprint.rho_y)))
+    lod_math::isotropic_lambda(&sampler.lod_range(), footprint.rho_x_squared, footprint.rho_y_squared)
 }
 
 /// The anisotropic plan for derivatives on a `width x height` level 0 with
 /// `levels` levels (spec section 7). `N = 1` (and the isotropic LOD of the
 /// major axis clamped to `max_anisotropy`) when the footprint is isotropic,
-/// degenerate, or so large that the taps would all read the last level.
+/// degenerate, or so large that the taps would all read the last level (the
+/// rule gives up, on purpose, the border that `N` taps around a 1x1 level
+/// might have mixed in under `ClampToBorder`).
 #[must_use]
 pub fn anisotropic_plan(
     sampler: &Sampler,
@@ -113,39 +117,28 @@ pub fn anisotropic_plan(
     levels: usize,
 ) -> AnisotropicPlan {
     let footprint = Footprint::new(ddx, ddy, width, height);
-    let (p_max, p_min, major) = if footprint.rho_x >= footprint.rho_y {
-        (footprint.rho_x, footprint.rho_y, ddx)
-    } else {
-        (footprint.rho_y, footprint.rho_x, ddy)
+    let plan = lod_math::plan(
+        &sampler.lod_range(),
+        sampler.max_anisotropy(),
+        levels.saturating_sub(1) as f32,
+        sampler.uses_mips(),
+        footprint.rho_x_squared,
+        footprint.rho_y_squared,
+    );
+    plan_of_lanes(&plan, ddx, ddy)
+}
+
+/// The public plan of one lane of the LOD math: the axis picked, the tap
+/// count as an integer.
+#[inline(always)]
+pub(crate) fn plan_of_lanes(plan: &lod_math::Plan<f32>, ddx: [f32; 2], ddy: [f32; 2]) -> AnisotropicPlan {
+    let major = match (plan.finite, plan.x_major) {
+        (false, _) => [0.0, 0.0],
+        (true, true) => ddx,
+        (true, false) => ddy,
     };
-    let max_aniso = sampler.max_anisotropy();
-    if !footprint.is_finite() {
-        // NaN or infinity: one tap at the coarsest allowed level.
-        return AnisotropicPlan { taps: 1, lambda: sampler.clamp_lambda(f32::INFINITY), major: [0.0, 0.0] };
-    }
-    let eta = if p_max == 0.0 {
-        1.0
-    } else if p_min == 0.0 {
-        max_aniso
-    } else {
-        (p_max / p_min).min(max_aniso)
-    };
-    // N = ceil(eta), where eta within rounding noise (2^-20 relative) above an
-    // integer counts as that integer: a rotated isotropic footprint whose two
-    // lengths differ in the last bit costs one tap, and then eta is 1 too, so
-    // the result is exactly the isotropic (trilinear) one.
-    // eta is in [1, 16]: the cast is exact and N in 1..=16.
-    let mut taps = libm::ceilf(eta - eta * TAP_COUNT_SLACK) as u32;
-    let eta = if taps <= 1 { 1.0 } else { eta };
-    let lambda = sampler.clamp_lambda(log2_rho(p_max / eta));
-    let last_level = levels.saturating_sub(1) as f32;
-    if lambda >= last_level && sampler.uses_mips() {
-        // Every tap would read the last level: one tap, at the centre (spec
-        // section 7). Under ClampToBorder the N taps might have mixed in the
-        // border around a 1x1 level; the rule gives that up on purpose.
-        taps = 1;
-    }
-    AnisotropicPlan { taps: taps.clamp(1, 16), lambda, major }
+    // 1 <= taps <= 16, a whole number: the cast is exact.
+    AnisotropicPlan { taps: plan.taps as u32, lambda: plan.lambda, major }
 }
 
 /// Offset of tap `k` of `n` along the major axis, as a fraction of it:

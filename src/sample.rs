@@ -287,9 +287,7 @@ impl Sampler {
     ) -> Result<(), Error> {
         let texture = &texture.as_texture();
         check_batch(quads.len(), &[], out.len())?;
-        for (result, quad) in out.iter_mut().zip(quads) {
-            *result = crate::kernel::sample_quad(self, texture, *quad);
-        }
+        crate::kernel::sample_quad_batch(self, texture, quads, &mut out[..quads.len()]);
         Ok(())
     }
 

@@ -2,6 +2,7 @@
 //! the sampling entry points are in `sample.rs`, above the kernels, so that
 //! the level-of-detail code below them can read these settings.
 
+use crate::lod_math::LodRange;
 use crate::wrap::Wrap;
 
 /// Filter within one level.
@@ -370,7 +371,12 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn clamp_lambda(&self, lambda: f32) -> f32 {
-        let lambda = if lambda.is_nan() { f32::INFINITY } else { lambda };
-        (lambda + self.lod_bias).max(self.min_lod).min(self.max_lod)
+        self.lod_range().clamp(lambda)
+    }
+
+    /// The bias and LOD range, for the LOD math.
+    #[inline]
+    pub(crate) fn lod_range(&self) -> LodRange {
+        LodRange { bias: self.lod_bias, min_lod: self.min_lod, max_lod: self.max_lod }
     }
 }

@@ -322,7 +322,8 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
     assert_eq!(at(ewa(Filter::Linear, MipMode::Linear)), (10.0, 10.0), "lambda 1 exactly: level 1 alone");
     let (ddx, ddy) = ([6.0 / 64.0, 0.0], [0.0, 3.0 / 64.0]); // lambda = log2(3): 1.585
     let blended = ewa(Filter::Linear, MipMode::Linear).sample_grad(&t, 0.5, 0.5, ddx, ddy)[0];
-    assert!((blended - 15.849625).abs() < 1e-4, "MipMode::Linear blends levels 1 and 2: {blended}");
+    // The crate's log2 may be 2^-12 off (spec section 5): 10 per level.
+    assert!((blended - 15.849625).abs() < 10.0 / 4096.0, "MipMode::Linear blends levels 1 and 2: {blended}");
     // Magnified: the mag filter on level 0. A level-0 checker shows it: nearest
     // returns one texel exactly, where EWA's Gaussian would blend.
     let base: Vec<R32F> = (0..64 * 64).map(|i| R32F(((i % 64 + i / 64) % 2) as f32)).collect();

@@ -2,9 +2,9 @@
 //!
 //! Every decision (the LOD, the level choice, the anisotropic plan) is the
 //! reference's: one sample uses the scalar functions of `lod.rs`; a batch
-//! with derivatives computes four plans at once (`plan`), lane for lane the
-//! same IEEE operations, with `libm`'s `hypotf` and `log2f` ported to lanes
-//! bit for bit (`libm4`). The data path is vectorised:
+//! with derivatives computes four LODs or plans at once (`plan`), with the
+//! lane instance of the same LOD math (`lod_math`). The data path is
+//! vectorised:
 //!
 //! * one sample: scalar index math (two column and two row offsets per
 //!   footprint), RGBA blended in one `f32x4` (`single`);
@@ -28,7 +28,6 @@
 //! the reference within 1e-5 (spec section 8, item 8).
 
 mod lanes;
-mod libm4;
 mod plan;
 mod single;
 mod taps;
@@ -40,7 +39,7 @@ use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
-use plan::anisotropic_plans;
+use plan::{anisotropic_plans, isotropic_lambdas};
 use single::filter_level1;
 use taps::{
     Bounds, LaneLevels, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane,
@@ -259,40 +258,36 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     let bounds = Bounds::of::<T>(s);
     let coordinates = |start: usize| coordinates4(uv, start);
     match lods {
-        Lods::Uniform(lod) => uniform_lod_batch(s, t, uv, lod, out, bounds),
-        Lods::PerSample(lod) => {
-            // Runs of one LOD (a constant-LOD draw, a row of equal depth) take
-            // the uniform loop; mixed stretches go four at a time, keeping the
-            // last plan (neighbouring chunks often share their LODs).
-            let mut cached: Option<([u32; 4], LanePlan)> = None;
+        Lods::Uniform(lod) => {
+            let choice = LevelChoice::new(s, s.clamp_lambda(lod), count);
+            uniform_choice_batch(s, t, uv, &choice, out, bounds);
+        }
+        Lods::PerSample(lod) => lod_runs(s, t, uv, lod, Lambdas::Unclamped, out, bounds),
+        Lods::Gradients(ddx, ddy) if s.anisotropy() == Anisotropy::Footprint && s.max_anisotropy() <= 1.0 => {
+            // Trilinear from derivatives (spec section 7: no plan at all):
+            // the LODs of a block, four at a time, then the explicit-LOD
+            // loop, runs of one level choice included.
+            const BLOCK: usize = 64;
+            let last = count.saturating_sub(1) as f32;
             let mut start = 0;
             while start < out.len() {
-                let first = lod.get(start).map_or(0, |l| l.to_bits());
-                let run = lod.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
-                if run >= UNIFORM_RUN {
-                    // In range: the caller checked that uv, lod and out have one length.
-                    let r = start..start + run;
-                    let run_uv = uv.get(r.clone()).unwrap_or(&[]);
-                    if let Some(results) = out.get_mut(r) {
-                        uniform_lod_batch(s, t, run_uv, f32::from_bits(first), results, bounds);
+                let end = (start + BLOCK).min(out.len());
+                let mut lambdas = [0.0f32; BLOCK];
+                for (k, chunk) in lambdas[..end - start].chunks_mut(4).enumerate() {
+                    let at = start + 4 * k;
+                    let four = isotropic_lambdas(
+                        s,
+                        lanes_of(ddx, at, [0.0; 2]),
+                        lanes_of(ddy, at, [0.0; 2]),
+                        t.width(),
+                        t.height(),
+                    );
+                    for (slot, lambda) in chunk.iter_mut().zip(four) {
+                        *slot = canonical_lambda(s, lambda, last);
                     }
-                    start += run;
-                    continue;
                 }
-                let end = (start + 4).min(out.len());
-                by_chunks::<T>(&mut out[start..end], bounds, |_| {
-                    let (us, vs) = coordinates(start);
-                    let lods = lanes_of(lod, start, 0.0);
-                    let bits = lods.map(f32::to_bits);
-                    let plan = match &cached {
-                        Some((last, plan)) if *last == bits => plan,
-                        _ => {
-                            let choices = lods.map(|l| LevelChoice::new(s, s.clamp_lambda(l), count));
-                            &cached.insert((bits, LanePlan::new(s, t, &choices))).1
-                        }
-                    };
-                    filter4(s, t, plan, us, vs)
-                });
+                let block_uv = uv.get(start..end).unwrap_or(&[]);
+                lod_runs(s, t, block_uv, &lambdas[..end - start], Lambdas::Clamped, &mut out[start..end], bounds);
                 start = end;
             }
         }
@@ -303,20 +298,89 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     }
 }
 
-/// Samples from a run this long with one LOD take the uniform loop.
-const UNIFORM_RUN: usize = 16;
+/// A clamped lambda with the same level choice as `lambda`, the same for
+/// every lambda of that choice where the choice ignores it (magnification,
+/// no mips, past the last level), so that such stretches form runs. A
+/// minified lambda stays above 0 (a one-level chain has `last == 0`).
+#[inline(always)]
+fn canonical_lambda(s: &Sampler, lambda: f32, last: f32) -> f32 {
+    if lambda <= 0.0 {
+        0.0
+    } else if !s.uses_mips() {
+        1.0
+    } else {
+        lambda.min(last.max(1.0))
+    }
+}
 
-/// The batch for one LOD shared by every sample: its level choice resolved
-/// once, the dispatch (border, filter) hoisted out of the loop.
-fn uniform_lod_batch<T: Texel, L: Layout>(
+/// Whether the LODs given to [`lod_runs`] still need the sampler's bias and clamps.
+#[derive(Clone, Copy, PartialEq)]
+enum Lambdas {
+    Unclamped,
+    Clamped,
+}
+
+/// Samples with a LOD each: runs of one LOD (a constant-LOD draw, a row of
+/// equal depth, a magnified stretch) take the uniform loop; mixed stretches
+/// go four at a time, keeping the last plan (neighbouring chunks often share
+/// their LODs). `uv`, `lods` and `out` have one length.
+fn lod_runs<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     uv: &[[f32; 2]],
-    lod: f32,
+    lods: &[f32],
+    kind: Lambdas,
     out: &mut [[f32; 4]],
     bounds: Bounds,
 ) {
-    let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), t.level_count()));
+    let count = t.level_count();
+    let choice = |lod: f32| {
+        let lambda = if kind == Lambdas::Clamped { lod } else { s.clamp_lambda(lod) };
+        LevelChoice::new(s, lambda, count)
+    };
+    let mut cached: Option<([u32; 4], LanePlan)> = None;
+    let mut start = 0;
+    while start < out.len() {
+        let first = lods.get(start).map_or(0, |l| l.to_bits());
+        let run = lods.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
+        if run >= UNIFORM_RUN {
+            let r = start..start + run;
+            let run_uv = uv.get(r.clone()).unwrap_or(&[]);
+            if let Some(results) = out.get_mut(r) {
+                uniform_choice_batch(s, t, run_uv, &choice(f32::from_bits(first)), results, bounds);
+            }
+            start += run;
+            continue;
+        }
+        let end = (start + 4).min(out.len());
+        by_chunks::<T>(&mut out[start..end], bounds, |_| {
+            let (us, vs) = coordinates4(uv, start);
+            let four = lanes_of(lods, start, 0.0);
+            let bits = four.map(f32::to_bits);
+            let plan = match &cached {
+                Some((last, plan)) if *last == bits => plan,
+                _ => &cached.insert((bits, LanePlan::new(s, t, &four.map(choice)))).1,
+            };
+            filter4(s, t, plan, us, vs)
+        });
+        start = end;
+    }
+}
+
+/// Samples from a run this long with one LOD take the uniform loop.
+const UNIFORM_RUN: usize = 16;
+
+/// The batch for one level choice shared by every sample: the dispatch
+/// (border, filter) hoisted out of the loop.
+fn uniform_choice_batch<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]],
+    choice: &LevelChoice,
+    out: &mut [[f32; 4]],
+    bounds: Bounds,
+) {
+    let plan = LanePlan::uniform(s, t, choice);
     let batch = match (plan.border.is_some(), plan.all_nearest) {
         (false, false) => uniform_batch::<T, L, false, false>,
         (false, true) => uniform_batch::<T, L, false, true>,
@@ -432,7 +496,16 @@ fn grad4<T: Texel, L: Layout>(
     if plans.iter().all(|p| p.taps <= 1) {
         return filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
     }
-    tap_stream4(s, t, ua, va, &plans, &choices)
+    tap_stream4(s, t, ua, va, &plans, TapLevels::PerSample(&choices))
+}
+
+/// The level choices of the samples whose taps [`tap_stream4`] packs.
+#[derive(Clone, Copy)]
+enum TapLevels<'a> {
+    /// A choice per sample: each call's lane plan from its lanes' samples.
+    PerSample(&'a [LevelChoice; 4]),
+    /// One choice for all (a quad): one lane plan for every call.
+    Shared(&'a LanePlan),
 }
 
 /// Four samples' taps (spec section 7; an isotropic sample is its one tap)
@@ -445,15 +518,20 @@ fn tap_stream4<T: Texel, L: Layout>(
     u: [f32; 4],
     v: [f32; 4],
     plans: &[AnisotropicPlan; 4],
-    choices: &[LevelChoice; 4],
+    levels: TapLevels<'_>,
 ) -> Raw4 {
     let mut sums = [[0.0f32; 4]; 4];
     // The taps waiting for a call: (sample, u, v); unused lanes repeat the last.
     let mut lanes = [(0usize, 0.0f32, 0.0f32); 4];
     let mut filled = 0;
     let flush = |lanes: &[(usize, f32, f32); 4], filled: usize, sums: &mut [[f32; 4]; 4]| {
-        let plan = LanePlan::new(s, t, &lanes.map(|(k, _, _)| choices[k & 3]));
-        let raw = filter4(s, t, &plan, f32x4::from(lanes.map(|l| l.1)), f32x4::from(lanes.map(|l| l.2)));
+        let (us, vs) = (f32x4::from(lanes.map(|l| l.1)), f32x4::from(lanes.map(|l| l.2)));
+        let raw = match levels {
+            TapLevels::PerSample(choices) => {
+                filter4(s, t, &LanePlan::new(s, t, &lanes.map(|(k, _, _)| choices[k & 3])), us, vs)
+            }
+            TapLevels::Shared(plan) => filter4(s, t, plan, us, vs),
+        };
         let raw = raw.map(|c| c.to_array());
         for (lane, &(k, _, _)) in lanes.iter().enumerate().take(filled) {
             for c in 0..4 {
@@ -489,13 +567,72 @@ fn tap_stream4<T: Texel, L: Layout>(
     raw
 }
 
-/// A 2x2 pixel quad (top-left, top-right, bottom-left, bottom-right), with
-/// `ddx`, `ddy` taken from the quad's coordinates as a GPU does (coarse: one
-/// pair for the quad).
+/// The coarse derivatives of a 2x2 quad (top-left, top-right, bottom-left,
+/// bottom-right), as GPUs take them (spec section 5): `ddx` = top-right minus
+/// top-left, `ddy` = bottom-left minus top-left, shared by the four pixels.
+#[inline(always)]
+fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
+    ([uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]], [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]])
+}
+
+/// `Sampler::sample_quad`: one plan for the quad's coarse derivatives.
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
-    let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
-    let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
-    let u = f32x4::from(uv.map(|p| p[0]));
-    let v = f32x4::from(uv.map(|p| p[1]));
-    finish4::<T>(grad4(s, t, u, v, [ddx; 4], [ddy; 4]), Bounds::of::<T>(s)).map(|sample| sample.to_array())
+    let (ddx, ddy) = quad_derivatives(&uv);
+    let plan = if s.anisotropy() == Anisotropy::Ewa { None } else { Some(plan_for(s, t, ddx, ddy)) };
+    quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref())
+}
+
+/// `Sampler::sample_quad_batch`: the plans of four quads at once (one per
+/// quad, lane-wise), then each quad at its plan. `out` is as long as `quads`.
+pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    quads: &[[[f32; 2]; 4]],
+    out: &mut [[[f32; 4]; 4]],
+) {
+    let (w, h, count) = (t.width(), t.height(), t.level_count());
+    let ewa = s.anisotropy() == Anisotropy::Ewa;
+    let isotropic = s.max_anisotropy() <= 1.0;
+    for (group, results) in quads.chunks(4).zip(out.chunks_mut(4)) {
+        let derivatives =
+            [0, 1, 2, 3].map(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
+        let (ddx, ddy) = (derivatives.map(|d| d.0), derivatives.map(|d| d.1));
+        let plans = if ewa {
+            None
+        } else if isotropic {
+            let lambdas = isotropic_lambdas(s, ddx, ddy, w, h);
+            Some(lambdas.map(|lambda| AnisotropicPlan { taps: 1, lambda, major: [0.0; 2] }))
+        } else {
+            Some(anisotropic_plans(s, ddx, ddy, w, h, count))
+        };
+        for (k, (quad, result)) in group.iter().zip(results.iter_mut()).enumerate() {
+            let k = k & 3;
+            *result = quad_with_plan(s, t, quad, ddx[k], ddy[k], plans.as_ref().map(|p| &p[k]));
+        }
+    }
+}
+
+/// A quad's four pixels at one plan (`None`: EWA, which plans per pixel
+/// with the quad's derivatives).
+#[inline]
+fn quad_with_plan<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]; 4],
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+    plan: Option<&AnisotropicPlan>,
+) -> [[f32; 4]; 4] {
+    let Some(plan) = plan else {
+        return uv.map(|p| ewa1(s, t, p[0], p[1], ddx, ddy));
+    };
+    let choice = LevelChoice::new(s, plan.lambda, t.level_count());
+    let lanes = LanePlan::uniform(s, t, &choice);
+    let (ua, va) = (uv.map(|p| p[0]), uv.map(|p| p[1]));
+    let raw = if plan.taps <= 1 {
+        filter4(s, t, &lanes, f32x4::from(ua), f32x4::from(va))
+    } else {
+        tap_stream4(s, t, ua, va, &[*plan; 4], TapLevels::Shared(&lanes))
+    };
+    finish4::<T>(raw, Bounds::of::<T>(s)).map(|sample| sample.to_array())
 }

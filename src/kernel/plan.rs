@@ -1,21 +1,35 @@
-//! The anisotropic plans of four samples at once (spec sections 5 and 7):
-//! lane for lane what `lod::anisotropic_plan` computes, with `libm4`'s
-//! `hypotf` and `log2f`, so the tap counts, LODs and axes are the
-//! reference's. Scalar, the plan was most of a derivative sample's cost: a
-//! chain of divisions, square roots and a logarithm per sample.
+//! The LODs and anisotropic plans of four samples at once (spec sections 5
+//! and 7): `lod_math`'s arithmetic on four lanes, the same operations as
+//! the scalar instance `lod.rs` runs, so tap counts, LODs and axes are the
+//! reference's bit for bit.
 
-use super::libm4::{hypotf4, log2f4};
-use crate::lod::{AnisotropicPlan, TAP_COUNT_SLACK};
+use crate::lod::{AnisotropicPlan, plan_of_lanes};
+use crate::lod_math::{self, Plan};
 use crate::sampler::Sampler;
-use bytemuck::cast;
-use wide::{f32x4, i32x4};
+use wide::f32x4;
 
-/// `Sampler::clamp_lambda` per lane.
+/// The squared footprint lengths of four samples (`rho_x^2`, `rho_y^2`).
 #[inline(always)]
-fn clamp_lambda4(s: &Sampler, lambda: f32x4) -> f32x4 {
-    let lambda = lambda.is_nan().select(f32x4::splat(f32::INFINITY), lambda);
-    // No NaN is left (the bias and the range are finite).
-    (lambda + f32x4::splat(s.lod_bias())).fast_max(f32x4::splat(s.min_lod())).fast_min(f32x4::splat(s.max_lod()))
+fn squared_lengths4(ddx: [[f32; 2]; 4], ddy: [[f32; 2]; 4], width: u32, height: u32) -> (f32x4, f32x4) {
+    let (w, h) = (f32x4::splat(width as f32), f32x4::splat(height as f32));
+    let axis = |d: [[f32; 2]; 4], c: usize| f32x4::from(d.map(|v| v[c]));
+    (
+        lod_math::squared_length(axis(ddx, 0), axis(ddx, 1), w, h),
+        lod_math::squared_length(axis(ddy, 0), axis(ddy, 1), w, h),
+    )
+}
+
+/// `lod::isotropic_lambda` of four samples' derivatives (clamped).
+#[inline]
+pub(crate) fn isotropic_lambdas(
+    s: &Sampler,
+    ddx: [[f32; 2]; 4],
+    ddy: [[f32; 2]; 4],
+    width: u32,
+    height: u32,
+) -> [f32; 4] {
+    let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
+    lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2).to_array()
 }
 
 /// `lod::anisotropic_plan` for four samples: lane `k` from `ddx[k]`, `ddy[k]`.
@@ -28,48 +42,20 @@ pub(crate) fn anisotropic_plans(
     height: u32,
     levels: usize,
 ) -> [AnisotropicPlan; 4] {
-    let (w, h) = (f32x4::splat(width as f32), f32x4::splat(height as f32));
-    let axis = |d: [[f32; 2]; 4], c: usize| f32x4::from(d.map(|v| v[c]));
-    let rho_x = hypotf4(axis(ddx, 0) * w, axis(ddx, 1) * h);
-    let rho_y = hypotf4(axis(ddy, 0) * w, axis(ddy, 1) * h);
-    let x_major = rho_x.simd_ge(rho_y);
-    let (p_max, p_min) = (x_major.select(rho_x, rho_y), x_major.select(rho_y, rho_x));
-    let finite = rho_x.is_finite() & rho_y.is_finite();
-    let max_aniso = f32x4::splat(s.max_anisotropy());
-    // The lanes where p_min is 0 (the quotient inf or NaN) are replaced.
-    let ratio = (p_max / p_min).fast_min(max_aniso);
-    let eta = p_max.simd_eq(f32x4::ZERO).select(f32x4::ONE, p_min.simd_eq(f32x4::ZERO).select(max_aniso, ratio));
-    // ceil(eta - eta * slack), for values in (0, 16]: truncate, then step up.
-    let lowered = eta - eta * f32x4::splat(TAP_COUNT_SLACK);
-    let truncated = lowered.fast_trunc_int();
-    let went_down: i32x4 = cast(truncated.round_float().simd_lt(lowered));
-    let taps = truncated - went_down; // the mask is -1 where truncation went down
-    let single = taps.simd_le(i32x4::ONE);
-    let eta = cast::<_, f32x4>(single).select(f32x4::ONE, eta);
-    let rho = p_max / eta;
-    let lambda = clamp_lambda4(s, rho.is_finite().select(log2f4(rho), f32x4::splat(f32::INFINITY)));
-    let last_level = f32x4::splat(levels.saturating_sub(1) as f32);
-    // Every tap would read the last level: one tap (as `anisotropic_plan`).
-    let at_last: i32x4 = cast(lambda.simd_ge(last_level));
-    let taps = if s.uses_mips() { at_last.select(i32x4::ONE, taps) } else { taps };
-    let taps = taps.max(i32x4::ONE).min(i32x4::splat(16));
-    // NaN or infinite footprints: one tap at the coarsest allowed level.
-    let coarsest = clamp_lambda4(s, f32x4::splat(f32::INFINITY));
-    let (finite, x_major): (i32x4, i32x4) = (cast(finite), cast(x_major));
-    let (taps, lambda) =
-        (finite.select(taps, i32x4::ONE).to_array(), cast::<_, f32x4>(finite).select(lambda, coarsest));
-    let (lambda, finite, x_major) = (lambda.to_array(), finite.to_array(), x_major.to_array());
+    let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
+    let last_level = levels.saturating_sub(1) as f32;
+    let plans = lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2);
+    let (taps, lambda) = (plans.taps.to_array(), plans.lambda.to_array());
+    let (x_major, finite) = (plans.x_major.to_array(), plans.finite.to_array());
     [0, 1, 2, 3].map(|k: usize| {
         let k = k & 3;
-        let major = if finite[k] == 0 {
-            [0.0, 0.0]
-        } else if x_major[k] != 0 {
-            ddx[k]
-        } else {
-            ddy[k]
+        let lane = Plan::<f32> {
+            taps: taps[k],
+            lambda: lambda[k],
+            x_major: x_major[k].to_bits() != 0,
+            finite: finite[k].to_bits() != 0,
         };
-        // 1 <= taps <= 16: the cast is exact.
-        AnisotropicPlan { taps: taps[k] as u32, lambda: lambda[k], major }
+        plan_of_lanes(&lane, ddx[k], ddy[k])
     })
 }
 

@@ -109,7 +109,7 @@ pub fn ewa<T: Texel, L: Layout>(
         minor = [minor[0] * scale, minor[1] * scale];
         minor_len *= scale;
     }
-    let lambda = sampler.clamp_lambda(libm::log2f(minor_len));
+    let lambda = sampler.clamp_lambda(crate::lod::log2(minor_len));
     if lambda <= 0.0 {
         // Magnification: the mag filter on level 0, as for every filter.
         return super::sample_at_lambda(sampler, texture, u, v, lambda);
