@@ -1,7 +1,11 @@
 //! A fixed sampling workload for instruction counting:
 //! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
 //! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
-//! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear). Running it for two
+//! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear), or of
+//! 80 rows of the ground-plane pattern from row 40 with derivatives (trilinear-grad:
+//! `sample_grad_batch`; trilinear-lod: `sample_lod_batch` at the LODs the derivatives
+//! give; trilinear-quad-batch, trilinear-quad-single: the same pixels as 2x2 quads,
+//! per pixel). Running it for two
 //! N and dividing the difference by the difference of N gives instructions per
 //! sample without the set-up (`scripts/instruction-counts` does exactly that).
 
@@ -30,7 +34,9 @@ fn main() {
     let clamp = Wrap::ClampToEdge;
     let sampler = match filter.as_str() {
         "nearest" => Sampler::NEAREST,
-        "trilinear" => Sampler::TRILINEAR,
+        "trilinear" | "trilinear-grad" | "trilinear-lod" | "trilinear-quad-batch" | "trilinear-quad-single" => {
+            Sampler::TRILINEAR
+        }
         "aniso16" => Sampler::anisotropic(16.0),
         _ => Sampler::BILINEAR,
     }
@@ -44,11 +50,53 @@ fn main() {
         u.push((0.5 + (cos * dx - sin * dy) * scale).rem_euclid(1.0));
         v.push((0.5 + (sin * dx + cos * dy) * scale).rem_euclid(1.0));
     }
-    let lod = vec![1.5f32; POOL];
+    let mut lod = vec![1.5f32; POOL];
+    let (mut ddx, mut ddy) = (vec![[0.0f32; 2]; POOL], vec![[0.0f32; 2]; POOL]);
+    let ground = filter.starts_with("trilinear-");
+    if ground {
+        // The benchmarks' ground plane: camera 1 unit up, horizon 24 rows above the screen.
+        let (horizon, focal, repeat) = (-24.0f32, 512.0f32, 0.125f32);
+        for i in 0..POOL {
+            let (x, y) = ((i % 1024) as f32 + 0.5, (40 + i / 1024) as f32 + 0.5);
+            let below = y - horizon;
+            let side = x - 512.0;
+            u[i] = side / below * repeat;
+            v[i] = focal / below * repeat;
+            ddx[i] = [repeat / below, 0.0];
+            ddy[i] = [-side / (below * below) * repeat, -focal / (below * below) * repeat];
+            lod[i] =
+                mipfilter::lod::isotropic_lambda(&sampler, mipfilter::lod::Footprint::new(ddx[i], ddy[i], SIZE, SIZE));
+        }
+    }
     let uv: Vec<[f32; 2]> = u.iter().zip(&v).map(|(&u, &v)| [u, v]).collect();
+    // Quads of two rows each: quad k of row pair p covers pixels 2k, 2k + 1 of rows 2p, 2p + 1.
+    let quads: Vec<[[f32; 2]; 4]> = (0..POOL / 4)
+        .map(|q| {
+            let (pair, k) = (q / 512, q % 512);
+            let at = |dx: usize, dy: usize| uv[(2 * pair + dy) * 1024 + 2 * k + dx];
+            [at(0, 0), at(1, 0), at(0, 1), at(1, 1)]
+        })
+        .collect();
+    let mut quad_out = vec![[[0.0f32; 4]; 4]; POOL / 4];
     let mut out = vec![[0.0f32; 4]; POOL];
     let n = n.min(POOL);
     let mut checksum = 0.0f32;
+    if filter.starts_with("trilinear-quad") {
+        // Per pixel: n pixels are n / 4 quads, in runs of one quad row (512 quads).
+        for start in (0..n / 4).step_by(512) {
+            let r = start..(start + 512).min(n / 4);
+            if filter == "trilinear-quad-single" {
+                for k in r.clone() {
+                    quad_out[k] = sampler.sample_quad(&texture, quads[k]);
+                }
+            } else {
+                sampler.sample_quad_batch(&texture, &quads[r.clone()], &mut quad_out[r.clone()]).unwrap();
+            }
+            checksum += quad_out[r].iter().map(|q| q[0][0]).sum::<f32>();
+        }
+        println!("{filter} {n} samples, checksum {checksum}");
+        return;
+    }
     for start in (0..n).step_by(1024) {
         let r = start..(start + 1024).min(n);
         if filter == "bilinear-single" {
@@ -66,7 +114,16 @@ fn main() {
             continue;
         }
         match filter.as_str() {
-            "trilinear" => sampler.sample_lod_batch(&texture, &uv[r.clone()], &lod[r.clone()], &mut out[r.clone()]),
+            "trilinear" | "trilinear-lod" => {
+                sampler.sample_lod_batch(&texture, &uv[r.clone()], &lod[r.clone()], &mut out[r.clone()])
+            }
+            "trilinear-grad" => sampler.sample_grad_batch(
+                &texture,
+                &uv[r.clone()],
+                &ddx[r.clone()],
+                &ddy[r.clone()],
+                &mut out[r.clone()],
+            ),
             _ => sampler.sample_batch(&texture, &uv[r.clone()], &mut out[r.clone()]),
         }
         .unwrap();

@@ -129,6 +129,48 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
             })
         });
     }
+    // The same pixels at an explicit per-sample LOD: the LODs the
+    // derivatives give, computed outside the timing.
+    let trilinear_lods: Vec<f32> = (0..ground.len())
+        .map(|i| {
+            lod::isotropic_lambda(&Sampler::TRILINEAR, lod::Footprint::new(ground.ddx[i], ground.ddy[i], SIZE, SIZE))
+        })
+        .collect();
+    g.bench_function("trilinear-lod-batch", |b| {
+        b.iter(|| {
+            rows(&ground_uv, &mut out, |uv, r, o| {
+                Sampler::TRILINEAR.sample_lod_batch(&texture, uv, &trilinear_lods[r], o).unwrap()
+            })
+        })
+    });
+    g.bench_function("trilinear-grad-reference", |b| {
+        let s = Sampler::TRILINEAR;
+        b.iter(|| {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = reference::sample_grad(&s, &texture, ground.u[i], ground.v[i], ground.ddx[i], ground.ddy[i]);
+            }
+        })
+    });
+    let quads = quads_of(&ground);
+    let mut quad_out = vec![[[0.0f32; 4]; 4]; quads.len()];
+    for (name, sampler) in
+        [("trilinear-quad-batch", Sampler::TRILINEAR), ("aniso16-quad-batch", Sampler::anisotropic(16.0))]
+    {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                for (row, results) in quads.chunks(SCREEN / 2).zip(quad_out.chunks_mut(SCREEN / 2)) {
+                    sampler.sample_quad_batch(&texture, row, results).unwrap();
+                }
+            })
+        });
+    }
+    g.bench_function("trilinear-quad-single", |b| {
+        b.iter(|| {
+            for (quad, result) in quads.iter().zip(quad_out.iter_mut()) {
+                *result = Sampler::TRILINEAR.sample_quad(&texture, *quad);
+            }
+        })
+    });
     g.bench_function("ewa16-grad-single", |b| {
         let ewa = Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa);
         b.iter(|| {
@@ -147,6 +189,31 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     });
     g.finish();
 
+    let grazing = Pattern::grazing(SIZE);
+    let grazing_uv = grazing.uv();
+    let grazing_quads = quads_of(&grazing);
+    let mut g = group(c, "rgba8-grazing", grazing.len());
+    for (name, sampler) in
+        [("trilinear-grad-batch", Sampler::TRILINEAR), ("aniso16-grad-batch", Sampler::anisotropic(16.0))]
+    {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                rows(&grazing_uv, &mut out, |uv, r, o| {
+                    sampler.sample_grad_batch(&texture, uv, &grazing.ddx[r.clone()], &grazing.ddy[r], o).unwrap()
+                })
+            })
+        });
+    }
+    g.bench_function("aniso16-quad-batch", |b| {
+        let s = Sampler::anisotropic(16.0);
+        b.iter(|| {
+            for (row, results) in grazing_quads.chunks(SCREEN / 2).zip(quad_out.chunks_mut(SCREEN / 2)) {
+                s.sample_quad_batch(&texture, row, results).unwrap();
+            }
+        })
+    });
+    g.finish();
+
     let magnified = Pattern::magnified(SIZE);
 
     let magnified_uv = magnified.uv();
@@ -158,7 +225,18 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
     });
     g.finish();
-    stats(&ground);
+    stats(&ground, "ground-plane");
+    stats(&grazing, "grazing");
+}
+
+/// The pattern's pixels as 2x2 quads (top-left, top-right, bottom-left,
+/// bottom-right), quad rows in screen order.
+fn quads_of(p: &Pattern) -> Vec<[[f32; 2]; 4]> {
+    let at = |x: usize, y: usize| [p.u[y * SCREEN + x], p.v[y * SCREEN + x]];
+    (0..SCREEN / 2)
+        .flat_map(|qy| (0..SCREEN / 2).map(move |qx| (2 * qx, 2 * qy)))
+        .map(|(x, y)| [at(x, y), at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)])
+        .collect()
 }
 
 fn bench_r8(c: &mut criterion::Criterion) {
@@ -189,19 +267,19 @@ fn bench_r8(c: &mut criterion::Criterion) {
     g.finish();
 }
 
-/// Mean anisotropic taps per sample on the ground plane, written beside
-/// criterion's results for the report.
-fn stats(ground: &Pattern) {
+/// Mean 16x anisotropic taps per sample of a pattern, written beside
+/// criterion's results for the report (`mipfilter-NAME-taps.txt`).
+fn stats(pattern: &Pattern, name: &str) {
     let s = Sampler::anisotropic(16.0);
     let levels = level_count(SIZE, SIZE);
-    let taps: u64 = (0..ground.len())
-        .map(|i| u64::from(lod::anisotropic_plan(&s, ground.ddx[i], ground.ddy[i], SIZE, SIZE, levels).taps))
+    let taps: u64 = (0..pattern.len())
+        .map(|i| u64::from(lod::anisotropic_plan(&s, pattern.ddx[i], pattern.ddy[i], SIZE, SIZE, levels).taps))
         .sum();
-    let mean = taps as f64 / ground.len() as f64;
+    let mean = taps as f64 / pattern.len() as f64;
     let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".into()))
         .join("criterion");
     if std::fs::create_dir_all(&dir).is_ok() {
-        let _ = std::fs::write(dir.join("mipfilter-ground-plane-taps.txt"), format!("{mean:.3}\n"));
+        let _ = std::fs::write(dir.join(format!("mipfilter-{name}-taps.txt")), format!("{mean:.3}\n"));
     }
 }
 

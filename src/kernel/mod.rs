@@ -33,13 +33,13 @@ mod single;
 mod taps;
 
 use crate::layout::Layout;
-use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
+use crate::lod::{AnisotropicPlan, Footprint, LevelChoice, anisotropic_plan, isotropic_lambda, tap_fraction};
 use crate::reference;
 use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::LevelLanes;
-use plan::{anisotropic_plans, isotropic_lambdas};
+use plan::{anisotropic_plans, derivatives4, isotropic_lambdas};
 use single::filter_level1;
 use taps::{
     Bounds, LaneLevels, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane,
@@ -71,9 +71,15 @@ pub(crate) fn sample_lod<T: Texel, L: Layout>(
     finish::<T>(filter1(s, t, &choice, u, v), Bounds::of::<T>(s))
 }
 
-/// The anisotropic plan of derivatives on `t`.
+/// The anisotropic plan of derivatives on `t`; with `max_anisotropy == 1`
+/// just the isotropic lambda (spec section 7: the plan it would make is one
+/// tap at that lambda).
 #[inline]
 fn plan_for<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, ddx: [f32; 2], ddy: [f32; 2]) -> AnisotropicPlan {
+    if s.max_anisotropy() <= 1.0 {
+        let lambda = isotropic_lambda(s, Footprint::new(ddx, ddy, t.width(), t.height()));
+        return AnisotropicPlan { taps: 1, lambda, major: [0.0; 2] };
+    }
     anisotropic_plan(s, ddx, ddy, t.width(), t.height(), t.level_count())
 }
 
@@ -162,6 +168,53 @@ impl LanePlan {
     }
 }
 
+/// What of a lane plan does not depend on the blend weights: the levels,
+/// the filters, and which lanes blend.
+#[derive(Clone, Copy, PartialEq)]
+struct LaneKey {
+    levels: [usize; 4],
+    nearest: [bool; 4],
+    blends: [bool; 4],
+}
+
+impl LaneKey {
+    #[inline(always)]
+    fn of(choices: &[LevelChoice; 4]) -> Self {
+        LaneKey {
+            levels: choices.map(|c| c.level),
+            nearest: choices.map(|c| c.filter == Filter::Nearest),
+            blends: choices.map(|c| c.next_weight != 0.0),
+        }
+    }
+}
+
+/// The lane plan last built, reused (with new weights) while the choices
+/// read the same levels with the same filters: neighbouring chunks and
+/// quads mostly do, trilinear ones with other weights.
+#[derive(Default)]
+struct LanePlanCache(Option<(LaneKey, LanePlan)>);
+
+impl LanePlanCache {
+    #[inline]
+    fn plan<T: Texel, L: Layout>(
+        &mut self,
+        s: &Sampler,
+        t: &Texture<'_, T, L>,
+        choices: &[LevelChoice; 4],
+    ) -> &LanePlan {
+        let key = LaneKey::of(choices);
+        if matches!(&self.0, Some((cached, _)) if *cached != key) {
+            self.0 = None;
+        }
+        let reused = self.0.is_some();
+        let (_, plan) = self.0.get_or_insert_with(|| (key, LanePlan::new(s, t, choices)));
+        if reused && let Some((_, weights)) = &mut plan.second {
+            *weights = f32x4::from(choices.map(|c| c.next_weight));
+        }
+        plan
+    }
+}
+
 /// Four samples following a lane plan, raw units: nearest or bilinear on the
 /// first level of each, blended with the next where its weight is non-zero.
 #[inline]
@@ -226,9 +279,10 @@ pub(crate) enum Lods<'a> {
     Gradients(&'a [[f32; 2]], &'a [[f32; 2]]),
 }
 
-/// The coordinates of samples `start..start + 4` as lanes (`u`, `v`).
+/// Elements `start..start + 4` of a slice of pairs (coordinates `[u, v]`,
+/// derivatives `[du, dv]`) as two lanes, the last repeated past the end.
 #[inline(always)]
-fn coordinates4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
+fn pairs4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
     // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then four unpacks.
     let [first, second]: [f32x4; 2] = bytemuck::cast(lanes_of(uv, start, [0.0; 2]));
     let (low, high) = (first.unpack_lo(second), first.unpack_hi(second)); // [u0 u2 v0 v2], [u1 u3 v1 v3]
@@ -256,7 +310,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
 ) {
     let count = t.level_count();
     let bounds = Bounds::of::<T>(s);
-    let coordinates = |start: usize| coordinates4(uv, start);
+    let coordinates = |start: usize| pairs4(uv, start);
     match lods {
         Lods::Uniform(lod) => {
             let choice = LevelChoice::new(s, s.clamp_lambda(lod), count);
@@ -275,16 +329,9 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                 let mut lambdas = [0.0f32; BLOCK];
                 for (k, chunk) in lambdas[..end - start].chunks_mut(4).enumerate() {
                     let at = start + 4 * k;
-                    let four = isotropic_lambdas(
-                        s,
-                        lanes_of(ddx, at, [0.0; 2]),
-                        lanes_of(ddy, at, [0.0; 2]),
-                        t.width(),
-                        t.height(),
-                    );
-                    for (slot, lambda) in chunk.iter_mut().zip(four) {
-                        *slot = canonical_lambda(s, lambda, last);
-                    }
+                    let four = isotropic_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height());
+                    let four = canonical_lambdas(s, four, last).to_array();
+                    chunk.copy_from_slice(&four[..chunk.len()]);
                 }
                 let block_uv = uv.get(start..end).unwrap_or(&[]);
                 lod_runs(s, t, block_uv, &lambdas[..end - start], Lambdas::Clamped, &mut out[start..end], bounds);
@@ -298,19 +345,14 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     }
 }
 
-/// A clamped lambda with the same level choice as `lambda`, the same for
-/// every lambda of that choice where the choice ignores it (magnification,
-/// no mips, past the last level), so that such stretches form runs. A
+/// Clamped lambdas with the same level choices as `lambdas`, the same for
+/// every lambda of a choice that ignores it (magnification: 0; no mips: 1;
+/// past the last level: the last), so that such stretches form runs. A
 /// minified lambda stays above 0 (a one-level chain has `last == 0`).
 #[inline(always)]
-fn canonical_lambda(s: &Sampler, lambda: f32, last: f32) -> f32 {
-    if lambda <= 0.0 {
-        0.0
-    } else if !s.uses_mips() {
-        1.0
-    } else {
-        lambda.min(last.max(1.0))
-    }
+fn canonical_lambdas(s: &Sampler, lambdas: f32x4, last: f32) -> f32x4 {
+    let minified = if s.uses_mips() { lambdas.fast_min(f32x4::splat(last.max(1.0))) } else { f32x4::ONE };
+    lambdas.simd_le(f32x4::ZERO).select(f32x4::ZERO, minified)
 }
 
 /// Whether the LODs given to [`lod_runs`] still need the sampler's bias and clamps.
@@ -338,7 +380,7 @@ fn lod_runs<T: Texel, L: Layout>(
         let lambda = if kind == Lambdas::Clamped { lod } else { s.clamp_lambda(lod) };
         LevelChoice::new(s, lambda, count)
     };
-    let mut cached: Option<([u32; 4], LanePlan)> = None;
+    let mut cache = LanePlanCache::default();
     let mut start = 0;
     while start < out.len() {
         let first = lods.get(start).map_or(0, |l| l.to_bits());
@@ -354,13 +396,12 @@ fn lod_runs<T: Texel, L: Layout>(
         }
         let end = (start + 4).min(out.len());
         by_chunks::<T>(&mut out[start..end], bounds, |_| {
-            let (us, vs) = coordinates4(uv, start);
+            let (us, vs) = pairs4(uv, start);
             let four = lanes_of(lods, start, 0.0);
-            let bits = four.map(f32::to_bits);
-            let plan = match &cached {
-                Some((last, plan)) if *last == bits => plan,
-                _ => &cached.insert((bits, LanePlan::new(s, t, &four.map(choice)))).1,
-            };
+            // One LOD for the four (a quad's pixels): one choice.
+            let shared = four[1..].iter().all(|l| l.to_bits() == four[0].to_bits());
+            let choices = if shared { [choice(four[0]); 4] } else { four.map(choice) };
+            let plan = cache.plan(s, t, &choices);
             filter4(s, t, plan, us, vs)
         });
         start = end;
@@ -408,7 +449,7 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
         // Point sampling blends nothing: texels go straight out, no
         // channel-major detour.
         for (chunk, results) in out.chunks_mut(4).enumerate() {
-            let (us, vs) = coordinates4(uv, chunk * 4);
+            let (us, vs) = pairs4(uv, chunk * 4);
             let samples = nearest4_by_sample::<T, L, BORDER>(s, &first, &plan.first, us, vs, plan.border);
             for (slot, raw) in results.iter_mut().zip(samples) {
                 *slot = finish::<T>(raw, bounds);
@@ -421,7 +462,7 @@ fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     };
     let second = plan.second.map(|(levels, weights)| (source(&levels), levels, weights));
     by_chunks::<T>(out, bounds, |start| {
-        let (us, vs) = coordinates4(uv, start);
+        let (us, vs) = pairs4(uv, start);
         let near = level(&first, &plan.first, us, vs);
         match &second {
             None => near,
@@ -579,7 +620,7 @@ fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
     let (ddx, ddy) = quad_derivatives(&uv);
     let plan = if s.anisotropy() == Anisotropy::Ewa { None } else { Some(plan_for(s, t, ddx, ddy)) };
-    quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref())
+    quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), &mut LanePlanCache::default())
 }
 
 /// `Sampler::sample_quad_batch`: the plans of four quads at once (one per
@@ -593,21 +634,39 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
     let (w, h, count) = (t.width(), t.height(), t.level_count());
     let ewa = s.anisotropy() == Anisotropy::Ewa;
     let isotropic = s.max_anisotropy() <= 1.0;
+    if isotropic && !ewa {
+        // Trilinear quads: one LOD per quad (four quads a lane step),
+        // repeated for its pixels, and the pixels (four per quad, in quad
+        // order) through the explicit-LOD loop, runs of one choice included.
+        const QUADS: usize = 16;
+        let last = count.saturating_sub(1) as f32;
+        let bounds = Bounds::of::<T>(s);
+        for (block, results) in quads.chunks(QUADS).zip(out.chunks_mut(QUADS)) {
+            let mut lambdas = [0.0f32; 4 * QUADS];
+            for (group, slots) in block.chunks(4).zip(lambdas.chunks_mut(16)) {
+                let derivatives =
+                    [0, 1, 2, 3].map(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
+                let (ddx, ddy) = (derivatives4(derivatives.map(|d| d.0)), derivatives4(derivatives.map(|d| d.1)));
+                let four = canonical_lambdas(s, isotropic_lambdas(s, ddx, ddy, w, h), last).to_array();
+                for (pixels, lambda) in slots.chunks_mut(4).zip(four) {
+                    pixels.fill(lambda);
+                }
+            }
+            let pixels = 4 * block.len();
+            let flat_out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(results);
+            lod_runs(s, t, bytemuck::cast_slice(block), &lambdas[..pixels], Lambdas::Clamped, flat_out, bounds);
+        }
+        return;
+    }
+    let mut cache = LanePlanCache::default();
     for (group, results) in quads.chunks(4).zip(out.chunks_mut(4)) {
         let derivatives =
             [0, 1, 2, 3].map(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
         let (ddx, ddy) = (derivatives.map(|d| d.0), derivatives.map(|d| d.1));
-        let plans = if ewa {
-            None
-        } else if isotropic {
-            let lambdas = isotropic_lambdas(s, ddx, ddy, w, h);
-            Some(lambdas.map(|lambda| AnisotropicPlan { taps: 1, lambda, major: [0.0; 2] }))
-        } else {
-            Some(anisotropic_plans(s, ddx, ddy, w, h, count))
-        };
+        let plans = (!ewa).then(|| anisotropic_plans(s, ddx, ddy, w, h, count));
         for (k, (quad, result)) in group.iter().zip(results.iter_mut()).enumerate() {
             let k = k & 3;
-            *result = quad_with_plan(s, t, quad, ddx[k], ddy[k], plans.as_ref().map(|p| &p[k]));
+            *result = quad_with_plan(s, t, quad, ddx[k], ddy[k], plans.as_ref().map(|p| &p[k]), &mut cache);
         }
     }
 }
@@ -622,17 +681,18 @@ fn quad_with_plan<T: Texel, L: Layout>(
     ddx: [f32; 2],
     ddy: [f32; 2],
     plan: Option<&AnisotropicPlan>,
+    cache: &mut LanePlanCache,
 ) -> [[f32; 4]; 4] {
     let Some(plan) = plan else {
         return uv.map(|p| ewa1(s, t, p[0], p[1], ddx, ddy));
     };
     let choice = LevelChoice::new(s, plan.lambda, t.level_count());
-    let lanes = LanePlan::uniform(s, t, &choice);
+    let lanes = cache.plan(s, t, &[choice; 4]);
     let (ua, va) = (uv.map(|p| p[0]), uv.map(|p| p[1]));
     let raw = if plan.taps <= 1 {
-        filter4(s, t, &lanes, f32x4::from(ua), f32x4::from(va))
+        filter4(s, t, lanes, f32x4::from(ua), f32x4::from(va))
     } else {
-        tap_stream4(s, t, ua, va, &[*plan; 4], TapLevels::Shared(&lanes))
+        tap_stream4(s, t, ua, va, &[*plan; 4], TapLevels::Shared(lanes))
     };
     finish4::<T>(raw, Bounds::of::<T>(s)).map(|sample| sample.to_array())
 }

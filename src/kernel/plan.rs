@@ -8,28 +8,27 @@ use crate::lod_math::{self, Plan};
 use crate::sampler::Sampler;
 use wide::f32x4;
 
+/// Four derivative vectors as lanes: `(du, dv)`.
+pub(crate) type Derivatives4 = (f32x4, f32x4);
+
+/// Four derivative vectors given as pairs, as lanes.
+#[inline(always)]
+pub(crate) fn derivatives4(d: [[f32; 2]; 4]) -> Derivatives4 {
+    (f32x4::from(d.map(|v| v[0])), f32x4::from(d.map(|v| v[1])))
+}
+
 /// The squared footprint lengths of four samples (`rho_x^2`, `rho_y^2`).
 #[inline(always)]
-fn squared_lengths4(ddx: [[f32; 2]; 4], ddy: [[f32; 2]; 4], width: u32, height: u32) -> (f32x4, f32x4) {
+fn squared_lengths4(ddx: Derivatives4, ddy: Derivatives4, width: u32, height: u32) -> (f32x4, f32x4) {
     let (w, h) = (f32x4::splat(width as f32), f32x4::splat(height as f32));
-    let axis = |d: [[f32; 2]; 4], c: usize| f32x4::from(d.map(|v| v[c]));
-    (
-        lod_math::squared_length(axis(ddx, 0), axis(ddx, 1), w, h),
-        lod_math::squared_length(axis(ddy, 0), axis(ddy, 1), w, h),
-    )
+    (lod_math::squared_length(ddx.0, ddx.1, w, h), lod_math::squared_length(ddy.0, ddy.1, w, h))
 }
 
 /// `lod::isotropic_lambda` of four samples' derivatives (clamped).
-#[inline]
-pub(crate) fn isotropic_lambdas(
-    s: &Sampler,
-    ddx: [[f32; 2]; 4],
-    ddy: [[f32; 2]; 4],
-    width: u32,
-    height: u32,
-) -> [f32; 4] {
+#[inline(always)]
+pub(crate) fn isotropic_lambdas(s: &Sampler, ddx: Derivatives4, ddy: Derivatives4, width: u32, height: u32) -> f32x4 {
     let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
-    lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2).to_array()
+    lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2)
 }
 
 /// `lod::anisotropic_plan` for four samples: lane `k` from `ddx[k]`, `ddy[k]`.
@@ -42,7 +41,7 @@ pub(crate) fn anisotropic_plans(
     height: u32,
     levels: usize,
 ) -> [AnisotropicPlan; 4] {
-    let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
+    let (rho_x2, rho_y2) = squared_lengths4(derivatives4(ddx), derivatives4(ddy), width, height);
     let last_level = levels.saturating_sub(1) as f32;
     let plans = lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2);
     let (taps, lambda) = (plans.taps.to_array(), plans.lambda.to_array());

@@ -100,6 +100,26 @@ impl Pattern {
         })
     }
 
+    /// A plane seen at a grazing angle, its horizon at the top edge of the
+    /// screen, the texture stretched 16x along the view direction: the far
+    /// half of the screen has footprints 16x anisotropic or more (16 taps,
+    /// from the coarsest levels down to level 0), the near half 8x to 16x,
+    /// slightly magnified at the bottom.
+    pub fn grazing(_texture: u32) -> Self {
+        let horizon = -0.5f32;
+        let focal = SCREEN as f32 / 2.0;
+        let (across, along) = (0.5f32, 8.0f32); // texture repeats per world unit
+        Self::from_fn("grazing", |x, y| {
+            let below = y - horizon;
+            let depth = focal / below;
+            let side = x - SCREEN as f32 / 2.0;
+            let uv = [side / below * across, depth * along];
+            let ddx = [across / below, 0.0];
+            let ddy = [-side / (below * below) * across, -focal / (below * below) * along];
+            (uv, ddx, ddy)
+        })
+    }
+
     /// [`Pattern::ground_plane`] with the camera turned 30 degrees about the
     /// vertical: the same footprints, but screen rows no longer run along
     /// texture rows (the axis-aligned plane is the one view where they do).
