@@ -40,8 +40,7 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn sample(&self, texture: &impl AsTexture, u: f32, v: f32) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        self.sample_lod(texture, u, v, 0.0)
+        texture.with_texture(|texture| self.sample_lod(texture, u, v, 0.0))
     }
 
     /// The textbook `(u, v, d)` query: filter at LOD `lod` (bias and clamps apply;
@@ -59,8 +58,7 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn sample_lod(&self, texture: &impl AsTexture, u: f32, v: f32, lod: f32) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        crate::kernel::sample_lod(self, texture, u, v, lod)
+        texture.with_texture(|texture| crate::kernel::sample_lod(self, texture, u, v, lod))
     }
 
     /// Filter with the LOD, and anisotropy, from screen-space derivatives
@@ -77,8 +75,7 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn sample_grad(&self, texture: &impl AsTexture, u: f32, v: f32, ddx: [f32; 2], ddy: [f32; 2]) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        crate::kernel::sample_grad(self, texture, u, v, ddx, ddy)
+        texture.with_texture(|texture| crate::kernel::sample_grad(self, texture, u, v, ddx, ddy))
     }
 
     /// [`Sampler::sample`] at level-0 texel-space `(x, y)`: texel `(i, j)`'s
@@ -94,8 +91,7 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn sample_texel(&self, texture: &impl AsTexture, x: f32, y: f32) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        self.sample_texel_lod(texture, x, y, 0.0)
+        texture.with_texture(|texture| self.sample_texel_lod(texture, x, y, 0.0))
     }
 
     /// [`Sampler::sample_lod`] at level-0 texel-space `(x, y)`.
@@ -110,10 +106,11 @@ impl Sampler {
     #[inline]
     #[must_use]
     pub fn sample_texel_lod(&self, texture: &impl AsTexture, x: f32, y: f32, lod: f32) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        let u = texel_to_normalised(x, texture.width());
-        let v = texel_to_normalised(y, texture.height());
-        self.sample_lod(texture, u, v, lod)
+        texture.with_texture(|texture| {
+            let u = texel_to_normalised(x, texture.width());
+            let v = texel_to_normalised(y, texture.height());
+            self.sample_lod(texture, u, v, lod)
+        })
     }
 
     /// [`Sampler::sample_grad`] at level-0 texel-space `(x, y)`, derivatives in
@@ -137,11 +134,12 @@ impl Sampler {
         ddx: [f32; 2],
         ddy: [f32; 2],
     ) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        let (w, h) = (texture.width() as f32, texture.height() as f32);
-        let u = texel_to_normalised(x, texture.width());
-        let v = texel_to_normalised(y, texture.height());
-        self.sample_grad(texture, u, v, [ddx[0] / w, ddx[1] / h], [ddy[0] / w, ddy[1] / h])
+        texture.with_texture(|texture| {
+            let (w, h) = (texture.width() as f32, texture.height() as f32);
+            let u = texel_to_normalised(x, texture.width());
+            let v = texel_to_normalised(y, texture.height());
+            self.sample_grad(texture, u, v, [ddx[0] / w, ddx[1] / h], [ddy[0] / w, ddy[1] / h])
+        })
     }
 
     /// [`Sampler::sample`] for many samples: `out[k]` gets the sample at
@@ -187,10 +185,11 @@ impl Sampler {
         lod: f32,
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
-        let texture = &texture.as_texture();
-        check_batch(uv.len(), &[], out.len())?;
-        crate::kernel::sample_batch(self, texture, uv, Lods::Uniform(lod), &mut out[..uv.len()]);
-        Ok(())
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[], out.len())?;
+            crate::kernel::sample_batch(self, texture, uv, Lods::Uniform(lod), &mut out[..uv.len()]);
+            Ok(())
+        })
     }
 
     /// [`Sampler::sample_lod`] for many samples, one LOD each.
@@ -211,10 +210,11 @@ impl Sampler {
         lod: &[f32],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
-        let texture = &texture.as_texture();
-        check_batch(uv.len(), &[lod.len()], out.len())?;
-        crate::kernel::sample_batch(self, texture, uv, Lods::PerSample(lod), &mut out[..uv.len()]);
-        Ok(())
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[lod.len()], out.len())?;
+            crate::kernel::sample_batch(self, texture, uv, Lods::PerSample(lod), &mut out[..uv.len()]);
+            Ok(())
+        })
     }
 
     /// [`Sampler::sample_grad`] for many samples, derivatives each.
@@ -237,10 +237,11 @@ impl Sampler {
         ddy: &[[f32; 2]],
         out: &mut [[f32; 4]],
     ) -> Result<(), Error> {
-        let texture = &texture.as_texture();
-        check_batch(uv.len(), &[ddx.len(), ddy.len()], out.len())?;
-        crate::kernel::sample_batch(self, texture, uv, Lods::Gradients(ddx, ddy), &mut out[..uv.len()]);
-        Ok(())
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[ddx.len(), ddy.len()], out.len())?;
+            crate::kernel::sample_batch(self, texture, uv, Lods::Gradients(ddx, ddy), &mut out[..uv.len()]);
+            Ok(())
+        })
     }
 
     /// A 2x2 pixel quad, `uv` in the order top-left, top-right, bottom-left,
@@ -259,8 +260,7 @@ impl Sampler {
     /// ```
     #[must_use]
     pub fn sample_quad(&self, texture: &impl AsTexture, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
-        let texture = &texture.as_texture();
-        crate::kernel::sample_quad(self, texture, uv)
+        texture.with_texture(|texture| crate::kernel::sample_quad(self, texture, uv))
     }
 
     /// [`Sampler::sample_quad`] for many quads: `out[k]` gets the four pixels
@@ -285,10 +285,11 @@ impl Sampler {
         quads: &[[[f32; 2]; 4]],
         out: &mut [[[f32; 4]; 4]],
     ) -> Result<(), Error> {
-        let texture = &texture.as_texture();
-        check_batch(quads.len(), &[], out.len())?;
-        crate::kernel::sample_quad_batch(self, texture, quads, &mut out[..quads.len()]);
-        Ok(())
+        texture.with_texture(|texture| {
+            check_batch(quads.len(), &[], out.len())?;
+            crate::kernel::sample_quad_batch(self, texture, quads, &mut out[..quads.len()]);
+            Ok(())
+        })
     }
 
     /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
@@ -303,7 +304,6 @@ impl Sampler {
     /// ```
     #[must_use]
     pub fn reference_lod(&self, texture: &impl AsTexture, u: f32, v: f32, lod: f32) -> [f32; 4] {
-        let texture = &texture.as_texture();
-        reference::sample_lod(self, texture, u, v, lod)
+        texture.with_texture(|texture| reference::sample_lod(self, texture, u, v, lod))
     }
 }

@@ -87,6 +87,15 @@ pub trait AsTexture: sealed::Sealed {
     type Layout: Layout;
     /// The borrowed view that sampling reads.
     fn as_texture(&self) -> Texture<'_, Self::Texel, Self::Layout>;
+
+    /// `f` of the borrowed view, without copying it where `self` is one
+    /// (the sampling entry points go through this: a view holds the whole
+    /// chain geometry, a few hundred bytes).
+    #[doc(hidden)]
+    #[inline(always)]
+    fn with_texture<R>(&self, f: impl FnOnce(&Texture<'_, Self::Texel, Self::Layout>) -> R) -> R {
+        f(&self.as_texture())
+    }
 }
 
 pub(crate) mod sealed {
@@ -102,6 +111,10 @@ impl<T: Texel, L: Layout> AsTexture for Texture<'_, T, L> {
     #[inline(always)]
     fn as_texture(&self) -> Texture<'_, T, L> {
         *self
+    }
+    #[inline(always)]
+    fn with_texture<R>(&self, f: impl FnOnce(&Texture<'_, T, L>) -> R) -> R {
+        f(self)
     }
 }
 

@@ -66,6 +66,19 @@ pub(crate) struct Axis4 {
 }
 
 impl Axis4 {
+    /// Every lane `size` texels: splats, no per-lane conversions.
+    #[inline(always)]
+    fn splat(size: u32) -> Self {
+        // Level sizes are at most 2^16: exact as i32 and f32.
+        let size_f = size as f32;
+        Axis4 {
+            size: i32x4::splat(size as i32),
+            size_f: f32x4::splat(size_f),
+            last_f: f32x4::splat(size_f - 1.0),
+            inv_size: f32x4::splat(1.0 / size_f),
+        }
+    }
+
     #[inline(always)]
     fn new(sizes: [u32; 4]) -> Self {
         // Level sizes are at most 2^16: exact as i32 and f32.
@@ -197,7 +210,15 @@ impl LevelLanes {
     #[inline(always)]
     pub(crate) fn splat(geometry: &Geometry, index: usize) -> Self {
         let level = geometry.level_clamped(index);
-        Self::new([level; 4], true)
+        LevelLanes {
+            columns: Axis4::splat(level.width),
+            rows: Axis4::splat(level.height),
+            pitch: i32x4::splat(level.pitch as i32),
+            offset: [level.offset; 4],
+            row_major: i32x4::splat(-i32::from(level.row_major)),
+            any_row_major: level.row_major,
+            shared: true,
+        }
     }
 
     /// Lane `k` reads level `indices[k]` of `geometry` (each clamped).

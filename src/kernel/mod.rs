@@ -139,6 +139,9 @@ struct LanePlan {
 impl LanePlan {
     #[inline]
     fn new<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, choices: &[LevelChoice; 4]) -> Self {
+        if choices[1..].iter().all(|c| c == &choices[0]) {
+            return Self::uniform(s, t, &choices[0]);
+        }
         let geometry = t.geometry();
         let [c0, c1, c2, c3] = choices;
         let nearest = [c0, c1, c2, c3].map(|c| c.filter == Filter::Nearest);
@@ -161,10 +164,21 @@ impl LanePlan {
         }
     }
 
-    /// Every lane at one level choice.
+    /// Every lane at one level choice (what [`LanePlan::new`] builds when
+    /// its four choices are one), from splats: a quad pays this per four
+    /// pixels.
     #[inline]
     fn uniform<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, choice: &LevelChoice) -> Self {
-        Self::new(s, t, &[*choice; 4])
+        let geometry = t.geometry();
+        let nearest = choice.filter == Filter::Nearest;
+        let blend = choice.next_weight != 0.0;
+        LanePlan {
+            first: LevelLanes::splat(geometry, choice.level),
+            second: blend.then(|| (LevelLanes::splat(geometry, choice.level + 1), f32x4::splat(choice.next_weight))),
+            all_nearest: nearest,
+            nearest_lanes: if nearest { f32x4::splat(f32::from_bits(!0)) } else { f32x4::ZERO },
+            border: border_of::<T>(s),
+        }
     }
 }
 
@@ -620,7 +634,7 @@ fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
     let (ddx, ddy) = quad_derivatives(&uv);
     let plan = if s.anisotropy() == Anisotropy::Ewa { None } else { Some(plan_for(s, t, ddx, ddy)) };
-    quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), &mut LanePlanCache::default())
+    quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), None)
 }
 
 /// `Sampler::sample_quad_batch`: the plans of four quads at once (one per
@@ -666,13 +680,13 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
         let plans = (!ewa).then(|| anisotropic_plans(s, ddx, ddy, w, h, count));
         for (k, (quad, result)) in group.iter().zip(results.iter_mut()).enumerate() {
             let k = k & 3;
-            *result = quad_with_plan(s, t, quad, ddx[k], ddy[k], plans.as_ref().map(|p| &p[k]), &mut cache);
+            *result = quad_with_plan(s, t, quad, ddx[k], ddy[k], plans.as_ref().map(|p| &p[k]), Some(&mut cache));
         }
     }
 }
 
 /// A quad's four pixels at one plan (`None`: EWA, which plans per pixel
-/// with the quad's derivatives).
+/// with the quad's derivatives), the lane plan from `cache` if given.
 #[inline]
 fn quad_with_plan<T: Texel, L: Layout>(
     s: &Sampler,
@@ -681,13 +695,20 @@ fn quad_with_plan<T: Texel, L: Layout>(
     ddx: [f32; 2],
     ddy: [f32; 2],
     plan: Option<&AnisotropicPlan>,
-    cache: &mut LanePlanCache,
+    cache: Option<&mut LanePlanCache>,
 ) -> [[f32; 4]; 4] {
     let Some(plan) = plan else {
         return uv.map(|p| ewa1(s, t, p[0], p[1], ddx, ddy));
     };
     let choice = LevelChoice::new(s, plan.lambda, t.level_count());
-    let lanes = cache.plan(s, t, &[choice; 4]);
+    let fresh;
+    let lanes = match cache {
+        Some(cache) => cache.plan(s, t, &[choice; 4]),
+        None => {
+            fresh = LanePlan::uniform(s, t, &choice);
+            &fresh
+        }
+    };
     let (ua, va) = (uv.map(|p| p[0]), uv.map(|p| p[1]));
     let raw = if plan.taps <= 1 {
         filter4(s, t, lanes, f32x4::from(ua), f32x4::from(va))
