@@ -66,6 +66,9 @@
 //! | NaN or infinite derivative | the coarsest allowed level, one tap |
 //! | zero, tiny or subnormal derivatives | magnification: the mag filter on level 0 |
 //! | huge finite derivatives (a footprint larger than the texture) | the coarsest level, one tap (never N taps of the 1x1 level) |
+//! | a quad with a NaN or infinite corner | its coarse derivatives (top-right and bottom-left minus top-left) decide: NaN ones read the coarsest allowed level for all four pixels; a NaN pixel reads at (0, 0) |
+//! | a degenerate quad (four equal points) | zero derivatives: magnification for all four pixels |
+//! | an enormous quad (derivatives whose squares overflow) | the coarsest level, one tap, for all four pixels |
 //! | a footprint more anisotropic than `max_anisotropy` | `max_anisotropy` taps, LOD `log2(P_max / max_anisotropy)` |
 //! | NaN sampler settings | the defaults: bias 0, `max_anisotropy` 1, LOD range `[0, MAX_LOD]`, border channel 0 |
 //! | out-of-range sampler settings | clamped: anisotropy to [1, 16], bias and LODs to ±`MAX_LOD`, border to ±`MAX_BORDER`; `max_lod < min_lod` is raised to `min_lod` |

@@ -153,8 +153,9 @@ impl LodFloat for f32x4 {
 /// `[0, 1)` is `t * g(t)`, `g(t) = G[0] + G[1] t + ... + G[4] t^4` (a
 /// minimax fit; `G[0] + ... + G[4] = 0`, so the approximation is 1 at
 /// `t = 1`, where the next exponent takes over). Written as `t + t g(t)`,
-/// the evaluated function is monotone over every mantissa (checked
-/// exhaustively by the tests); a plain Horner form of `log2(1 + t)` is not.
+/// `g` in Estrin's order, the evaluated function is monotone over every
+/// mantissa (checked exhaustively by the tests); a plain Horner form of
+/// `log2(1 + t)` is not.
 const G: [f32; 5] = [1.441_917_1 - 1.0, -0.709_096_4, 0.415_605_88, -0.193_575_52, 0.045_148_98];
 
 /// The crate's `log2` (spec section 5): exact at every power of two,
@@ -170,7 +171,12 @@ pub(crate) fn log2<F: LodFloat>(x: F) -> F {
     let (exponent, mantissa) = scaled.exponent_and_mantissa();
     let exponent = F::select(tiny, exponent - F::splat(23.0), exponent);
     let t = mantissa - F::splat(1.0);
-    let g = F::splat(G[0]) + t * (F::splat(G[1]) + t * (F::splat(G[2]) + t * (F::splat(G[3]) + t * F::splat(G[4]))));
+    // Estrin's order (pairs, then t^2): a shorter dependency chain than
+    // Horner's, which matters where one LOD gates a whole quad.
+    let t2 = t * t;
+    let low = F::splat(G[0]) + F::splat(G[1]) * t;
+    let high = (F::splat(G[2]) + F::splat(G[3]) * t) + t2 * F::splat(G[4]);
+    let g = low + t2 * high;
     let approximation = exponent + (t + t * g);
     let special = F::select(x.eq(zero), F::splat(f32::NEG_INFINITY), F::splat(f32::INFINITY));
     let invalid = x.is_nan() | x.lt(zero);

@@ -174,6 +174,89 @@ fn huge_derivatives_take_one_tap_of_the_coarsest_level() {
     assert_eq!(s.sample_grad(&t, 0.3, 0.3, [1.0e30, 0.0], [0.0, 1.0e20]), [7.5, 0.0, 0.0, 1.0]);
 }
 
+/// The samplers the quad rows check: trilinear, 16x anisotropic, EWA.
+fn quad_samplers() -> [Sampler; 3] {
+    [Sampler::TRILINEAR, Sampler::anisotropic(16.0), Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa)]
+}
+
+/// `sample_quad` and a quad batch (the quad between two good ones) give,
+/// per pixel, `sample_grad` with the quad's coarse derivatives: finite,
+/// inside the texels' hull.
+fn quad_is_defined(t: &Texture<'_, R32F, Tiled>, s: &Sampler, quad: [[f32; 2]; 4], what: &str) -> [[f32; 4]; 4] {
+    let ddx = [quad[1][0] - quad[0][0], quad[1][1] - quad[0][1]];
+    let ddy = [quad[2][0] - quad[0][0], quad[2][1] - quad[0][1]];
+    let single = s.sample_quad(t, quad);
+    let good = [[0.1, 0.1], [0.12, 0.1], [0.1, 0.12], [0.12, 0.12]];
+    let mut batch = [[[f32::NAN; 4]; 4]; 3];
+    s.sample_quad_batch(t, &[good, quad, good], &mut batch).unwrap();
+    assert_eq!(batch[1], single, "{what}: batch");
+    assert_eq!(batch[0], s.sample_quad(t, good), "{what}: the quad before");
+    let hull = hull(t, s);
+    for k in 0..4 {
+        let want = s.sample_grad(t, quad[k][0], quad[k][1], ddx, ddy);
+        assert_close(single[k], want, 1e-5, what);
+        assert_in_hull(single[k], &hull, what);
+    }
+    single
+}
+
+#[test]
+fn a_quad_with_a_nan_corner_reads_the_coarsest_level() {
+    let mut owned = texture_4x4();
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for s in quad_samplers() {
+        let coarsest = s.sample_lod(&t, 0.0, 0.0, f32::INFINITY);
+        // A NaN in the top-right (or bottom-left) corner makes ddx (ddy) NaN;
+        // the NaN pixel itself reads at (0, 0).
+        let quad = [[0.3, 0.3], [f32::NAN, 0.3], [0.3, 0.35], [0.35, 0.35]];
+        let got = quad_is_defined(&t, &s, quad, "NaN top-right corner");
+        assert!(got.iter().all(|p| *p == coarsest), "{got:?}");
+        // A NaN bottom-right corner is not in the coarse derivatives: only
+        // that pixel is odd (it reads at (0, 0)).
+        let quad = [[0.3, 0.3], [0.31, 0.3], [0.3, 0.31], [f32::NAN, f32::NAN]];
+        quad_is_defined(&t, &s, quad, "NaN bottom-right corner");
+    }
+}
+
+#[test]
+fn a_degenerate_quad_of_four_equal_points_magnifies() {
+    let mut owned = texture_4x4();
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for s in quad_samplers() {
+        let p = [0.3, 0.3];
+        let got = quad_is_defined(&t, &s, [p; 4], "four equal points");
+        // Zero derivatives: lambda = -inf, the mag filter on level 0, every pixel alike.
+        let magnified = s.sample_lod(&t, 0.3, 0.3, -1.0);
+        assert!(got.iter().all(|q| *q == magnified), "{got:?} vs {magnified:?}");
+    }
+}
+
+#[test]
+fn an_enormous_quad_takes_one_tap_of_the_coarsest_level() {
+    let mut owned = texture_4x4();
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for s in quad_samplers() {
+        let quad = [[-3.0e30, -1.0e30], [3.0e30, -1.0e30], [-3.0e30, 2.0e30], [3.0e30, 2.0e30]];
+        let got = quad_is_defined(&t, &s, quad, "enormous quad");
+        // The coarsest level is the 1x1 mean (7.5), whatever the coordinates.
+        assert!(got.iter().all(|q| q[0] == 7.5), "{got:?}");
+    }
+}
+
+#[test]
+fn subnormal_and_huge_derivative_quads_are_defined() {
+    let mut owned = texture_4x4();
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for s in quad_samplers() {
+        let tiny = f32::from_bits(5);
+        quad_is_defined(&t, &s, [[0.3, 0.3], [0.3 + tiny, 0.3], [0.3, 0.3 + tiny], [0.3, 0.3]], "subnormal");
+        let quad = [[0.3, 0.3], [1.0e19, 0.3], [0.3, 0.3], [0.3, 0.3]];
+        quad_is_defined(&t, &s, quad, "square of a derivative overflows");
+        let quad = [[0.3, 0.3], [0.3, 0.3], [0.3, 0.3], [f32::INFINITY, 0.3]];
+        quad_is_defined(&t, &s, quad, "an infinite pixel outside the coarse derivatives");
+    }
+}
+
 #[test]
 fn footprints_beyond_max_anisotropy_take_max_anisotropy_taps() {
     let s = Sampler::anisotropic(4.0);

@@ -214,3 +214,64 @@ fn border_colours_outside_unit_range_reach_8bit_results() {
         }
     }
 }
+
+/// A long quad batch over a perspective plane (magnified near the bottom,
+/// minified and anisotropic near the horizon, so it has runs of one level
+/// choice and mixed stretches): every pixel equals `sample_grad` with its
+/// quad's coarse derivatives (the reference, within 1e-5), and the batch
+/// equals `sample_quad` one quad at a time, for every filter.
+#[test]
+fn a_long_quad_batch_over_a_plane_equals_the_reference() {
+    let samplers = [
+        Sampler::TRILINEAR,
+        Sampler::BILINEAR,
+        Sampler::NEAREST.with_mip_mode(MipMode::Nearest),
+        Sampler::anisotropic(16.0),
+        Sampler::anisotropic(4.0).with_lod_bias(0.5),
+        Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa),
+        Sampler::TRILINEAR.with_wrap(Wrap::ClampToBorder, Wrap::MirroredRepeat).with_border([1.0, 0.0, 0.5, 1.0]),
+    ];
+    let (screen, size) = (48usize, 64u32);
+    let at = |x: usize, y: usize| {
+        let below = y as f32 + 2.5;
+        [(x as f32 - 24.0) / below * 0.5, 24.0 / below * 0.25]
+    };
+    let quads: Vec<[[f32; 2]; 4]> = (0..screen / 2)
+        .flat_map(|qy| (0..screen / 2).map(move |qx| (2 * qx, 2 * qy)))
+        .map(|(x, y)| [at(x, y), at(x + 1, y), at(x, y + 1), at(x + 1, y + 1)])
+        .collect();
+    for tiled in [true, false] {
+        let mut owned = Owned::<Rgba8>::random::<Tiled>(size, size, 7);
+        let mut linear_owned = Owned::<Rgba8>::random::<Linear>(size, size, 7);
+        for s in samplers {
+            let mut by_batch = vec![[[f32::NAN; 4]; 4]; quads.len()];
+            let check = |by_batch: &[[[f32; 4]; 4]],
+                         single: &dyn Fn([[f32; 2]; 4]) -> [[f32; 4]; 4],
+                         reference: &dyn Fn(f32, f32, [f32; 2], [f32; 2]) -> [f32; 4]| {
+                for (quad, got) in quads.iter().zip(by_batch) {
+                    assert_eq!(*got, single(*quad), "{s:?}: batch vs sample_quad at {quad:?}");
+                    let (ddx, ddy) = coarse_derivatives(quad);
+                    for k in 0..4 {
+                        let want = reference(quad[k][0], quad[k][1], ddx, ddy);
+                        for c in 0..4 {
+                            assert!((got[k][c] - want[c]).abs() <= TOLERANCE, "{s:?}: {got:?} vs {want:?} at {quad:?}");
+                        }
+                    }
+                }
+            };
+            if tiled {
+                let t = owned.build::<Tiled>(BuildOptions::default());
+                s.sample_quad_batch(&t, &quads, &mut by_batch).unwrap();
+                check(&by_batch, &|q| s.sample_quad(&t, q), &|u, v, dx, dy| {
+                    reference::sample_grad(&s, &t, u, v, dx, dy)
+                });
+            } else {
+                let t = linear_owned.build::<Linear>(BuildOptions::default());
+                s.sample_quad_batch(&t, &quads, &mut by_batch).unwrap();
+                check(&by_batch, &|q| s.sample_quad(&t, q), &|u, v, dx, dy| {
+                    reference::sample_grad(&s, &t, u, v, dx, dy)
+                });
+            }
+        }
+    }
+}

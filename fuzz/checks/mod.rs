@@ -362,11 +362,25 @@ fn sample_with<T: UnitTexel, L: Layout>(
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
     }
-    for quad in queries.chunks_exact(4) {
-        let uv = [0, 1, 2, 3].map(|k| [quad[k].u, quad[k].v]);
+    // Quads of four consecutive queries (and one more of the queries
+    // rotated, so each query is also a quad's first pixel): one at a time,
+    // and all of them as one batch.
+    let quads: Vec<[[f32; 2]; 4]> = (0..queries.len())
+        .map(|i| [0, 1, 2, 3].map(|k| queries[(i + k) % queries.len()]).map(|q| [q.u, q.v]))
+        .collect();
+    let mut by_batch = vec![[[0.0f32; 4]; 4]; quads.len()];
+    sampler.sample_quad_batch(&texture, &quads, &mut by_batch).expect("lengths match");
+    for (i, uv) in quads.iter().enumerate() {
+        let uv = *uv;
         let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
         let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
         let got = sampler.sample_quad(&texture, uv);
+        assert!(
+            bytemuck::cast_slice::<_, u32>(&got) == bytemuck::cast_slice::<_, u32>(&by_batch[i]),
+            "sample_quad_batch {:?} vs sample_quad {got:?} at {uv:?}",
+            by_batch[i]
+        );
+        let quad = [0, 1, 2, 3].map(|k| queries[(i + k) % queries.len()]);
         for k in 0..4 {
             check(
                 got[k],

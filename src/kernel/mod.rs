@@ -704,6 +704,13 @@ fn quad_with_plan<T: Texel, L: Layout>(
     let fresh;
     let lanes = match cache {
         Some(cache) => cache.plan(s, t, &[choice; 4]),
+        None if plan.taps <= 1 => {
+            // One quad alone: the uniform loop's fixed filter and level
+            // source, for four pixels.
+            let mut out = [[0.0f32; 4]; 4];
+            uniform_choice_batch(s, t, uv, &choice, &mut out, Bounds::of::<T>(s));
+            return out;
+        }
         None => {
             fresh = LanePlan::uniform(s, t, &choice);
             &fresh
