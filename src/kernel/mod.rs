@@ -335,7 +335,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
             // Trilinear from derivatives (spec section 7: no plan at all):
             // the LODs of a block, four at a time, then the explicit-LOD
             // loop, runs of one level choice included.
-            const BLOCK: usize = 64;
+            const BLOCK: usize = 256;
             let last = count.saturating_sub(1) as f32;
             let mut start = 0;
             while start < out.len() {
@@ -345,7 +345,10 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                     let at = start + 4 * k;
                     let four = isotropic_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height());
                     let four = canonical_lambdas(s, four, last).to_array();
-                    chunk.copy_from_slice(&four[..chunk.len()]);
+                    match <&mut [f32; 4]>::try_from(&mut *chunk) {
+                        Ok(whole) => *whole = four,
+                        Err(_) => chunk.copy_from_slice(&four[..chunk.len()]),
+                    }
                 }
                 let block_uv = uv.get(start..end).unwrap_or(&[]);
                 lod_runs(s, t, block_uv, &lambdas[..end - start], Lambdas::Clamped, &mut out[start..end], bounds);
