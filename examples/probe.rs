@@ -3,7 +3,7 @@
 //! ```text
 //! cargo run --release --example probe -- --texture FILE.png [--filter nearest|bilinear|trilinear|aniso]
 //!     [--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb]
-//!     [--mips-from DIR] [--dump-mips DIR]
+//!     [--precision f32|gpu8] [--mips-from DIR] [--dump-mips DIR]
 //! ```
 //!
 //! Queries come on stdin, one a line: `u v` (LOD 0), `u v lod`, or
@@ -14,11 +14,14 @@
 //! Filters: `nearest` is nearest texel and nearest level; `bilinear` is
 //! bilinear on the nearest level; `trilinear` blends two levels; `aniso` is
 //! trilinear with up to `--max-aniso` (default 16) taps along the footprint.
+//! `--precision gpu8` filters as GPUs do for 8-bit textures (8-bit bilinear
+//! weights, integer blends, sRGB through a 12-bit table; spec section 7a);
+//! the default `f32` is the reference arithmetic.
 //! `--mips-from DIR` reads every level from `DIR/level0.png`, `level1.png`, ...
 //! instead of generating them; `--dump-mips DIR` writes the levels used there.
 
 use mipfilter::{
-    BuildOptions, Filter, Geometry, Layout, MipMode, Rgba8, Rgba8Srgb, Sampler, Texel, Texture, Tiled, Wrap,
+    BuildOptions, Filter, Geometry, Layout, MipMode, Precision, Rgba8, Rgba8Srgb, Sampler, Texel, Texture, Tiled, Wrap,
 };
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -30,12 +33,16 @@ struct Options {
     wrap: Wrap,
     max_aniso: f32,
     srgb: bool,
+    precision: Precision,
     mips_from: Option<PathBuf>,
     dump_mips: Option<PathBuf>,
 }
 
 const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|trilinear|aniso] \
-[--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--mips-from DIR] [--dump-mips DIR]";
+[--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--precision f32|gpu8] \
+[--mips-from DIR] [--dump-mips DIR]\n\
+  --precision gpu8: GPU precision (8-bit bilinear weights, integer blends, sRGB via a 12-bit table);\n\
+  the default f32 is the reference arithmetic.";
 
 fn parse_options() -> Result<Options, String> {
     let mut args = std::env::args().skip(1);
@@ -45,6 +52,7 @@ fn parse_options() -> Result<Options, String> {
         wrap: Wrap::Repeat,
         max_aniso: 16.0,
         srgb: false,
+        precision: Precision::F32,
         mips_from: None,
         dump_mips: None,
     };
@@ -74,6 +82,13 @@ fn parse_options() -> Result<Options, String> {
                 options.max_aniso = text.parse().map_err(|_| format!("--max-aniso: not a number: {text:?}"))?;
             }
             "--srgb" => options.srgb = true,
+            "--precision" => {
+                options.precision = match value()?.as_str() {
+                    "f32" => Precision::F32,
+                    "gpu8" => Precision::Gpu8,
+                    other => return Err(format!("unknown precision {other:?} (f32 or gpu8)")),
+                }
+            }
             "--mips-from" => options.mips_from = Some(PathBuf::from(value()?)),
             "--dump-mips" => options.dump_mips = Some(PathBuf::from(value()?)),
             "--help" | "-h" => return Err(USAGE.into()),
@@ -91,7 +106,7 @@ fn sampler(options: &Options) -> Sampler {
         "aniso" => Sampler::anisotropic(options.max_aniso),
         _ => Sampler::TRILINEAR,
     };
-    sampler.with_wrap(options.wrap, options.wrap)
+    sampler.with_wrap(options.wrap, options.wrap).with_precision(options.precision)
 }
 
 fn load_rgba(path: &Path) -> Result<image::RgbaImage, String> {

@@ -88,6 +88,7 @@ mod average;
 mod box_filter;
 mod build;
 mod error;
+mod gpu8;
 #[cfg(feature = "image")]
 mod image_interop;
 mod kernel;
@@ -112,7 +113,7 @@ pub use image_interop::ImageTexture;
 pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
-pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Sampler};
+pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Precision, Sampler};
 pub use texel::{R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;

@@ -54,6 +54,28 @@ pub enum Anisotropy {
     Ewa,
 }
 
+/// The arithmetic of the filters (spec section 7a).
+///
+/// ```
+/// use mipfilter::{Precision, Sampler};
+/// assert_eq!(Sampler::TRILINEAR.precision(), Precision::F32);
+/// let gpu = Sampler::TRILINEAR.with_precision(Precision::Gpu8);
+/// assert_eq!(gpu.precision(), Precision::Gpu8);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Precision {
+    /// `f32` weights and blends: the reference's arithmetic (the default).
+    #[default]
+    F32,
+    /// What GPUs compute for the 8-bit formats (`Rgba8`, `Rgba8Srgb`, `R8`):
+    /// bilinear weights and the trilinear blend weight quantised to 8 bits,
+    /// integer blending (sRGB colour decoded through a table to 12-bit
+    /// linear), the border clamped to `[0, 1]`. Within 1/255 of the `f32`
+    /// result per channel (plus the sRGB table's rounding). Other formats,
+    /// and EWA, ignore it.
+    Gpu8,
+}
+
 /// How to filter a texture: filters, mip mode, wrap per axis, border colour,
 /// anisotropy and LOD controls. Small and `Copy`; build one with the presets
 /// and the `with_*` methods, which sanitise every value (NaN settings become
@@ -79,6 +101,7 @@ pub struct Sampler {
     lod_bias: f32,
     min_lod: f32,
     max_lod: f32,
+    precision: Precision,
 }
 
 /// The largest LOD bias and |LOD clamp| accepted (Vulkan's `maxSamplerLodBias`
@@ -130,6 +153,7 @@ impl Sampler {
             lod_bias: 0.0,
             min_lod: 0.0,
             max_lod: MAX_LOD,
+            precision: Precision::F32,
         }
     }
 
@@ -224,6 +248,30 @@ impl Sampler {
     pub const fn with_anisotropy(mut self, anisotropy: Anisotropy) -> Self {
         self.anisotropy = anisotropy;
         self
+    }
+
+    /// Choose the filters' arithmetic ([`Precision::Gpu8`] is opt-in).
+    ///
+    /// ```
+    /// use mipfilter::{Precision, Sampler};
+    /// const GPU: Sampler = Sampler::BILINEAR.with_precision(Precision::Gpu8);
+    /// assert_eq!(GPU.precision(), Precision::Gpu8);
+    /// ```
+    #[must_use]
+    pub const fn with_precision(mut self, precision: Precision) -> Self {
+        self.precision = precision;
+        self
+    }
+
+    /// The filters' arithmetic.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::NEAREST.precision(), mipfilter::Precision::F32);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn precision(&self) -> Precision {
+        self.precision
     }
 
     /// Set the LOD bias, clamped to `±MAX_LOD` (NaN gives 0).

@@ -83,6 +83,25 @@ const fn build_encode_thresholds() -> [f32; 256] {
 /// ```
 pub static DECODE: [f32; 256] = build_decode_table();
 
+/// Linear value of each sRGB-encoded byte as a 12-bit code (`0..=4095`,
+/// rounded to nearest): the table of GPU precision (spec section 7a).
+///
+/// ```
+/// assert_eq!(mipfilter::srgb::DECODE_12[0], 0);
+/// assert_eq!(mipfilter::srgb::DECODE_12[255], 4095);
+/// assert_eq!(mipfilter::srgb::DECODE_12[188], 2060); // 0.50289 * 4095 = 2059.3...
+/// ```
+pub static DECODE_12: [u16; 256] = {
+    let mut table = [0u16; 256];
+    let mut i = 0;
+    while i < 256 {
+        // In [0, 4095.5): the cast truncates, so + 0.5 rounds to nearest.
+        table[i] = (decode_exact(i as f64 / 255.0) * 4095.0 + 0.5) as u16;
+        i += 1;
+    }
+    table
+};
+
 /// Decision thresholds of [`encode`], in linear light.
 pub static ENCODE_THRESHOLDS: [f32; 256] = ENCODE_THRESHOLDS_TABLE;
 

@@ -87,6 +87,19 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     #[doc(hidden)]
     const RAW_SCALE: [f32; 4] = [1.0; 4];
 
+    /// For GPU precision (spec section 7a): each channel's largest integer
+    /// code, `None` for formats without that path (they filter in `f32`).
+    #[doc(hidden)]
+    const GPU8_MAX: Option<[u32; 4]> = None;
+
+    /// For GPU precision: the texel's integer codes, linear in light, in the
+    /// ranges of [`Texel::GPU8_MAX`].
+    #[doc(hidden)]
+    #[inline]
+    fn gpu8_codes(self) -> [u32; 4] {
+        [0; 4]
+    }
+
     /// Whether every decoded value lies in `[0, 1]` (the 8-bit formats): the
     /// kernels then clamp results there, so rounding never leaves the range.
     #[doc(hidden)]
@@ -176,6 +189,11 @@ impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [INV_255; 4];
     const UNIT_RANGE: bool = true;
+    const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
+    #[inline]
+    fn gpu8_codes(self) -> [u32; 4] {
+        self.0.map(u32::from)
+    }
     #[inline]
     fn to_raw(self) -> [f32; 4] {
         bytes_to_lanes(self.0).to_array()
@@ -215,6 +233,13 @@ impl Texel for Rgba8Srgb {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [1.0, 1.0, 1.0, INV_255];
     const UNIT_RANGE: bool = true;
+    const GPU8_MAX: Option<[u32; 4]> = Some([4095, 4095, 4095, 255]);
+    #[inline]
+    fn gpu8_codes(self) -> [u32; 4] {
+        let [r, g, b, a] = self.0;
+        let linear = |c: u8| u32::from(srgb::DECODE_12[usize::from(c)]);
+        [linear(r), linear(g), linear(b), u32::from(a)]
+    }
     #[inline]
     fn to_raw(self) -> [f32; 4] {
         let [r, g, b, a] = self.0;
@@ -268,6 +293,12 @@ impl Texel for R8 {
     const CHANNELS: usize = 1;
     const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
     const UNIT_RANGE: bool = true;
+    const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
+    #[inline]
+    fn gpu8_codes(self) -> [u32; 4] {
+        // Vulkan's substitutes: green and blue 0, alpha 1.
+        [u32::from(self.0), 0, 0, 255]
+    }
     #[inline]
     fn to_raw(self) -> [f32; 4] {
         [f32::from(self.0), 0.0, 0.0, 1.0]

@@ -272,6 +272,13 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
         let scale = extreme.border().iter().fold(1.0f32, |m, b| m.max(b.abs()));
         sample_with(&texture, &extreme, input, w, h, 1e-5 * scale);
     }
+    // GPU precision on the 8-bit formats: within 1/255 of the reference
+    // (plus the sRGB table's 1/8190), the border clamped to [0, 1] as the
+    // mode stores it.
+    if T::GPU8_MAX.is_some() {
+        let gpu = sampler(input.border.map(|b| b.clamp(0.0, 1.0))).with_precision(Precision::Gpu8);
+        sample_with(&texture, &gpu, input, w, h, 1.0 / 255.0 + 1.0 / 8190.0 + 1e-6);
+    }
 }
 
 /// Border channels of the main sampling check lie within this of 0.

@@ -13,7 +13,17 @@
 //!   remainder per bilinear pair) and layout offsets lane-wise (`lanes`),
 //!   texels decoded and blended channel-major (`taps`). A batch whose samples
 //!   share one level choice (a uniform LOD, or a run of one LOD) runs one
-//!   loop with the filter, the border and the level fixed outside it;
+//!   loop with the filter, the border and the level fixed outside it; the
+//!   lane plan of a mixed chunk is kept while the next chunks read the same
+//!   levels with the same filters (only the blend weights change);
+//! * trilinear from derivatives (`max_anisotropy == 1`): no plan, the LODs
+//!   of a block four at a time, then the explicit-LOD loop above (runs
+//!   included: magnified stretches share one canonical LOD);
+//! * quads (spec section 5): one LOD per quad from its coarse derivatives;
+//!   a trilinear quad batch gives each pixel its quad's LOD and runs the
+//!   explicit-LOD loop over the pixels (a quad is one 4-lane chunk at one
+//!   level choice); anisotropic quads plan four quads at once and stream
+//!   each quad's taps at its one choice;
 //! * the anisotropic gather (spec section 7): for one sample, its `N` taps
 //!   four at a time (lanes = taps), so 16x costs four 4-wide trilinear
 //!   steps; in a derivative batch, the taps of four samples are packed four
@@ -32,6 +42,7 @@ mod plan;
 mod single;
 mod taps;
 
+use crate::gpu8;
 use crate::layout::Layout;
 use crate::lod::{AnisotropicPlan, Footprint, LevelChoice, anisotropic_plan, isotropic_lambda, tap_fraction};
 use crate::reference;
@@ -67,6 +78,9 @@ pub(crate) fn sample_lod<T: Texel, L: Layout>(
     v: f32,
     lod: f32,
 ) -> [f32; 4] {
+    if gpu8::applies::<T>(s) {
+        return gpu8::sample_lod(s, t, u, v, lod);
+    }
     let choice = LevelChoice::new(s, s.clamp_lambda(lod), t.level_count());
     finish::<T>(filter1(s, t, &choice, u, v), Bounds::of::<T>(s))
 }
@@ -95,6 +109,9 @@ pub(crate) fn sample_grad<T: Texel, L: Layout>(
 ) -> [f32; 4] {
     if s.anisotropy() == Anisotropy::Ewa {
         return ewa1(s, t, u, v, ddx, ddy);
+    }
+    if gpu8::applies_to_derivatives::<T>(s) {
+        return gpu8::sample_grad(s, t, u, v, ddx, ddy);
     }
     let plan = plan_for(s, t, ddx, ddy);
     let choice = LevelChoice::new(s, plan.lambda, t.level_count());
@@ -325,6 +342,24 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     let count = t.level_count();
     let bounds = Bounds::of::<T>(s);
     let coordinates = |start: usize| pairs4(uv, start);
+    let gpu8 = match lods {
+        Lods::Gradients(..) => gpu8::applies_to_derivatives::<T>(s),
+        _ => gpu8::applies::<T>(s),
+    };
+    if gpu8 {
+        // GPU precision: one sample at a time, RGBA in one register.
+        for (k, (slot, p)) in out.iter_mut().zip(uv).enumerate() {
+            *slot = match lods {
+                Lods::Uniform(lod) => gpu8::sample_lod(s, t, p[0], p[1], lod),
+                Lods::PerSample(lod) => gpu8::sample_lod(s, t, p[0], p[1], lod.get(k).copied().unwrap_or(0.0)),
+                Lods::Gradients(ddx, ddy) => {
+                    let d = |slice: &[[f32; 2]]| slice.get(k).copied().unwrap_or([0.0; 2]);
+                    gpu8::sample_grad(s, t, p[0], p[1], d(ddx), d(ddy))
+                }
+            };
+        }
+        return;
+    }
     match lods {
         Lods::Uniform(lod) => {
             let choice = LevelChoice::new(s, s.clamp_lambda(lod), count);
@@ -636,6 +671,9 @@ fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
 /// `Sampler::sample_quad`: one plan for the quad's coarse derivatives.
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
     let (ddx, ddy) = quad_derivatives(&uv);
+    if gpu8::applies_to_derivatives::<T>(s) {
+        return uv.map(|p| gpu8::sample_grad(s, t, p[0], p[1], ddx, ddy));
+    }
     let plan = if s.anisotropy() == Anisotropy::Ewa { None } else { Some(plan_for(s, t, ddx, ddy)) };
     quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), None)
 }
@@ -651,6 +689,12 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
     let (w, h, count) = (t.width(), t.height(), t.level_count());
     let ewa = s.anisotropy() == Anisotropy::Ewa;
     let isotropic = s.max_anisotropy() <= 1.0;
+    if gpu8::applies_to_derivatives::<T>(s) {
+        for (result, quad) in out.iter_mut().zip(quads) {
+            *result = sample_quad(s, t, *quad);
+        }
+        return;
+    }
     if isotropic && !ewa {
         // Trilinear quads: one LOD per quad (four quads a lane step),
         // repeated for its pixels, and the pixels (four per quad, in quad

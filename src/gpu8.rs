@@ -1,0 +1,174 @@
+//! GPU precision (spec section 7a), opt-in with [`Precision::Gpu8`] for the
+//! 8-bit formats: what a GPU's texture unit computes instead of `f32`.
+//!
+//! * A texel is its integer codes ([`Texel::gpu8_codes`]): the bytes of
+//!   `Rgba8` and `R8`; for `Rgba8Srgb`, colour through a table to 12-bit
+//!   linear (`srgb::DECODE_12`) and the alpha byte.
+//! * Bilinear weights are the texel-space fractions rounded to 8 bits
+//!   (`0..=256`, 256 = 1); the blend is integer, RGBA of one sample in one
+//!   register: `top = t00 (256 - a) + t10 a`, likewise `bottom`, then
+//!   `top (256 - b) + bottom b`, so a level's value is its codes times 2^16.
+//!   Nearest is the codes times 2^16.
+//! * Trilinear blends the two levels' values with the LOD fraction rounded
+//!   to 16 bits, in 64-bit integers, rounding once back to codes times
+//!   2^16; a choice that reads one level keeps its value. (Eight bits there
+//!   would add up to 1/512 to the bilinear weights' 1/256 and break the
+//!   1/255 bound below; the fraction is not a sub-texel weight.)
+//! * Anisotropic sums its `N` taps as integers and divides once, at the
+//!   end, with the conversion to `f32`: `value / (max_code * 2^16 * N)`.
+//! * The border colour is clamped to `[0, 1]` and rounded to the codes, as
+//!   a GPU stores it for a unorm format.
+//!
+//! Coordinates, wraps, LODs and plans are the reference's, so only the
+//! weights and the rounding differ. Rounding the bilinear weights moves each
+//! by at most 1/512, and the bilinear value (a lerp of lerps of values in
+//! `[0, 1]`) by at most `1/512 + 1/512 = 1/256`; the trilinear fraction adds
+//! at most 2^-17: within 1/255 of the `f32` result per channel (plus, for
+//! sRGB colour, the table's rounding, at most 1/8190). Every sum fits 32
+//! bits: codes are at most 4095, a level's value at most `4095 * 2^16`, and
+//! 16 of them less than 2^32. EWA stays `f32`.
+
+use crate::layout::Layout;
+use crate::lod::{LevelChoice, anisotropic_plan, tap_fraction};
+use crate::sampler::{Anisotropy, Filter, Precision, Sampler};
+use crate::texel::Texel;
+use crate::texture::Texture;
+use crate::wrap::texel_space;
+use wide::u32x4;
+
+/// Weight 1 in 8 sub-texel bits.
+const ONE: u32 = 256;
+
+/// Weight 1 of the trilinear blend, 16 bits (see the module docs).
+const LOD_ONE: u64 = 65_536;
+
+/// Whether `s` on texels `T` takes this path at an explicit LOD.
+#[inline(always)]
+pub(crate) fn applies<T: Texel>(s: &Sampler) -> bool {
+    s.precision() == Precision::Gpu8 && T::GPU8_MAX.is_some()
+}
+
+/// Whether `s` on texels `T` takes this path from derivatives (EWA does not).
+#[inline(always)]
+pub(crate) fn applies_to_derivatives<T: Texel>(s: &Sampler) -> bool {
+    applies::<T>(s) && s.anisotropy() != Anisotropy::Ewa
+}
+
+/// A fraction in `[0, 1]` as an 8-bit weight, `0..=256`, rounded to nearest
+/// (ties to even).
+#[inline(always)]
+fn weight8(fraction: f32) -> u32 {
+    // In [0, 256] for a fraction in [0, 1]: the cast is exact.
+    libm::rintf(fraction * ONE as f32) as u32
+}
+
+/// The border colour as codes: clamped to `[0, 1]`, rounded to nearest.
+#[inline]
+fn border_codes<T: Texel>(s: &Sampler) -> u32x4 {
+    let max = T::GPU8_MAX.unwrap_or([255; 4]);
+    let border = s.border();
+    // In [0, max + 0.5): the cast truncates, so + 0.5 rounds to nearest.
+    u32x4::from([0, 1, 2, 3].map(|c| (border[c].clamp(0.0, 1.0) * max[c] as f32 + 0.5) as u32))
+}
+
+/// One level of one sample, as codes times 2^16.
+fn level_value<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    filter: Filter,
+    index: usize,
+    u: f32,
+    v: f32,
+    border: u32x4,
+) -> u32x4 {
+    let level = t.geometry().level_clamped(index);
+    let (wrap_u, wrap_v) = s.wrap();
+    let codes = |x: Option<u32>, y: Option<u32>| match (x, y) {
+        (Some(x), Some(y)) => u32x4::from(t.fetch(level, x, y).gpu8_codes()),
+        _ => border,
+    };
+    match filter {
+        Filter::Nearest => {
+            // texel_space clamps to ±2^24, so the casts to i32 are exact.
+            let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32;
+            let j = libm::floorf(texel_space(v, level.height, 0.0)) as i32;
+            codes(wrap_u.apply(i, level.width), wrap_v.apply(j, level.height)) << 16
+        }
+        Filter::Linear => {
+            let x = texel_space(u, level.width, 0.5);
+            let y = texel_space(v, level.height, 0.5);
+            let (x0, y0) = (libm::floorf(x), libm::floorf(y));
+            let (a, b) = (weight8(x - x0), weight8(y - y0));
+            let (i0, j0) = (x0 as i32, y0 as i32);
+            let (c0, c1) = wrap_u.apply_pair(i0, level.width);
+            let (r0, r1) = wrap_v.apply_pair(j0, level.height);
+            let (a, not_a) = (u32x4::splat(a), u32x4::splat(ONE - a));
+            let (b, not_b) = (u32x4::splat(b), u32x4::splat(ONE - b));
+            let top = codes(c0, r0) * not_a + codes(c1, r0) * a;
+            let bottom = codes(c0, r1) * not_a + codes(c1, r1) * a;
+            top * not_b + bottom * b
+        }
+    }
+}
+
+/// One sample at a clamped lambda, as codes times 2^16.
+fn at_lambda<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, u: f32, v: f32, lambda: f32) -> u32x4 {
+    let border = border_codes::<T>(s);
+    let choice = LevelChoice::new(s, lambda, t.level_count());
+    let first = level_value(s, t, choice.filter, choice.level, u, v, border);
+    // In [0, 65536] for a weight in [0, 1): the cast is exact.
+    let f = libm::rintf(choice.next_weight * LOD_ONE as f32) as u64;
+    if f == 0 {
+        return first;
+    }
+    let second = level_value(s, t, choice.filter, choice.level + 1, u, v, border);
+    let (first, second) = (first.to_array(), second.to_array());
+    // At most 4095 * 2^16 * 2^16 < 2^44 before the shift; the result is
+    // back at codes times 2^16.
+    let blend =
+        |c: usize| ((u64::from(first[c]) * (LOD_ONE - f) + u64::from(second[c]) * f + LOD_ONE / 2) >> 16) as u32;
+    u32x4::from([blend(0), blend(1), blend(2), blend(3)])
+}
+
+/// `value / (max_code * 2^16 * taps)` per channel, in `f32`.
+#[inline]
+fn finish<T: Texel>(value: u32x4, taps: u32) -> [f32; 4] {
+    let max = T::GPU8_MAX.unwrap_or([255; 4]);
+    let value = value.to_array();
+    // Every denominator is exact in f32 (a code of at most 12 bits times a
+    // power of two times at most 16), so a constant channel is exactly 1.
+    [0, 1, 2, 3].map(|c| value[c] as f32 / (max[c] as f32 * 65_536.0 * taps as f32))
+}
+
+/// `Sampler::sample_lod` at GPU precision.
+pub(crate) fn sample_lod<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    lod: f32,
+) -> [f32; 4] {
+    finish::<T>(at_lambda(s, t, u, v, s.clamp_lambda(lod)), 1)
+}
+
+/// `Sampler::sample_grad` at GPU precision: the reference's plan, its taps
+/// summed as integers.
+pub(crate) fn sample_grad<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    ddx: [f32; 2],
+    ddy: [f32; 2],
+) -> [f32; 4] {
+    let plan = anisotropic_plan(s, ddx, ddy, t.width(), t.height(), t.level_count());
+    if plan.taps <= 1 {
+        return finish::<T>(at_lambda(s, t, u, v, plan.lambda), 1);
+    }
+    let mut sum = u32x4::ZERO;
+    for k in 0..plan.taps {
+        let f = tap_fraction(k, plan.taps);
+        sum += at_lambda(s, t, u + f * plan.major[0], v + f * plan.major[1], plan.lambda);
+    }
+    finish::<T>(sum, plan.taps)
+}
