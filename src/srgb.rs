@@ -89,7 +89,7 @@ pub static DECODE: [f32; 256] = build_decode_table();
 /// ```
 /// assert_eq!(mipfilter::srgb::DECODE_12[0], 0);
 /// assert_eq!(mipfilter::srgb::DECODE_12[255], 4095);
-/// assert_eq!(mipfilter::srgb::DECODE_12[188], 2060); // 0.50289 * 4095 = 2059.3...
+/// assert_eq!(mipfilter::srgb::DECODE_12[188], 2059); // 0.502886 * 4095 = 2059.32
 /// ```
 pub static DECODE_12: [u16; 256] = {
     let mut table = [0u16; 256];
