@@ -1,7 +1,8 @@
 //! A fixed sampling workload for instruction counting:
 //! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
 //! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
-//! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear), or of
+//! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear,
+//! gpu8-bilinear: the bilinear batch at GPU precision), or of
 //! 80 rows of the ground-plane pattern from row 40 with derivatives (trilinear-grad:
 //! `sample_grad_batch`; trilinear-lod: `sample_lod_batch` at the LODs the derivatives
 //! give; trilinear-quad-batch, trilinear-quad-single: the same pixels as 2x2 quads,
@@ -38,6 +39,7 @@ fn main() {
             Sampler::TRILINEAR
         }
         "aniso16" => Sampler::anisotropic(16.0),
+        "gpu8-bilinear" => Sampler::BILINEAR.with_precision(mipfilter::Precision::Gpu8),
         _ => Sampler::BILINEAR,
     }
     .with_wrap(clamp, clamp);

@@ -83,6 +83,17 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
     });
     let lods = vec![1.5f32; SCREEN];
+    // GPU precision (8-bit weights, integer blends) on the same samples.
+    let gpu_bilinear = bilinear.with_precision(Precision::Gpu8);
+    let gpu_trilinear = trilinear.with_precision(Precision::Gpu8);
+    g.bench_function("bilinear-gpu8-batch", |b| {
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| gpu_bilinear.sample_batch(&texture, uv, o).unwrap()))
+    });
+    g.bench_function("trilinear-gpu8-batch", |b| {
+        b.iter(|| {
+            rows(&rotated_uv, &mut out, |uv, _, o| gpu_trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap())
+        })
+    });
     g.bench_function("trilinear-kernel-batch", |b| {
         b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
     });
