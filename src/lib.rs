@@ -73,6 +73,7 @@
 //! | NaN sampler settings | the defaults: bias 0, `max_anisotropy` 1, LOD range `[0, MAX_LOD]`, border channel 0 |
 //! | out-of-range sampler settings | clamped: anisotropy to [1, 16], bias and LODs to ±`MAX_LOD`, border to ±`MAX_BORDER`; `max_lod < min_lod` is raised to `min_lod` |
 //! | NaN or infinite texels in a float texture | data: a tap that reads one makes that channel of the result non-finite, whatever its weight (even 0); other channels and other samples stay finite |
+//! | any of the sampling rows above with `Precision::Gpu8` | the same rule; results in `[0, 1]` and within 1/255 of the `f32` ones (the border clamped to `[0, 1]`) |
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.

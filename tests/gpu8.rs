@@ -159,3 +159,53 @@ fn gpu_precision_is_never_the_default() {
     let s = Sampler::TRILINEAR;
     assert_eq!(s.with_precision(Precision::Gpu8).sample_lod(&t, 0.3, 0.7, 0.6), s.sample_lod(&t, 0.3, 0.7, 0.6));
 }
+
+/// The bad-input rows at GPU precision: NaN, infinite, huge, zero and
+/// subnormal derivatives and coordinates, and degenerate quads (a NaN
+/// corner, four equal points, an enormous quad) give finite results in
+/// [0, 1], within the bound of the f32 reference, and quads equal
+/// `sample_grad` with their coarse derivatives.
+#[test]
+fn bad_input_at_gpu_precision_is_defined() {
+    let mut owned = Owned::<R8>::from_fn::<Tiled>(4, 4, |x, y| R8((x * 60 + y * 5) as u8));
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let (nan, inf, tiny) = (f32::NAN, f32::INFINITY, f32::from_bits(3));
+    let q = Query { u: 0.0, v: 0.0, lod: 0.0, ddx: [0.0; 2], ddy: [0.0; 2] };
+    for s in [Sampler::TRILINEAR, Sampler::anisotropic(16.0), Sampler::NEAREST.with_mip_mode(MipMode::Linear)] {
+        let gpu = s.with_precision(Precision::Gpu8);
+        for (u, v) in [(nan, 0.3), (inf, -inf), (1e30, -3e38), (0.3, 0.3)] {
+            for lod in [nan, inf, -inf, 1e30, 0.4] {
+                within::<R8>(gpu.sample_lod(&t, u, v, lod), reference::sample_lod(&s, &t, u, v, lod), "lod", &q)
+                    .unwrap();
+            }
+            for (ddx, ddy) in [
+                ([nan, 0.1], [0.0, 0.1]),
+                ([inf, 0.0], [0.0, inf]),
+                ([1e30, 0.0], [0.0, 1e20]),
+                ([0.0; 2], [0.0; 2]),
+                ([tiny, 0.0], [0.0, tiny]),
+                ([0.5, 0.0], [0.0, 0.01]),
+            ] {
+                let got = gpu.sample_grad(&t, u, v, ddx, ddy);
+                within::<R8>(got, reference::sample_grad(&s, &t, u, v, ddx, ddy), "grad", &q).unwrap();
+            }
+        }
+        for quad in [
+            [[0.3, 0.3], [nan, 0.3], [0.3, 0.35], [0.35, 0.35]],
+            [[0.3, 0.3]; 4],
+            [[-3.0e30, -1.0e30], [3.0e30, -1.0e30], [-3.0e30, 2.0e30], [3.0e30, 2.0e30]],
+            [[0.3, 0.3], [0.3 + tiny, 0.3], [0.3, 0.3 + tiny], [inf, 0.3]],
+        ] {
+            let (ddx, ddy) = coarse_derivatives(&quad);
+            let got = gpu.sample_quad(&t, quad);
+            let mut batch = [[[0.0; 4]; 4]; 2];
+            gpu.sample_quad_batch(&t, &[quad, quad], &mut batch).unwrap();
+            assert_eq!(batch, [got; 2]);
+            for k in 0..4 {
+                assert_eq!(got[k], gpu.sample_grad(&t, quad[k][0], quad[k][1], ddx, ddy));
+                let want = reference::sample_grad(&s, &t, quad[k][0], quad[k][1], ddx, ddy);
+                within::<R8>(got[k], want, "quad", &q).unwrap();
+            }
+        }
+    }
+}
