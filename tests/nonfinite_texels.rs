@@ -116,3 +116,23 @@ fn a_non_finite_texel_of_weight_zero_still_reaches_the_result() {
         assert_eq!(trilinear.sample_lod(&t, 0.5 / 4.0, 3.5 / 4.0, 0.0), far);
     }
 }
+
+/// A case the property test found: five anisotropic taps along v land, in
+/// exact arithmetic, on texel centres of a 1x19 texture, so rounding decides
+/// whether each bilinear footprint reaches the NaN texel next to them at
+/// weight ~0. The oracle must call that sensitive rather than demand one
+/// answer (it did not, once: a flaky failure).
+#[test]
+fn taps_on_texel_centres_beside_a_nan_texel_are_sensitive() {
+    let mut owned = poisoned(1, 19, 0, &[(0, 8, 0, f32::NAN)]);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let s = Sampler::new(Filter::Nearest, Filter::Linear, MipMode::None)
+        .with_max_anisotropy(4.525678)
+        .with_lod_range(0.0, 7.802547);
+    let oracle = Oracle::new(&t, &s);
+    let (u, v, ddx, ddy) = (0.0, 0.5, [0.0, 5.0], [0.0, 0.0]);
+    let want = oracle.sample_grad(u, v, ddx, ddy);
+    let got = reference::sample_grad(&s, &t, u, v, ddx, ddy);
+    assert!(want.sensitive || got[0].is_finite() == want.value[0].is_finite(), "{got:?} vs {:?}", want.value);
+    assert!(want.sensitive, "the taps sit on texel centres");
+}

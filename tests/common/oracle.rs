@@ -213,8 +213,11 @@ impl Oracle {
     }
 
     /// Bilinear on level `k` (spec section 3): all four taps weighted, so a
-    /// non-finite texel reaches the result whatever its weight.
-    fn bilinear(&self, k: usize, u: f64, v: f64) -> [f64; 4] {
+    /// non-finite texel reaches the result whatever its weight; and whether
+    /// the point is within `MARGIN` of a texel centre, where rounding decides
+    /// which pair of texels it lies between (the value is continuous there,
+    /// but a non-finite texel at weight ~0 is read or not).
+    fn bilinear(&self, k: usize, u: f64, v: f64) -> ([f64; 4], bool) {
         let level = &self.levels[k];
         let x = texel_coordinate(u, level.width as f64, 0.5);
         let y = texel_coordinate(v, level.height as f64, 0.5);
@@ -233,13 +236,14 @@ impl Oracle {
                 out[c] += w * t[c];
             }
         }
-        out
+        let on_centre = |t: f64| (t - t.round()).abs() < MARGIN;
+        (out, on_centre(x) || on_centre(y))
     }
 
     fn filter_level(&self, filter: Filter, k: usize, u: f64, v: f64) -> ([f64; 4], bool) {
         match filter {
             Filter::Nearest => self.nearest(k, u, v),
-            Filter::Linear => (self.bilinear(k, u, v), false),
+            Filter::Linear => self.bilinear(k, u, v),
         }
     }
 
