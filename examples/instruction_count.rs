@@ -3,7 +3,8 @@
 //! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
 //! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear,
 //! gpu8-bilinear: the bilinear batch at GPU precision), or of
-//! 80 rows of the ground-plane pattern from row 40 with derivatives (trilinear-grad:
+//! 80 rows of the ground-plane pattern from row FIRST_ROW (third argument, default 40:
+//! minified; 400 is the magnified half) with derivatives (trilinear-grad:
 //! `sample_grad_batch`; trilinear-lod: `sample_lod_batch` at the LODs the derivatives
 //! give; trilinear-quad-batch, trilinear-quad-single: the same pixels as 2x2 quads,
 //! per pixel). Running it for two
@@ -16,6 +17,7 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let filter = args.next().unwrap_or_else(|| "bilinear".into());
     let n: usize = args.next().and_then(|n| n.parse().ok()).unwrap_or(65_536);
+    let first_row: usize = args.next().and_then(|r| r.parse().ok()).unwrap_or(40);
     const SIZE: u32 = 1024;
     let mut state = 1u32;
     let base: Vec<Rgba8> = (0..SIZE * SIZE)
@@ -59,7 +61,7 @@ fn main() {
         // The benchmarks' ground plane: camera 1 unit up, horizon 24 rows above the screen.
         let (horizon, focal, repeat) = (-24.0f32, 512.0f32, 0.125f32);
         for i in 0..POOL {
-            let (x, y) = ((i % 1024) as f32 + 0.5, (40 + i / 1024) as f32 + 0.5);
+            let (x, y) = ((i % 1024) as f32 + 0.5, (first_row + i / 1024) as f32 + 0.5);
             let below = y - horizon;
             let side = x - 512.0;
             u[i] = side / below * repeat;

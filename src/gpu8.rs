@@ -112,8 +112,14 @@ fn level_value<T: Texel, L: Layout>(
 }
 
 /// One sample at a clamped lambda, as codes times 2^16.
-fn at_lambda<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, u: f32, v: f32, lambda: f32) -> u32x4 {
-    let border = border_codes::<T>(s);
+fn at_lambda<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    u: f32,
+    v: f32,
+    lambda: f32,
+    border: u32x4,
+) -> u32x4 {
     let choice = LevelChoice::new(s, lambda, t.level_count());
     let first = level_value(s, t, choice.filter, choice.level, u, v, border);
     // In [0, 65536] for a weight in [0, 1): the cast is exact.
@@ -148,7 +154,7 @@ pub(crate) fn sample_lod<T: Texel, L: Layout>(
     v: f32,
     lod: f32,
 ) -> [f32; 4] {
-    finish::<T>(at_lambda(s, t, u, v, s.clamp_lambda(lod)), 1)
+    finish::<T>(at_lambda(s, t, u, v, s.clamp_lambda(lod), border_codes::<T>(s)), 1)
 }
 
 /// `Sampler::sample_grad` at GPU precision: the reference's plan, its taps
@@ -162,13 +168,15 @@ pub(crate) fn sample_grad<T: Texel, L: Layout>(
     ddy: [f32; 2],
 ) -> [f32; 4] {
     let plan = anisotropic_plan(s, ddx, ddy, t.width(), t.height(), t.level_count());
+    // Once per sample, not per tap.
+    let border = border_codes::<T>(s);
     if plan.taps <= 1 {
-        return finish::<T>(at_lambda(s, t, u, v, plan.lambda), 1);
+        return finish::<T>(at_lambda(s, t, u, v, plan.lambda, border), 1);
     }
     let mut sum = u32x4::ZERO;
     for k in 0..plan.taps {
         let f = tap_fraction(k, plan.taps);
-        sum += at_lambda(s, t, u + f * plan.major[0], v + f * plan.major[1], plan.lambda);
+        sum += at_lambda(s, t, u + f * plan.major[0], v + f * plan.major[1], plan.lambda, border);
     }
     finish::<T>(sum, plan.taps)
 }

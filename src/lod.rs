@@ -8,7 +8,7 @@ use crate::sampler::{Filter, MipMode, Sampler};
 /// The crate's own `log2` (spec section 5), used for every LOD: exponent bits
 /// plus a fixed polynomial on the mantissa, as GPUs do. Exact at every power
 /// of two, monotone, and within 2^-12 of the true `log2` (measured worst:
-/// 1.95e-5); the same operations in every build and every path, so the
+/// 2.3e-5, subnormals included); the same operations in every build and every path, so the
 /// decisions it feeds never depend on the target's instructions.
 /// `log2(0) = -inf`, `log2(inf) = inf`; NaN or a negative input gives NaN.
 ///
