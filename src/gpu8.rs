@@ -19,6 +19,10 @@
 //! * The border colour is clamped to `[0, 1]` and rounded to the codes, as
 //!   a GPU stores it for a unorm format.
 //!
+//! The functions here are the mode's definition and its one-sample path;
+//! the kernels' batches (`kernel::gpu8_lanes`) compute the coordinates and
+//! taps four at a time and call the same blends, bit for bit the same.
+//!
 //! Coordinates, wraps, LODs and plans are the reference's, so only the
 //! weights and the rounding differ. Rounding the bilinear weights moves each
 //! by at most 1/512, and the bilinear value (a lerp of lerps of values in
@@ -34,7 +38,8 @@ use crate::sampler::{Anisotropy, Filter, Precision, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use crate::wrap::texel_space;
-use wide::u32x4;
+use bytemuck::cast;
+use wide::{f32x4, i16x8, i32x4, u32x4};
 
 /// Weight 1 in 8 sub-texel bits.
 const ONE: u32 = 256;
@@ -54,17 +59,85 @@ pub(crate) fn applies_to_derivatives<T: Texel>(s: &Sampler) -> bool {
     applies::<T>(s) && s.anisotropy() != Anisotropy::Ewa
 }
 
+/// `x` in `[0, 2^22]` rounded to the nearest integer, ties to even: adding
+/// and taking away 2^23 leaves no fraction bits (the IEEE default rounding
+/// does the work), the same two operations in a lane (`round_small4`) as in
+/// a scalar, on every target.
+#[inline(always)]
+fn round_small(x: f32) -> f32 {
+    const SHIFT: f32 = 8_388_608.0; // 2^23
+    (x + SHIFT) - SHIFT
+}
+
+/// [`round_small`] lane-wise.
+#[inline(always)]
+pub(crate) fn round_small4(x: f32x4) -> f32x4 {
+    let shift = f32x4::splat(8_388_608.0);
+    (x + shift) - shift
+}
+
 /// A fraction in `[0, 1]` as an 8-bit weight, `0..=256`, rounded to nearest
 /// (ties to even).
 #[inline(always)]
 fn weight8(fraction: f32) -> u32 {
-    // In [0, 256] for a fraction in [0, 1]: the cast is exact.
-    libm::rintf(fraction * ONE as f32) as u32
+    // An integer in [0, 256] for a fraction in [0, 1]: the cast is exact.
+    round_small(fraction * ONE as f32) as u32
+}
+
+/// [`weight8`] of four fractions.
+#[inline(always)]
+pub(crate) fn weights8(fractions: f32x4) -> [u32; 4] {
+    // As `weight8`: integers in [0, 256], so the conversion is exact.
+    cast(round_small4(fractions * f32x4::splat(ONE as f32)).fast_trunc_int())
+}
+
+/// The trilinear blend weight of the next level, 16 bits (`0..=65536`).
+#[inline(always)]
+pub(crate) fn lod_weight(next_weight: f32) -> u64 {
+    // An integer in [0, 65536] for a weight in [0, 1]: the cast is exact.
+    round_small(next_weight * LOD_ONE as f32) as u64
+}
+
+/// The bilinear blend of the codes of `taps` (`t00`, `t10`, `t01`, `t11`)
+/// with 8-bit weights `a` (across) and `b` (down): codes times 2^16.
+#[inline(always)]
+pub(crate) fn bilinear(taps: [u32x4; 4], a: u32, b: u32) -> u32x4 {
+    let [t00, t10, t01, t11] = taps;
+    // Each lerp is a dot product of 16-bit pairs (one `pmaddwd` on x86):
+    // channel c of `pair(x, y)` holds `x[c], y[c]`, of `weights(w)`
+    // `256 - w, w`. Codes (below 2^12) and weights (at most 256) fit.
+    let pair = |first: u32x4, second: u32x4| cast::<u32x4, i16x8>(first | (second << 16));
+    let weights = |w: u32| cast::<u32x4, i16x8>(u32x4::splat((ONE - w) | (w << 16)));
+    let across = weights(a);
+    let top: u32x4 = cast(pair(t00, t10).dot(across));
+    let bottom: u32x4 = cast(pair(t01, t11).dot(across));
+    // `top` and `bottom` are below 2^20: the lerp down is done on their
+    // 10-bit halves, exactly (`high * 2^10 + low`, below 2^28).
+    let down = weights(b);
+    let low_bits = u32x4::splat(0x3ff);
+    let high: u32x4 = cast(pair(top >> 10, bottom >> 10).dot(down));
+    let low: u32x4 = cast(pair(top & low_bits, bottom & low_bits).dot(down));
+    (high << 10) + low
+}
+
+/// Two levels' values (codes times 2^16) blended by a [`lod_weight`] `f`,
+/// rounded once back to codes times 2^16; `f == 0` keeps `first`.
+#[inline(always)]
+pub(crate) fn blend_levels(first: u32x4, second: u32x4, f: u64) -> u32x4 {
+    if f == 0 {
+        return first;
+    }
+    let (first, second) = (first.to_array(), second.to_array());
+    // At most 4095 * 2^16 * 2^16 < 2^44 before the shift; the result is
+    // back at codes times 2^16.
+    let blend =
+        |c: usize| ((u64::from(first[c]) * (LOD_ONE - f) + u64::from(second[c]) * f + LOD_ONE / 2) >> 16) as u32;
+    u32x4::from([blend(0), blend(1), blend(2), blend(3)])
 }
 
 /// The border colour as codes: clamped to `[0, 1]`, rounded to nearest.
 #[inline]
-fn border_codes<T: Texel>(s: &Sampler) -> u32x4 {
+pub(crate) fn border_codes<T: Texel>(s: &Sampler) -> u32x4 {
     let max = T::GPU8_MAX.unwrap_or([255; 4]);
     let border = s.border();
     // In [0, max + 0.5): the cast truncates, so + 0.5 rounds to nearest.
@@ -98,15 +171,10 @@ fn level_value<T: Texel, L: Layout>(
             let x = texel_space(u, level.width, 0.5);
             let y = texel_space(v, level.height, 0.5);
             let (x0, y0) = (libm::floorf(x), libm::floorf(y));
-            let (a, b) = (weight8(x - x0), weight8(y - y0));
             let (i0, j0) = (x0 as i32, y0 as i32);
             let (c0, c1) = wrap_u.apply_pair(i0, level.width);
             let (r0, r1) = wrap_v.apply_pair(j0, level.height);
-            let (a, not_a) = (u32x4::splat(a), u32x4::splat(ONE - a));
-            let (b, not_b) = (u32x4::splat(b), u32x4::splat(ONE - b));
-            let top = codes(c0, r0) * not_a + codes(c1, r0) * a;
-            let bottom = codes(c0, r1) * not_a + codes(c1, r1) * a;
-            top * not_b + bottom * b
+            bilinear([codes(c0, r0), codes(c1, r0), codes(c0, r1), codes(c1, r1)], weight8(x - x0), weight8(y - y0))
         }
     }
 }
@@ -122,28 +190,25 @@ fn at_lambda<T: Texel, L: Layout>(
 ) -> u32x4 {
     let choice = LevelChoice::new(s, lambda, t.level_count());
     let first = level_value(s, t, choice.filter, choice.level, u, v, border);
-    // In [0, 65536] for a weight in [0, 1): the cast is exact.
-    let f = libm::rintf(choice.next_weight * LOD_ONE as f32) as u64;
+    let f = lod_weight(choice.next_weight);
     if f == 0 {
         return first;
     }
-    let second = level_value(s, t, choice.filter, choice.level + 1, u, v, border);
-    let (first, second) = (first.to_array(), second.to_array());
-    // At most 4095 * 2^16 * 2^16 < 2^44 before the shift; the result is
-    // back at codes times 2^16.
-    let blend =
-        |c: usize| ((u64::from(first[c]) * (LOD_ONE - f) + u64::from(second[c]) * f + LOD_ONE / 2) >> 16) as u32;
-    u32x4::from([blend(0), blend(1), blend(2), blend(3)])
+    blend_levels(first, level_value(s, t, choice.filter, choice.level + 1, u, v, border), f)
 }
 
 /// `value / (max_code * 2^16 * taps)` per channel, in `f32`.
-#[inline]
-fn finish<T: Texel>(value: u32x4, taps: u32) -> [f32; 4] {
+#[inline(always)]
+pub(crate) fn finish<T: Texel>(value: u32x4, taps: u32) -> [f32; 4] {
     let max = T::GPU8_MAX.unwrap_or([255; 4]);
-    let value = value.to_array();
+    // The value's nearest f32 (what `as f32` gives) in lanes: both halves
+    // are exact, so their sum rounds once.
+    let half = |bits: u32x4| cast::<u32x4, i32x4>(bits).round_float();
+    let float = half(value >> 16) * f32x4::splat(65_536.0) + half(value & u32x4::splat(0xffff));
     // Every denominator is exact in f32 (a code of at most 12 bits times a
     // power of two times at most 16), so a constant channel is exactly 1.
-    [0, 1, 2, 3].map(|c| value[c] as f32 / (max[c] as f32 * 65_536.0 * taps as f32))
+    let scale = f32x4::from(max.map(|m| m as f32 * 65_536.0 * taps as f32));
+    (float / scale).to_array()
 }
 
 /// `Sampler::sample_lod` at GPU precision.

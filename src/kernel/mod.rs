@@ -28,6 +28,8 @@
 //!   four at a time (lanes = taps), so 16x costs four 4-wide trilinear
 //!   steps; in a derivative batch, the taps of four samples are packed four
 //!   to a step whichever sample they belong to;
+//! * GPU precision (`gpu8_lanes`): the same lane-wise index math, then the
+//!   integer rule of `crate::gpu8` per sample, RGBA in one register;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
 //! Texel fetch is one scalar load per texel (`wide` has no gather, and the
@@ -37,6 +39,7 @@
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
 //! the reference within 1e-5 (spec section 8, item 8).
 
+mod gpu8_lanes;
 mod lanes;
 mod plan;
 mod single;
@@ -53,8 +56,7 @@ use lanes::LevelLanes;
 use plan::{anisotropic_plans, derivatives4, isotropic_lambdas};
 use single::filter_level1;
 use taps::{
-    Bounds, LaneLevels, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane,
-    with_source,
+    Bounds, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane, with_source,
 };
 use wide::f32x4;
 
@@ -347,18 +349,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
         _ => gpu8::applies::<T>(s),
     };
     if gpu8 {
-        // GPU precision: one sample at a time, RGBA in one register.
-        for (k, (slot, p)) in out.iter_mut().zip(uv).enumerate() {
-            *slot = match lods {
-                Lods::Uniform(lod) => gpu8::sample_lod(s, t, p[0], p[1], lod),
-                Lods::PerSample(lod) => gpu8::sample_lod(s, t, p[0], p[1], lod.get(k).copied().unwrap_or(0.0)),
-                Lods::Gradients(ddx, ddy) => {
-                    let d = |slice: &[[f32; 2]]| slice.get(k).copied().unwrap_or([0.0; 2]);
-                    gpu8::sample_grad(s, t, p[0], p[1], d(ddx), d(ddy))
-                }
-            };
-        }
-        return;
+        return gpu8_lanes::sample_batch(s, t, uv, lods, out);
     }
     match lods {
         Lods::Uniform(lod) => {
@@ -672,7 +663,7 @@ fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
     let (ddx, ddy) = quad_derivatives(&uv);
     if gpu8::applies_to_derivatives::<T>(s) {
-        return uv.map(|p| gpu8::sample_grad(s, t, p[0], p[1], ddx, ddy));
+        return gpu8_lanes::sample_quad(s, t, &uv, ddx, ddy);
     }
     let plan = if s.anisotropy() == Anisotropy::Ewa { None } else { Some(plan_for(s, t, ddx, ddy)) };
     quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), None)

@@ -88,7 +88,7 @@ pub(crate) fn set_lane(raw: &mut Raw4, k: usize, value: f32x4) {
 /// The wrapped taps of one axis for four lanes: the layout offset of the
 /// column (or row) and the lanes that read the border instead.
 #[derive(Clone, Copy)]
-struct AxisTaps {
+pub(crate) struct AxisTaps {
     offset: i32x4,
     outside: i32x4,
 }
@@ -190,8 +190,8 @@ macro_rules! with_source {
     ($texture:expr, $levels:expr, $border_colour:expr, |$source:ident, $border:ident| $body:expr) => {{
         let levels: &LevelLanes = $levels;
         let texels = $texture.texels();
-        let shared = OneLevel::new(texels, levels.offset[0]);
-        let lanes = LaneLevels { texels, offsets: levels.offset };
+        let shared = $crate::kernel::taps::OneLevel::new(texels, levels.offset[0]);
+        let lanes = $crate::kernel::taps::LaneLevels { texels, offsets: levels.offset };
         match (levels.shared, $border_colour.is_some()) {
             (true, false) => {
                 const $border: bool = false;
@@ -300,29 +300,62 @@ pub(crate) fn nearest4_by_sample<T: Texel, L: Layout, const BORDER: bool>(
     v: f32x4,
     border: Option<f32x4>,
 ) -> [f32x4; 4] {
-    let (x, y) = addressed!(L, levels, nearest_taps(sampler, levels, u, v));
-    let local = (x.offset + y.offset).to_array();
-    let outside = (x.outside | y.outside).to_array();
+    let (local, outside) = nearest_tap4::<L>(sampler, levels, u, v);
     let texel = |k: usize| match border {
         Some(colour) if BORDER && outside[k] != 0 => colour,
-        _ => f32x4::from(source.texel(k, local[k] as u32).to_raw()),
+        _ => f32x4::from(source.texel(k, local[k]).to_raw()),
     };
     [texel(0), texel(1), texel(2), texel(3)]
 }
 
-/// Bilinear on the lanes' levels (spec section 3). Lanes set in `nearest`
-/// (all bits) take the nearest texel instead: offset 0, all four taps on
-/// that texel, which is how a batch mixes the mag and min filters.
+/// The nearest texels of four samples: their layout offsets within the
+/// lanes' levels, and the lanes that read the border colour instead (all
+/// bits set).
 #[inline(always)]
-pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
+pub(crate) fn nearest_tap4<L: Layout>(
     sampler: &Sampler,
-    source: &impl Source<T>,
+    levels: &LevelLanes,
+    u: f32x4,
+    v: f32x4,
+) -> ([u32; 4], [i32; 4]) {
+    let (x, y) = addressed!(L, levels, nearest_taps(sampler, levels, u, v));
+    // Local offsets are u32 values (a level holds at most 2^32 texels).
+    (cast(x.offset + y.offset), cast(x.outside | y.outside))
+}
+
+/// Four bilinear footprints: their two column and two row taps and their
+/// fractions across (`a`) and down (`b`).
+#[derive(Clone, Copy)]
+pub(crate) struct Footprint4 {
+    pub x: [AxisTaps; 2],
+    pub y: [AxisTaps; 2],
+    pub a: f32x4,
+    pub b: f32x4,
+}
+
+impl Footprint4 {
+    /// The layout offsets of tap `(i, j)` of each lane within its level
+    /// (`x[i] + y[j]`), and the lanes that read the border colour there
+    /// (all bits set).
+    #[inline(always)]
+    pub(crate) fn tap(&self, i: usize, j: usize) -> ([u32; 4], [i32; 4]) {
+        let (x, y) = (&self.x[i & 1], &self.y[j & 1]);
+        // Local offsets are u32 values (a level holds at most 2^32 texels).
+        (cast(x.offset + y.offset), cast(x.outside | y.outside))
+    }
+}
+
+/// The bilinear footprints of four samples on the lanes' levels (spec
+/// section 3). Lanes set in `nearest` (all bits) take the nearest texel
+/// instead: offset 0, all four taps on that texel, fractions 0.
+#[inline(always)]
+pub(crate) fn footprint4<L: Layout>(
+    sampler: &Sampler,
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,
     nearest: f32x4,
-    border: Option<f32x4>,
-) -> Raw4 {
+) -> Footprint4 {
     let (wrap_u, wrap_v) = sampler.wrap();
     let offset = nearest.select(f32x4::ZERO, f32x4::splat(0.5));
     let x = texel_space4(u, levels.columns.size_f, offset);
@@ -338,6 +371,23 @@ pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     // With no nearest lane (a constant zero mask) this folds away.
     let nearest_lanes: i32x4 = cast(nearest);
     let (x1, y1) = (x1.or_where(nearest_lanes, &x0), y1.or_where(nearest_lanes, &y0));
+    Footprint4 { x: [x0, x1], y: [y0, y1], a, b }
+}
+
+/// Bilinear on the lanes' levels (spec section 3). Lanes set in `nearest`
+/// (all bits) take the nearest texel instead: offset 0, all four taps on
+/// that texel, which is how a batch mixes the mag and min filters.
+#[inline(always)]
+pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
+    sampler: &Sampler,
+    source: &impl Source<T>,
+    levels: &LevelLanes,
+    u: f32x4,
+    v: f32x4,
+    nearest: f32x4,
+    border: Option<f32x4>,
+) -> Raw4 {
+    let Footprint4 { x: [x0, x1], y: [y0, y1], a, b } = footprint4::<L>(sampler, levels, u, v, nearest);
     let t00 = fetch4::<T, BORDER>(source, &x0, &y0, border);
     let t10 = fetch4::<T, BORDER>(source, &x1, &y0, border);
     let t01 = fetch4::<T, BORDER>(source, &x0, &y1, border);
