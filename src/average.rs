@@ -84,18 +84,20 @@ pub(crate) fn average_linear(
     }
 }
 
-/// Exact area average of 8-bit RGBA channels (the bytes as they are),
-/// rounded once (ties to even).
-pub(crate) fn area_average_rgba8(
-    taps: &AreaTaps<[u8; 4]>,
+/// Exact area average of integer RGBA codes (unorm channels of any width up
+/// to 16 bits, alpha code in lane 3), rounded once (ties to even). With
+/// straight alpha, colour is weighted by the alpha code.
+pub(crate) fn area_average_codes(
+    taps: &AreaTaps<[u32; 4]>,
     wx: &AxisWeights,
     wy: &AxisWeights,
     alpha: AlphaMode,
-) -> [u8; 4] {
+) -> [u32; 4] {
     let denominator = u64::from(wx.total) * u64::from(wy.total);
     let sum = |c: usize| weighted_sum_u64(|j, i| u64::from(taps[j][i][c]), wx, wy);
     let alpha_sum = sum(3);
-    let round = |s: u64, d: u64| div_round_ties_even(s, d) as u8; // s/d <= 255
+    // A mean of codes is at most the largest code: it fits the channel.
+    let round = |s: u64, d: u64| div_round_ties_even(s, d) as u32;
     let colour = |c: usize| match alpha {
         AlphaMode::Straight if alpha_sum > 0 => {
             let weighted = weighted_sum_u64(|j, i| u64::from(taps[j][i][c]) * u64::from(taps[j][i][3]), wx, wy);

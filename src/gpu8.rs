@@ -121,18 +121,31 @@ pub(crate) fn bilinear(taps: [u32x4; 4], a: u32, b: u32) -> u32x4 {
 }
 
 /// Two levels' values (codes times 2^16) blended by a [`lod_weight`] `f`,
-/// rounded once back to codes times 2^16; `f == 0` keeps `first`.
+/// rounded once back to codes times 2^16: `(first (2^16 - f) + second f +
+/// 2^15) >> 16`, exactly; `f == 0` keeps `first`.
 #[inline(always)]
 pub(crate) fn blend_levels(first: u32x4, second: u32x4, f: u64) -> u32x4 {
     if f == 0 {
         return first;
     }
-    let (first, second) = (first.to_array(), second.to_array());
-    // At most 4095 * 2^16 * 2^16 < 2^44 before the shift; the result is
-    // back at codes times 2^16.
-    let blend =
-        |c: usize| ((u64::from(first[c]) * (LOD_ONE - f) + u64::from(second[c]) * f + LOD_ONE / 2) >> 16) as u32;
-    u32x4::from([blend(0), blend(1), blend(2), blend(3)])
+    // That is `first + ((d f + 2^15) >> 16)` with `d = second - first`
+    // (|d| < 2^28), in 16-bit dot products (`pmaddwd`): with
+    // `d = dh 2^14 + dl` (0 <= dl < 2^14) and `f = fh 2^8 + fl`,
+    // `d f = A 2^22 + B 2^14 + C 2^8 + D` for `A = dh fh`, `B = dh fl`,
+    // `C = dl fh`, `D = dl fl` (each below 2^22 in magnitude), and the
+    // shifted sum is `A 2^6 + ((B + ((C 2^8 + D + 2^15) >> 14)) >> 2)`
+    // (floors of integer quotients nest; nothing leaves 32 bits).
+    let d = cast::<u32x4, i32x4>(second) - cast::<u32x4, i32x4>(first);
+    let (high, low) = (d >> 14, d & i32x4::splat(0x3fff));
+    // Channel c of `halves` holds `low[c], high[c]`.
+    let halves = cast::<i32x4, i16x8>(low | (high << 16));
+    // In [0, 256]: the casts are exact.
+    let (fh, fl) = ((f >> 8) as i32, (f & 0xff) as i32);
+    let pair = |on_low: i32, on_high: i32| cast::<i32x4, i16x8>(i32x4::splat(on_low | (on_high << 16)));
+    let (a, b) = (halves.dot(pair(0, fh)), halves.dot(pair(0, fl)));
+    let (c, d) = (halves.dot(pair(fh, 0)), halves.dot(pair(fl, 0)));
+    let shifted = (a << 6) + ((b + (((c << 8) + d + i32x4::splat(1 << 15)) >> 14)) >> 2);
+    cast(cast::<u32x4, i32x4>(first) + shifted)
 }
 
 /// The border colour as codes: clamped to `[0, 1]`, rounded to nearest.
@@ -244,4 +257,52 @@ pub(crate) fn sample_grad<T: Texel, L: Layout>(
         sum += at_lambda(s, t, u + f * plan.major[0], v + f * plan.major[1], plan.lambda, border);
     }
     finish::<T>(sum, plan.taps)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The dot-product forms equal the plain integer formulas they stand
+    /// for, over the extremes and random values of their ranges.
+    #[test]
+    fn blends_equal_the_integer_formulas() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |limit: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % (limit + 1)
+        };
+        for round in 0..200_000 {
+            let edge = |x: u64, limit: u64| match round % 4 {
+                0 => x,
+                1 => limit,
+                2 => 0,
+                _ => limit - x.min(limit),
+            };
+            let (max_code, value) = (4095u64, 4095u64 << 16);
+            let first = [0; 4].map(|_| edge(next(value), value) as u32);
+            let second = [0; 4].map(|_| edge(next(value), value) as u32);
+            let f = next(LOD_ONE);
+            let got = blend_levels(u32x4::from(first), u32x4::from(second), f).to_array();
+            for c in 0..4 {
+                let want = if f == 0 {
+                    first[c]
+                } else {
+                    ((u64::from(first[c]) * (LOD_ONE - f) + u64::from(second[c]) * f + LOD_ONE / 2) >> 16) as u32
+                };
+                assert_eq!(got[c], want, "{first:?} {second:?} f = {f}");
+            }
+            let taps = [0; 4].map(|_| u32x4::from([0; 4].map(|_| edge(next(max_code), max_code) as u32)));
+            let (a, b) = (next(256) as u32, next(256) as u32);
+            let got = bilinear(taps, a, b).to_array();
+            for (c, got) in got.iter().enumerate() {
+                let t = taps.map(|t| t.to_array()[c]);
+                let top = t[0] * (256 - a) + t[1] * a;
+                let bottom = t[2] * (256 - a) + t[3] * a;
+                assert_eq!(*got, top * (256 - b) + bottom * b);
+            }
+        }
+    }
 }

@@ -89,7 +89,9 @@ mod average;
 mod box_filter;
 mod build;
 mod error;
+mod formats;
 mod gpu8;
+mod half;
 #[cfg(feature = "image")]
 mod image_interop;
 mod kernel;
@@ -109,13 +111,15 @@ pub mod wrap;
 pub use average::AlphaMode;
 pub use build::BuildOptions;
 pub use error::Error;
+pub use formats::{R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
+pub use half::Rgba16F;
 #[cfg(feature = "image")]
 pub use image_interop::ImageTexture;
 pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
 pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Precision, Sampler};
-pub use texel::{R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
+pub use texel::{Bgra8, Bgra8Srgb, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;
 

@@ -5,7 +5,7 @@
 //! `[r, 0, 0, 1]`.
 
 use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
-use crate::average::{AlphaMode, area_average_rgba8, average_linear, weighted_mean_f32, weighted_sum_u64};
+use crate::average::{AlphaMode, area_average_codes, average_linear, weighted_mean_f32, weighted_sum_u64};
 use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
@@ -25,30 +25,31 @@ use wide::{f32x4, i16x8, i32x4, u8x16};
 /// assert!((Rgba8Srgb([188, 188, 188, 255]).to_linear()[0] - 0.5029).abs() < 1e-4);
 /// ```
 ///
-/// A format of your own, RGB565 (the embedded displays' 5-6-5 bits): decode
-/// and encode are all it needs; mip generation and every filter then work.
+/// A format of your own, RGB332 (3-3-2 bits in a byte, as old consoles
+/// stored it): decode and encode are all it needs; mip generation and every
+/// filter then work.
 ///
 /// ```
 /// use mipfilter::{BuildOptions, OwnedTexture, Sampler, Texel};
 ///
 /// #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 /// #[repr(transparent)]
-/// struct Rgb565(u16);
+/// struct Rgb332(u8);
 ///
-/// impl Texel for Rgb565 {
+/// impl Texel for Rgb332 {
 ///     const CHANNELS: usize = 3;
 ///     fn to_linear(self) -> [f32; 4] {
-///         let (r, g, b) = (self.0 >> 11, (self.0 >> 5) & 63, self.0 & 31);
-///         [f32::from(r) / 31.0, f32::from(g) / 63.0, f32::from(b) / 31.0, 1.0]
+///         let (r, g, b) = (self.0 >> 5, (self.0 >> 2) & 7, self.0 & 3);
+///         [f32::from(r) / 7.0, f32::from(g) / 7.0, f32::from(b) / 3.0, 1.0]
 ///     }
 ///     fn from_linear(c: [f32; 4]) -> Self {
-///         let q = |x: f32, max: f32| (x.clamp(0.0, 1.0) * max).round() as u16;
-///         Rgb565(q(c[0], 31.0) << 11 | q(c[1], 63.0) << 5 | q(c[2], 31.0))
+///         let q = |x: f32, max: f32| (x.clamp(0.0, 1.0) * max).round() as u8;
+///         Rgb332(q(c[0], 7.0) << 5 | q(c[1], 7.0) << 2 | q(c[2], 3.0))
 ///     }
 /// }
 ///
-/// let red = Rgb565(31 << 11);
-/// let texture = OwnedTexture::<Rgb565>::new(&[red; 16], 4, 4, 4, BuildOptions::default())?;
+/// let red = Rgb332(7 << 5);
+/// let texture = OwnedTexture::<Rgb332>::new(&[red; 16], 4, 4, 4, BuildOptions::default())?;
 /// assert_eq!(texture.texel(2, 0, 0), Some(red)); // the 1x1 level
 /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.5, 0.5, 1.5), [1.0, 0.0, 0.0, 1.0]);
 /// # Ok::<(), mipfilter::Error>(())
@@ -136,11 +137,28 @@ fn box_2x2_by_area_average<T: Texel>(src: &[T], dst: &mut [T], alpha: AlphaMode)
     }
 }
 
+/// A unorm code as a value in `[0, 1]`: `code / max`, one correctly
+/// rounded division (Vulkan's conversion formula).
+#[inline(always)]
+pub(crate) fn unorm_to_f32(code: u32, max: u32) -> f32 {
+    // Codes and maxima are below 2^24: exact in f32.
+    code as f32 / max as f32
+}
+
+/// `x` as the nearest of the unorm codes `0..=max` (`max < 2^24`): clamped
+/// to `[0, 1]`, halves rounded up, NaN to 0. The product is exact in `f64`
+/// (24 + 24 bits), so the rounding is of the exact `x * max`.
+#[inline]
+pub(crate) fn unorm_from_f32(x: f32, max: u32) -> u32 {
+    // In [0.5, max + 0.5] after the clamp (NaN casts to 0): the cast floors.
+    (f64::from(x.clamp(0.0, 1.0)) * f64::from(max) + 0.5) as u32
+}
+
 /// `x` in `[0, 1]` to the nearest of 256 steps (NaN to 0).
 #[inline]
 fn unorm8_from_f32(x: f32) -> u8 {
-    // The clamp makes the cast exact: the value is within [0.5, 255.5].
-    (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    // At most 255: the cast is exact.
+    unorm_from_f32(x, 255) as u8
 }
 
 macro_rules! pod_texel {
@@ -212,14 +230,15 @@ impl Texel for Rgba8 {
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
-        self.0.map(|c| f32::from(c) * INV_255)
+        self.0.map(|c| unorm_to_f32(u32::from(c), 255))
     }
     #[inline]
     fn from_linear(linear: [f32; 4]) -> Self {
         Rgba8(linear.map(unorm8_from_f32))
     }
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
-        Rgba8(area_average_rgba8(&taps.map(|row| row.map(|t| t.0)), wx, wy, alpha))
+        // Bytes are at most 255: the casts back are exact.
+        Rgba8(area_average_codes(&taps.map(|row| row.map(|t| t.0.map(u32::from))), wx, wy, alpha).map(|c| c as u8))
     }
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         match alpha {
@@ -254,7 +273,7 @@ impl Texel for Rgba8Srgb {
     #[inline]
     fn to_linear(self) -> [f32; 4] {
         let [r, g, b, a] = self.0;
-        [srgb::decode(r), srgb::decode(g), srgb::decode(b), f32::from(a) * INV_255]
+        [srgb::decode(r), srgb::decode(g), srgb::decode(b), unorm_to_f32(u32::from(a), 255)]
     }
     #[inline]
     fn from_linear(linear: [f32; 4]) -> Self {
@@ -265,7 +284,9 @@ impl Texel for Rgba8Srgb {
         // Colour in linear light (f32), weighted by the alpha byte when straight;
         // alpha is linear already, so it is averaged exactly in integers.
         let bytes = taps.map(|row| row.map(|t| t.0));
-        let alpha_byte = area_average_rgba8(&bytes, wx, wy, AlphaMode::Premultiplied)[3];
+        let codes = bytes.map(|row| row.map(|t| t.map(u32::from)));
+        // At most 255: the cast is exact.
+        let alpha_byte = area_average_codes(&codes, wx, wy, AlphaMode::Premultiplied)[3] as u8;
         let alpha_weight = weighted_mean_f32(|j, i| f32::from(bytes[j][i][3]), wx, wy);
         let colour = |c: usize| {
             let linear = match alpha {
@@ -310,7 +331,7 @@ impl Texel for R8 {
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
-        [f32::from(self.0) * INV_255, 0.0, 0.0, 1.0]
+        [unorm_to_f32(u32::from(self.0), 255), 0.0, 0.0, 1.0]
     }
     #[inline]
     fn from_linear(linear: [f32; 4]) -> Self {
@@ -365,3 +386,77 @@ impl Texel for R32F {
         box_filter::r32f(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst));
     }
 }
+
+pod_texel!(
+    /// 8-bit unsigned normalised BGRA, bytes in B, G, R, A order (Vulkan
+    /// `B8G8R8A8_UNORM`: display and Windows surfaces). Everything as
+    /// [`Rgba8`], red and blue swapped.
+    ///
+    /// ```
+    /// use mipfilter::{Bgra8, Texel};
+    /// assert_eq!(Bgra8([255, 0, 0, 255]).to_linear(), [0.0, 0.0, 1.0, 1.0]);
+    /// ```
+    Bgra8([u8; 4])
+);
+pod_texel!(
+    /// 8-bit BGRA with sRGB-encoded colour and linear alpha, bytes in B, G,
+    /// R, A order (Vulkan `B8G8R8A8_SRGB`). Everything as [`Rgba8Srgb`], red
+    /// and blue swapped.
+    ///
+    /// ```
+    /// use mipfilter::{Bgra8Srgb, Texel};
+    /// assert_eq!(Bgra8Srgb([0, 0, 255, 255]).to_linear(), [1.0, 0.0, 0.0, 1.0]);
+    /// ```
+    Bgra8Srgb([u8; 4])
+);
+
+/// Bytes `[b, g, r, a]` as `[r, g, b, a]` (and back: the swap is its own inverse).
+#[inline(always)]
+fn swap_red_blue([first, g, third, a]: [u8; 4]) -> [u8; 4] {
+    [third, g, first, a]
+}
+
+/// A BGRA format as its RGBA twin `$rgba`: decoding swaps red and blue;
+/// averaging does not need to (it treats the three colour bytes alike and
+/// alpha is the fourth byte in both).
+macro_rules! bgra_as_rgba {
+    ($bgra:ident, $rgba:ident) => {
+        impl Texel for $bgra {
+            const CHANNELS: usize = 4;
+            // Raw texels are in RGBA order (`to_raw` swaps first).
+            const RAW_SCALE: [f32; 4] = $rgba::RAW_SCALE;
+            const UNIT_RANGE: bool = true;
+            const GPU8_MAX: Option<[u32; 4]> = $rgba::GPU8_MAX;
+            #[inline]
+            fn gpu8_codes(self) -> [u32; 4] {
+                $rgba(swap_red_blue(self.0)).gpu8_codes()
+            }
+            #[inline]
+            fn to_raw(self) -> [f32; 4] {
+                $rgba(swap_red_blue(self.0)).to_raw()
+            }
+            #[inline]
+            fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+                let [b, g, r, a] = $rgba::to_raw_lanes(texels.map(|t| $rgba(t.0)));
+                [r, g, b, a]
+            }
+            #[inline]
+            fn to_linear(self) -> [f32; 4] {
+                $rgba(swap_red_blue(self.0)).to_linear()
+            }
+            #[inline]
+            fn from_linear(linear: [f32; 4]) -> Self {
+                $bgra(swap_red_blue($rgba::from_linear(linear).0))
+            }
+            fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
+                $bgra($rgba::area_average(&taps.map(|row| row.map(|t| $rgba(t.0))), wx, wy, alpha).0)
+            }
+            fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+                $rgba::box_2x2(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst), alpha);
+            }
+        }
+    };
+}
+
+bgra_as_rgba!(Bgra8, Rgba8);
+bgra_as_rgba!(Bgra8Srgb, Rgba8Srgb);

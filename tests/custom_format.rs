@@ -5,7 +5,6 @@
 //! reference, and the reference the independent model.
 
 mod common;
-use common::oracle::Oracle;
 use common::strategies::*;
 use common::*;
 use mipfilter::*;
@@ -13,15 +12,15 @@ use proptest::prelude::*;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(transparent)]
-struct Rgb565(u16);
+struct Custom565(u16);
 
-impl Rgb565 {
+impl Custom565 {
     fn fields(self) -> [u16; 3] {
         [self.0 >> 11, (self.0 >> 5) & 63, self.0 & 31]
     }
 }
 
-impl Texel for Rgb565 {
+impl Texel for Custom565 {
     const CHANNELS: usize = 3;
     fn to_linear(self) -> [f32; 4] {
         let [r, g, b] = self.fields();
@@ -29,64 +28,15 @@ impl Texel for Rgb565 {
     }
     fn from_linear(linear: [f32; 4]) -> Self {
         let quantise = |x: f32, max: f32| (x.clamp(0.0, 1.0) * max).round() as u16;
-        Rgb565((quantise(linear[0], 31.0) << 11) | (quantise(linear[1], 63.0) << 5) | quantise(linear[2], 31.0))
+        Custom565((quantise(linear[0], 31.0) << 11) | (quantise(linear[1], 63.0) << 5) | quantise(linear[2], 31.0))
     }
 }
 
-impl TestTexel for Rgb565 {
-    const NAME: &'static str = "Rgb565";
+impl TestTexel for Custom565 {
+    const NAME: &'static str = "Custom565";
     fn from_unit(v: [f32; 4]) -> Self {
-        Rgb565::from_linear(v)
+        Custom565::from_linear(v)
     }
-}
-
-fn close(fast: [f32; 4], spec: [f32; 4], what: &str) -> Result<(), TestCaseError> {
-    for c in 0..4 {
-        prop_assert!((fast[c] - spec[c]).abs() <= 1e-5, "{what}: {fast:?} vs reference {spec:?}");
-    }
-    Ok(())
-}
-
-use proptest::test_runner::TestCaseError;
-
-fn every_entry_point<L: Layout>(w: u32, h: u32, seed: u64, s: Sampler, queries: &[Query]) -> Result<(), TestCaseError> {
-    let mut owned = Owned::<Rgb565>::random::<L>(w, h, seed);
-    let t = owned.build::<L>(BuildOptions::default());
-    let oracle = Oracle::new(&t, &s);
-    let n = queries.len();
-    let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(queries);
-    let (mut plain, mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_batch(&t, &uv, &mut plain).unwrap();
-    s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
-    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
-    for (k, q) in queries.iter().enumerate() {
-        let spec = reference::sample(&s, &t, q.u, q.v);
-        close(s.sample(&t, q.u, q.v), spec, "sample")?;
-        close(plain[k], spec, "sample_batch")?;
-        let spec = reference::sample_lod(&s, &t, q.u, q.v, q.lod);
-        close(s.sample_lod(&t, q.u, q.v, q.lod), spec, "sample_lod")?;
-        close(by_lod[k], spec, "sample_lod_batch")?;
-        let want = oracle.sample_lod(q.u, q.v, q.lod);
-        if !want.sensitive && q.u.abs() < 10.0 && q.v.abs() < 10.0 {
-            for c in 0..4 {
-                prop_assert!((f64::from(spec[c]) - want.value[c]).abs() < 2e-5, "{spec:?} vs oracle {:?}", want.value);
-            }
-        }
-        let spec = reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy);
-        close(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), spec, "sample_grad")?;
-        close(by_grad[k], spec, "sample_grad_batch")?;
-        let (x, y) = (q.u * w as f32 - 0.5, q.v * h as f32 - 0.5);
-        let (un, vn) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
-        close(s.sample_texel_lod(&t, x, y, q.lod), reference::sample_lod(&s, &t, un, vn, q.lod), "sample_texel_lod")?;
-        close(s.sample_texel(&t, x, y), reference::sample(&s, &t, un, vn), "sample_texel")?;
-        let uv = q.quad();
-        let (qx, qy) = coarse_derivatives(&uv);
-        let quad = s.sample_quad(&t, uv);
-        for p in 0..4 {
-            close(quad[p], reference::sample_grad(&s, &t, uv[p][0], uv[p][1], qx, qy), "sample_quad")?;
-        }
-    }
-    Ok(())
 }
 
 proptest! {
@@ -97,9 +47,11 @@ proptest! {
         s in sampler(), queries in prop::collection::vec(query(), 1..9)
     ) {
         if tiled {
-            every_entry_point::<Tiled>(w, h, seed, s, &queries)?;
+            let mut owned = Owned::<Custom565>::random::<Tiled>(w, h, seed);
+            every_entry_point_matches_reference(&owned.build::<Tiled>(BuildOptions::default()), s, &queries)?;
         } else {
-            every_entry_point::<Linear>(w, h, seed, s, &queries)?;
+            let mut owned = Owned::<Custom565>::random::<Linear>(w, h, seed);
+            every_entry_point_matches_reference(&owned.build::<Linear>(BuildOptions::default()), s, &queries)?;
         }
     }
 }
@@ -108,7 +60,7 @@ proptest! {
 /// footprint in the level above, quantised by the format's own `from_linear`.
 #[test]
 fn a_custom_format_generates_its_chain_by_the_default_average() {
-    let mut owned = Owned::<Rgb565>::random::<Tiled>(6, 4, 3);
+    let mut owned = Owned::<Custom565>::random::<Tiled>(6, 4, 3);
     let t = owned.build::<Tiled>(BuildOptions::default());
     assert_eq!(t.level_count(), 3);
     for y in 0..2 {

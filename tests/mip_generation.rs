@@ -186,13 +186,13 @@ fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(w: u32, h: u32, alph
 }
 
 fn unorm_channels(
-    taps: &[(u64, [u8; 4])],
+    taps: &[(u64, [u32; 4])],
     total: u64,
-    got: [u8; 4],
+    got: [u32; 4],
     channels: usize,
     alpha: AlphaMode,
 ) -> Result<(), String> {
-    let sum = |f: &dyn Fn([u8; 4]) -> u64| taps.iter().map(|&(w, t)| w * f(t)).sum::<u64>();
+    let sum = |f: &dyn Fn([u32; 4]) -> u64| taps.iter().map(|&(w, t)| w * f(t)).sum::<u64>();
     let alpha_sum = sum(&|t| u64::from(t[3]));
     for c in 0..channels {
         let want = match alpha {
@@ -232,16 +232,72 @@ fn float_channels(
 }
 
 fn check_rgba8(taps: &[(u64, Rgba8)], total: u64, got: Rgba8, alpha: AlphaMode) -> Result<(), String> {
-    unorm_channels(&taps.iter().map(|&(w, t)| (w, t.0)).collect::<Vec<_>>(), total, got.0, 4, alpha)
+    let codes = |t: Rgba8| t.0.map(u32::from);
+    unorm_channels(&taps.iter().map(|&(w, t)| (w, codes(t))).collect::<Vec<_>>(), total, codes(got), 4, alpha)
 }
 fn check_r8(taps: &[(u64, R8)], total: u64, got: R8, alpha: AlphaMode) -> Result<(), String> {
-    unorm_channels(
-        &taps.iter().map(|&(w, t)| (w, [t.0, 0, 0, 0])).collect::<Vec<_>>(),
-        total,
-        [got.0, 0, 0, 0],
-        1,
-        alpha,
-    )
+    let codes = |t: R8| [u32::from(t.0), 0, 0, 0];
+    unorm_channels(&taps.iter().map(|&(w, t)| (w, codes(t))).collect::<Vec<_>>(), total, codes(got), 1, alpha)
+}
+
+/// A packed unorm format's codes, from its Vulkan bit layout (written here,
+/// not read from the crate): `(shift, bits)` of red, green, blue, alpha;
+/// a missing alpha reads as 1 (weighs evenly under straight alpha).
+fn packed_codes(word: u32, fields: &[(u32, u32)]) -> [u32; 4] {
+    let mut codes = [0, 0, 0, 1];
+    for (c, &(shift, bits)) in fields.iter().enumerate() {
+        codes[c] = (word >> shift) & ((1 << bits) - 1);
+    }
+    codes
+}
+
+macro_rules! check_packed {
+    ($name:ident, $texel:ty, |$t:ident| $word:expr, $fields:expr) => {
+        fn $name(taps: &[(u64, $texel)], total: u64, got: $texel, alpha: AlphaMode) -> Result<(), String> {
+            let codes = |$t: $texel| packed_codes($word, &$fields);
+            let taps: Vec<_> = taps.iter().map(|&(w, t)| (w, codes(t))).collect();
+            unorm_channels(&taps, total, codes(got), $fields.len(), alpha)
+        }
+    };
+}
+check_packed!(check_bgra8, Bgra8, |t| u32::from_le_bytes(t.0), [(16, 8), (8, 8), (0, 8), (24, 8)]);
+check_packed!(check_rg8, Rg8, |t| u32::from(u16::from_le_bytes(t.0)), [(0, 8), (8, 8)]);
+check_packed!(check_r16, R16, |t| u32::from(t.0), [(0, 16)]);
+check_packed!(check_rgb565, Rgb565, |t| u32::from(t.0), [(11, 5), (5, 6), (0, 5)]);
+check_packed!(check_rgba4444, Rgba4444, |t| u32::from(t.0), [(12, 4), (8, 4), (4, 4), (0, 4)]);
+check_packed!(check_rgba5551, Rgba5551, |t| u32::from(t.0), [(11, 5), (6, 5), (1, 5), (0, 1)]);
+check_packed!(check_rgb10a2, Rgb10a2, |t| t.0, [(0, 10), (10, 10), (20, 10), (30, 2)]);
+
+/// Half floats: the exact weighted mean (f64 is exact for these sums of a
+/// few halves times small weights) and the nearest half to it, ties to
+/// even, found by searching the halves around the result.
+fn check_rgba16f(taps: &[(u64, Rgba16F)], total: u64, got: Rgba16F, alpha: AlphaMode) -> Result<(), String> {
+    let value = |bits: u16| Rgba16F([bits; 4]).to_linear()[0] as f64;
+    let alpha_weight = |t: Rgba16F| value(t.0[3]).clamp(0.0, 1.0);
+    let weights: f64 = taps.iter().map(|&(w, t)| w as f64 * alpha_weight(t)).sum();
+    for c in 0..4 {
+        let mean = match alpha {
+            AlphaMode::Straight if c < 3 && weights > 0.0 => {
+                taps.iter().map(|&(w, t)| w as f64 * alpha_weight(t) * value(t.0[c])).sum::<f64>() / weights
+            }
+            _ => taps.iter().map(|&(w, t)| w as f64 * value(t.0[c])).sum::<f64>() / total as f64,
+        };
+        let bits = got.0[c];
+        // The neighbours of the result (same sign, magnitude one step each way).
+        let error = (value(bits) - mean).abs();
+        for neighbour in [bits.wrapping_sub(1), bits.wrapping_add(1)] {
+            if neighbour & 0x7fff < 0x7c00 && (neighbour ^ bits) & 0x8000 == 0 {
+                let other = (value(neighbour) - mean).abs();
+                if other < error || (other == error && neighbour % 2 == 0) {
+                    return Err(format!(
+                        "channel {c}: {bits:#x} ({}) but {neighbour:#x} is nearer {mean}",
+                        value(bits)
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 fn check_rgba32f(taps: &[(u64, Rgba32F)], total: u64, got: Rgba32F, alpha: AlphaMode) -> Result<(), String> {
     float_channels(&taps.iter().map(|&(w, t)| (w, t.0)).collect::<Vec<_>>(), total, got.0, 4, alpha)
@@ -283,8 +339,8 @@ fn check_srgb(taps: &[(u64, Rgba8Srgb)], total: u64, got: Rgba8Srgb, alpha: Alph
             return Err(format!("channel {c}: {} vs exact {exact}", got.0[c]));
         }
     }
-    let alpha_taps: Vec<(u64, [u8; 4])> = taps.iter().map(|&(w, t)| (w, [t.0[3], 0, 0, 0])).collect();
-    unorm_channels(&alpha_taps, total, [got.0[3], 0, 0, 0], 1, AlphaMode::Premultiplied)
+    let alpha_taps: Vec<(u64, [u32; 4])> = taps.iter().map(|&(w, t)| (w, [u32::from(t.0[3]), 0, 0, 0])).collect();
+    unorm_channels(&alpha_taps, total, [u32::from(got.0[3]), 0, 0, 0], 1, AlphaMode::Premultiplied)
         .map_err(|e| format!("alpha {e}"))
 }
 
@@ -303,6 +359,14 @@ fn every_level_of_every_format_is_the_exact_area_average_of_the_level_above() {
             chain_is_the_exact_area_average::<Rgba32F, Linear>(w, h, alpha, check_rgba32f);
             chain_is_the_exact_area_average::<R32F, Tiled>(w, h, alpha, check_r32f);
             chain_is_the_exact_area_average::<R32F, Linear>(w, h, alpha, check_r32f);
+            chain_is_the_exact_area_average::<Bgra8, Tiled>(w, h, alpha, check_bgra8);
+            chain_is_the_exact_area_average::<Rg8, Linear>(w, h, alpha, check_rg8);
+            chain_is_the_exact_area_average::<R16, Tiled>(w, h, alpha, check_r16);
+            chain_is_the_exact_area_average::<Rgb565, Linear>(w, h, alpha, check_rgb565);
+            chain_is_the_exact_area_average::<Rgba4444, Tiled>(w, h, alpha, check_rgba4444);
+            chain_is_the_exact_area_average::<Rgba5551, Linear>(w, h, alpha, check_rgba5551);
+            chain_is_the_exact_area_average::<Rgb10a2, Tiled>(w, h, alpha, check_rgb10a2);
+            chain_is_the_exact_area_average::<Rgba16F, Linear>(w, h, alpha, check_rgba16f);
         }
     }
 }

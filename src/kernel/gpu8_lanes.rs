@@ -7,7 +7,7 @@
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;
 use super::taps::{Source, footprint4, nearest_tap4, with_source};
-use super::{LanePlan, LanePlanCache, Lods, lanes_of, pairs4};
+use super::{Lambdas, LanePlan, Lods, RunFilter, lanes_of, lod_runs, pairs4};
 use crate::gpu8;
 use crate::layout::Layout;
 use crate::lod::{AnisotropicPlan, LevelChoice, tap_fraction};
@@ -136,7 +136,7 @@ fn grad4<T: Texel, L: Layout>(
     let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
     if plans.iter().all(|p| p.taps <= 1) {
         let values = filter4(s, t, &LanePlan::new(s, t, &choices), u, v, border);
-        return [0, 1, 2, 3].map(|k| gpu8::finish::<T>(values[k & 3], 1));
+        return finish::<T>(values);
     }
     let (us, vs) = (u.to_array(), v.to_array());
     [0, 1, 2, 3].map(|k| {
@@ -163,6 +163,38 @@ fn by_chunks(out: &mut [[f32; 4]], mut chunk: impl FnMut(usize) -> [[f32; 4]; 4]
     }
 }
 
+/// GPU precision as a [`RunFilter`] (runs of one LOD, lane plans).
+struct Gpu8Runs<'s, 't, 'a, T: Texel, L: Layout> {
+    s: &'s Sampler,
+    t: &'t Texture<'a, T, L>,
+    border: u32x4,
+}
+
+impl<T: Texel, L: Layout> RunFilter for Gpu8Runs<'_, '_, '_, T, L> {
+    #[inline(always)]
+    fn run(&mut self, uv: &[[f32; 2]], choice: &LevelChoice, out: &mut [[f32; 4]]) {
+        let plan = LanePlan::uniform(self.s, self.t, choice);
+        by_chunks(out, |start| {
+            let (u, v) = pairs4(uv, start);
+            finish::<T>(filter4(self.s, self.t, &plan, u, v, self.border))
+        });
+    }
+    #[inline(always)]
+    fn chunk(&mut self, plan: &LanePlan, u: f32x4, v: f32x4) -> [[f32; 4]; 4] {
+        finish::<T>(filter4(self.s, self.t, plan, u, v, self.border))
+    }
+}
+
+/// Four samples' values (codes times 2^16, one tap each) in `f32`.
+#[inline(always)]
+fn finish<T: Texel>(values: [u32x4; 4]) -> [[f32; 4]; 4] {
+    let mut samples = [[0.0; 4]; 4];
+    for (sample, value) in samples.iter_mut().zip(values) {
+        *sample = gpu8::finish::<T>(value, 1);
+    }
+    samples
+}
+
 /// The batch entry points at GPU precision (the caller checked that the
 /// mode applies and the lengths): the lane plan of a uniform LOD built
 /// once, of per-sample LODs kept while the chunks read the same levels.
@@ -175,29 +207,10 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
 ) {
     let count = t.level_count();
     let border = gpu8::border_codes::<T>(s);
-    let finish = |values: [u32x4; 4]| {
-        let mut samples = [[0.0; 4]; 4];
-        for (sample, value) in samples.iter_mut().zip(values) {
-            *sample = gpu8::finish::<T>(value, 1);
-        }
-        samples
-    };
+    let mut runs = Gpu8Runs { s, t, border };
     match lods {
-        Lods::Uniform(lod) => {
-            let plan = LanePlan::uniform(s, t, &LevelChoice::new(s, s.clamp_lambda(lod), count));
-            by_chunks(out, |start| {
-                let (u, v) = pairs4(uv, start);
-                finish(filter4(s, t, &plan, u, v, border))
-            });
-        }
-        Lods::PerSample(lods) => {
-            let mut cache = LanePlanCache::default();
-            by_chunks(out, |start| {
-                let (u, v) = pairs4(uv, start);
-                let choices = lanes_of(lods, start, 0.0).map(|lod| LevelChoice::new(s, s.clamp_lambda(lod), count));
-                finish(filter4(s, t, cache.plan(s, t, &choices), u, v, border))
-            });
-        }
+        Lods::Uniform(lod) => runs.run(uv, &LevelChoice::new(s, s.clamp_lambda(lod), count), out),
+        Lods::PerSample(lods) => lod_runs(s, t, uv, lods, Lambdas::Unclamped, out, &mut Gpu8Runs { s, t, border }),
         Lods::Gradients(ddx, ddy) => by_chunks(out, |start| {
             grad4(s, t, pairs4(uv, start), lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]), border)
         }),

@@ -356,7 +356,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
             let choice = LevelChoice::new(s, s.clamp_lambda(lod), count);
             uniform_choice_batch(s, t, uv, &choice, out, bounds);
         }
-        Lods::PerSample(lod) => lod_runs(s, t, uv, lod, Lambdas::Unclamped, out, bounds),
+        Lods::PerSample(lod) => lod_runs(s, t, uv, lod, Lambdas::Unclamped, out, &mut F32Runs { s, t, bounds }),
         Lods::Gradients(ddx, ddy) if s.anisotropy() == Anisotropy::Footprint && s.max_anisotropy() <= 1.0 => {
             // Trilinear from derivatives (spec section 7: no plan at all):
             // the LODs of a block, four at a time, then the explicit-LOD
@@ -377,7 +377,16 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
                     }
                 }
                 let block_uv = uv.get(start..end).unwrap_or(&[]);
-                lod_runs(s, t, block_uv, &lambdas[..end - start], Lambdas::Clamped, &mut out[start..end], bounds);
+                let block_out = &mut out[start..end];
+                lod_runs(
+                    s,
+                    t,
+                    block_uv,
+                    &lambdas[..end - start],
+                    Lambdas::Clamped,
+                    block_out,
+                    &mut F32Runs { s, t, bounds },
+                );
                 start = end;
             }
         }
@@ -405,10 +414,37 @@ enum Lambdas {
     Clamped,
 }
 
+/// What a batch computes once its level choices are known: the `f32`
+/// kernels ([`F32Runs`]) or GPU precision (`gpu8_lanes`).
+trait RunFilter {
+    /// Samples that share one level choice (`out` as long as `uv`).
+    fn run(&mut self, uv: &[[f32; 2]], choice: &LevelChoice, out: &mut [[f32; 4]]);
+    /// Four samples at a lane plan, finished.
+    fn chunk(&mut self, plan: &LanePlan, u: f32x4, v: f32x4) -> [[f32; 4]; 4];
+}
+
+/// The `f32` kernels as a [`RunFilter`].
+struct F32Runs<'s, 't, 'a, T: Texel, L: Layout> {
+    s: &'s Sampler,
+    t: &'t Texture<'a, T, L>,
+    bounds: Bounds,
+}
+
+impl<T: Texel, L: Layout> RunFilter for F32Runs<'_, '_, '_, T, L> {
+    #[inline(always)]
+    fn run(&mut self, uv: &[[f32; 2]], choice: &LevelChoice, out: &mut [[f32; 4]]) {
+        uniform_choice_batch(self.s, self.t, uv, choice, out, self.bounds);
+    }
+    #[inline(always)]
+    fn chunk(&mut self, plan: &LanePlan, u: f32x4, v: f32x4) -> [[f32; 4]; 4] {
+        bytemuck::cast(finish4::<T>(filter4(self.s, self.t, plan, u, v), self.bounds))
+    }
+}
+
 /// Samples with a LOD each: runs of one LOD (a constant-LOD draw, a row of
-/// equal depth, a magnified stretch) take the uniform loop; mixed stretches
-/// go four at a time, keeping the last plan (neighbouring chunks often share
-/// their LODs). `uv`, `lods` and `out` have one length.
+/// equal depth, a magnified stretch) take `filter`'s uniform loop; mixed
+/// stretches go four at a time, keeping the last plan (neighbouring chunks
+/// often share their LODs). `uv`, `lods` and `out` have one length.
 fn lod_runs<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -416,7 +452,7 @@ fn lod_runs<T: Texel, L: Layout>(
     lods: &[f32],
     kind: Lambdas,
     out: &mut [[f32; 4]],
-    bounds: Bounds,
+    filter: &mut impl RunFilter,
 ) {
     let count = t.level_count();
     let choice = |lod: f32| {
@@ -432,21 +468,20 @@ fn lod_runs<T: Texel, L: Layout>(
             let r = start..start + run;
             let run_uv = uv.get(r.clone()).unwrap_or(&[]);
             if let Some(results) = out.get_mut(r) {
-                uniform_choice_batch(s, t, run_uv, &choice(f32::from_bits(first)), results, bounds);
+                filter.run(run_uv, &choice(f32::from_bits(first)), results);
             }
             start += run;
             continue;
         }
         let end = (start + 4).min(out.len());
-        by_chunks::<T>(&mut out[start..end], bounds, |_| {
-            let (us, vs) = pairs4(uv, start);
-            let four = lanes_of(lods, start, 0.0);
-            // One LOD for the four (a quad's pixels): one choice.
-            let shared = four[1..].iter().all(|l| l.to_bits() == four[0].to_bits());
-            let choices = if shared { [choice(four[0]); 4] } else { four.map(choice) };
-            let plan = cache.plan(s, t, &choices);
-            filter4(s, t, plan, us, vs)
-        });
+        let (us, vs) = pairs4(uv, start);
+        let four = lanes_of(lods, start, 0.0);
+        // One LOD for the four (a quad's pixels): one choice.
+        let shared = four[1..].iter().all(|l| l.to_bits() == four[0].to_bits());
+        let choices = if shared { [choice(four[0]); 4] } else { four.map(choice) };
+        let samples = filter.chunk(cache.plan(s, t, &choices), us, vs);
+        let results = &mut out[start..end];
+        results.copy_from_slice(&samples[..results.len()]);
         start = end;
     }
 }
@@ -706,7 +741,8 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
             }
             let pixels = 4 * block.len();
             let flat_out: &mut [[f32; 4]] = bytemuck::cast_slice_mut(results);
-            lod_runs(s, t, bytemuck::cast_slice(block), &lambdas[..pixels], Lambdas::Clamped, flat_out, bounds);
+            let mut filter = F32Runs { s, t, bounds };
+            lod_runs(s, t, bytemuck::cast_slice(block), &lambdas[..pixels], Lambdas::Clamped, flat_out, &mut filter);
         }
         return;
     }

@@ -4,8 +4,12 @@
 
 use mipfilter::*;
 
+pub mod entry_points;
 pub mod oracle;
 pub mod strategies;
+
+#[allow(unused_imports)]
+pub use entry_points::every_entry_point_matches_reference;
 
 /// A format the tests can fill from unit-range values.
 pub trait TestTexel: Texel + Default {
@@ -46,6 +50,25 @@ impl TestTexel for R32F {
     const NAME: &'static str = "R32F";
     fn from_unit(v: [f32; 4]) -> Self {
         R32F(v[0])
+    }
+}
+
+/// The formats whose `from_linear` rounds unit values as tests want them.
+macro_rules! test_texel_by_from_linear {
+    ($($name:ident),*) => {$(
+        impl TestTexel for $name {
+            const NAME: &'static str = stringify!($name);
+            fn from_unit(v: [f32; 4]) -> Self {
+                $name::from_linear(v)
+            }
+        }
+    )*};
+}
+test_texel_by_from_linear!(Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F, Bgra8);
+impl TestTexel for Bgra8Srgb {
+    const NAME: &'static str = "Bgra8Srgb";
+    fn from_unit(v: [f32; 4]) -> Self {
+        Bgra8Srgb(v.map(byte))
     }
 }
 
