@@ -173,18 +173,20 @@ fn level_value<T: Texel, L: Layout>(
         (Some(x), Some(y)) => u32x4::from(t.fetch(level, x, y).gpu8_codes()),
         _ => border,
     };
+    // The sampler's constant offset moves every tap (|index| <= 2^24 + 9).
+    let [dx, dy] = s.offset();
     match filter {
         Filter::Nearest => {
             // texel_space clamps to ±2^24, so the casts to i32 are exact.
-            let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32;
-            let j = libm::floorf(texel_space(v, level.height, 0.0)) as i32;
+            let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32 + dx;
+            let j = libm::floorf(texel_space(v, level.height, 0.0)) as i32 + dy;
             codes(wrap_u.apply(i, level.width), wrap_v.apply(j, level.height)) << 16
         }
         Filter::Linear => {
             let x = texel_space(u, level.width, 0.5);
             let y = texel_space(v, level.height, 0.5);
             let (x0, y0) = (libm::floorf(x), libm::floorf(y));
-            let (i0, j0) = (x0 as i32, y0 as i32);
+            let (i0, j0) = (x0 as i32 + dx, y0 as i32 + dy);
             let (c0, c1) = wrap_u.apply_pair(i0, level.width);
             let (r0, r1) = wrap_v.apply_pair(j0, level.height);
             bilinear([codes(c0, r0), codes(c1, r0), codes(c0, r1), codes(c1, r1)], weight8(x - x0), weight8(y - y0))

@@ -118,7 +118,9 @@ pub use image_interop::ImageTexture;
 pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
-pub use sampler::{Anisotropy, Filter, MAX_BORDER, MAX_LOD, MipMode, Precision, Sampler};
+pub use sampler::{
+    Anisotropy, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
+};
 pub use texel::{Bgra8, Bgra8Srgb, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;

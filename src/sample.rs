@@ -292,6 +292,100 @@ impl Sampler {
         })
     }
 
+    /// Texel fetch (Vulkan `OpImageFetch`, GLSL `texelFetch`): texel
+    /// `(x, y)` of `level`, decoded; no filter, no wrap, no border. Only the
+    /// sampler's constant offset ([`Sampler::with_offset`]) applies, added
+    /// first. Outside the level, or at a level the texture does not have,
+    /// the result is `[0, 0, 0, 0]` (never a panic).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// let base = [R32F(0.0), R32F(10.0), R32F(20.0), R32F(30.0)];
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::NEAREST.fetch(&texture, 1, 1, 0), [30.0, 0.0, 0.0, 1.0]);
+    /// assert_eq!(Sampler::NEAREST.fetch(&texture, 0, 0, 1), [15.0, 0.0, 0.0, 1.0]); // the 1x1 level
+    /// assert_eq!(Sampler::NEAREST.fetch(&texture, -1, 0, 0), [0.0; 4]);
+    /// assert_eq!(Sampler::NEAREST.with_offset([1, 1]).fetch(&texture, 0, 0, 0)[0], 30.0);
+    /// ```
+    #[must_use]
+    pub fn fetch(&self, texture: &impl AsTexture, x: i32, y: i32, level: u32) -> [f32; 4] {
+        texture.with_texture(|texture| reference::fetch(self, texture, x, y, level))
+    }
+
+    /// [`Sampler::fetch`] for many texels of one level: `out[k]` from
+    /// `xy[k]`; four at a time. The batch convention of the other entry
+    /// points.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0), R32F(20.0), R32F(30.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [[0.0; 4]; 3];
+    /// Sampler::NEAREST.fetch_batch(&texture, &[[0, 0], [1, 0], [5, 5]], 0, &mut out).unwrap();
+    /// assert_eq!(out.map(|t| t[0]), [0.0, 10.0, 0.0]);
+    /// ```
+    pub fn fetch_batch(
+        &self,
+        texture: &impl AsTexture,
+        xy: &[[i32; 2]],
+        level: u32,
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        texture.with_texture(|texture| {
+            check_batch(xy.len(), &[], out.len())?;
+            crate::kernel::fetch_batch(self, texture, xy, level, &mut out[..xy.len()]);
+            Ok(())
+        })
+    }
+
+    /// Gather (Vulkan "Texel Gathering", GLSL `textureGather`): component
+    /// `component` (0 red, 1 green, 2 blue, 3 alpha; larger reads alpha) of
+    /// the four texels the bilinear footprint at `(u, v)` reads on level 0,
+    /// in Vulkan's order `(i0, j1), (i1, j1), (i1, j0), (i0, j0)`. The
+    /// sampler's wraps, border colour and constant offset apply; its filters
+    /// and LOD settings do not.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0), R32F(20.0), R32F(30.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// assert_eq!(Sampler::BILINEAR.gather(&texture, 0.5, 0.5, 0), [20.0, 30.0, 10.0, 0.0]);
+    /// assert_eq!(Sampler::BILINEAR.gather(&texture, 0.5, 0.5, 3), [1.0; 4]); // R32F's alpha
+    /// ```
+    #[must_use]
+    pub fn gather(&self, texture: &impl AsTexture, u: f32, v: f32, component: usize) -> [f32; 4] {
+        texture.with_texture(|texture| reference::gather(self, texture, u, v, component))
+    }
+
+    /// [`Sampler::gather`] for many samples: `out[k]` from `uv[k]`, four at
+    /// a time. The batch convention of the other entry points.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
+    /// # let base = [R32F(0.0), R32F(10.0), R32F(20.0), R32F(30.0)];
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 2)];
+    /// # let texture = Texture::<R32F>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let mut out = [[0.0; 4]; 2];
+    /// Sampler::BILINEAR.gather_batch(&texture, &[[0.5, 0.5], [0.0, 0.0]], 0, &mut out).unwrap();
+    /// assert_eq!(out[0], Sampler::BILINEAR.gather(&texture, 0.5, 0.5, 0));
+    /// ```
+    pub fn gather_batch(
+        &self,
+        texture: &impl AsTexture,
+        uv: &[[f32; 2]],
+        component: usize,
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[], out.len())?;
+            crate::kernel::gather_batch(self, texture, uv, component, &mut out[..uv.len()]);
+            Ok(())
+        })
+    }
+
     /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
     ///
     /// ```

@@ -102,11 +102,18 @@ pub struct Sampler {
     min_lod: f32,
     max_lod: f32,
     precision: Precision,
+    offset: [i8; 2],
 }
 
 /// The largest LOD bias and |LOD clamp| accepted (Vulkan's `maxSamplerLodBias`
 /// is typically 15; levels never exceed 17).
 pub const MAX_LOD: f32 = 1000.0;
+
+/// The smallest constant texel offset (Vulkan's `minTexelOffset` is at most -8).
+pub const MIN_TEXEL_OFFSET: i32 = -8;
+
+/// The largest constant texel offset (Vulkan's `maxTexelOffset` is at least 7).
+pub const MAX_TEXEL_OFFSET: i32 = 7;
 
 /// The largest magnitude of a border colour channel; keeps `0 * border` finite.
 pub const MAX_BORDER: f32 = 1.0e18;
@@ -115,6 +122,18 @@ impl Default for Sampler {
     fn default() -> Self {
         Sampler::TRILINEAR
     }
+}
+
+/// A texel offset clamped to `MIN_TEXEL_OFFSET..=MAX_TEXEL_OFFSET`.
+const fn clamp_offset(d: i32) -> i8 {
+    // In -8..=7 after the clamp: the cast is exact.
+    (if d < MIN_TEXEL_OFFSET {
+        MIN_TEXEL_OFFSET
+    } else if d > MAX_TEXEL_OFFSET {
+        MAX_TEXEL_OFFSET
+    } else {
+        d
+    }) as i8
 }
 
 /// `x` if it is not NaN, else `fallback`, then clamped to `[lo, hi]`.
@@ -154,6 +173,7 @@ impl Sampler {
             min_lod: 0.0,
             max_lod: MAX_LOD,
             precision: Precision::F32,
+            offset: [0, 0],
         }
     }
 
@@ -272,6 +292,36 @@ impl Sampler {
     #[must_use]
     pub const fn precision(&self) -> Precision {
         self.precision
+    }
+
+    /// A constant texel offset `[dx, dy]` (Vulkan's `ConstOffset`, GLSL's
+    /// `textureOffset`): every tap of every filter reads texel `(i + dx,
+    /// j + dy)` of its level instead of `(i, j)`, before wrapping; so do
+    /// gather and texel fetch. Each component is clamped to
+    /// [`MIN_TEXEL_OFFSET`]`..=`[`MAX_TEXEL_OFFSET`] (-8 to 7), the range
+    /// every Vulkan device supports; an offset outside it is never an error.
+    ///
+    /// ```
+    /// use mipfilter::Sampler;
+    /// const LEFT: Sampler = Sampler::NEAREST.with_offset([-1, 0]);
+    /// assert_eq!(LEFT.offset(), [-1, 0]);
+    /// assert_eq!(Sampler::NEAREST.with_offset([100, -100]).offset(), [7, -8]);
+    /// ```
+    #[must_use]
+    pub const fn with_offset(mut self, offset: [i32; 2]) -> Self {
+        self.offset = [clamp_offset(offset[0]), clamp_offset(offset[1])];
+        self
+    }
+
+    /// The constant texel offset, `[0, 0]` unless set.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::TRILINEAR.offset(), [0, 0]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn offset(&self) -> [i32; 2] {
+        [self.offset[0] as i32, self.offset[1] as i32]
     }
 
     /// Set the LOD bias, clamped to `±MAX_LOD` (NaN gives 0).

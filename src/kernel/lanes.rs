@@ -19,6 +19,15 @@ pub(crate) struct Tap4 {
 }
 
 impl Tap4 {
+    /// The tap `by` texels on (a constant offset, `|by| <= 8`).
+    #[inline(always)]
+    pub(crate) fn shifted(self, by: i32) -> Self {
+        // Exact below 2^24; above, the float is within 1 of the integer,
+        // which only clamps, compares and estimates quotients (corrected
+        // exactly in integers) read.
+        Tap4 { int: self.int + i32x4::splat(by), float: self.float + f32x4::splat(by as f32) }
+    }
+
     /// The next tap, `index + 1`.
     #[inline(always)]
     pub(crate) fn next(self) -> Self {
@@ -241,7 +250,7 @@ mod tests {
     #[test]
     fn rem_euclid4_is_exact() {
         let sizes = [1, 2, 3, 5, 7, 12, 13, 255, 1000, 4097, 65_535, 65_536, 131_072];
-        let limit = 1i64 << 24;
+        let limit = (1i64 << 24) + 9;
         for n in sizes {
             let mut checked = 0;
             let mut centres: [i64; 8] =

@@ -39,11 +39,14 @@
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
 //! the reference within 1e-5 (spec section 8, item 8).
 
+mod direct;
 mod gpu8_lanes;
 mod lanes;
 mod plan;
 mod single;
 mod taps;
+
+pub(crate) use direct::{fetch_batch, gather_batch};
 
 use crate::gpu8;
 use crate::layout::Layout;

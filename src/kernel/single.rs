@@ -44,10 +44,12 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
     let row = |y: Option<u32>| {
         y.map(|y| if level.row_major { Linear::row_offset(level.pitch, y) } else { L::row_offset(level.pitch, y) })
     };
+    // The sampler's constant offset moves every tap (|index| <= 2^24 + 9).
+    let [dx, dy] = sampler.offset();
     match filter {
         Filter::Nearest => {
-            let i = floor_to_int1(texel_space(u, level.width, 0.0));
-            let j = floor_to_int1(texel_space(v, level.height, 0.0));
+            let i = floor_to_int1(texel_space(u, level.width, 0.0)) + dx;
+            let j = floor_to_int1(texel_space(v, level.height, 0.0)) + dy;
             texel(texels, column(wrap_u.apply(i, level.width)), row(wrap_v.apply(j, level.height)), border)
         }
         Filter::Linear => {
@@ -55,8 +57,8 @@ pub(crate) fn filter_level1<T: Texel, L: Layout>(
             let y = texel_space(v, level.height, 0.5);
             let (i0, j0) = (floor_to_int1(x), floor_to_int1(y));
             let (a, b) = (f32x4::splat(x - i0 as f32), f32x4::splat(y - j0 as f32));
-            let (x0, x1) = wrap_u.apply_pair(i0, level.width);
-            let (y0, y1) = wrap_v.apply_pair(j0, level.height);
+            let (x0, x1) = wrap_u.apply_pair(i0 + dx, level.width);
+            let (y0, y1) = wrap_v.apply_pair(j0 + dy, level.height);
             let (c0, c1, r0, r1) = (column(x0), column(x1), row(y0), row(y1));
             let t00 = texel(texels, c0, r0, border);
             let t10 = texel(texels, c1, r0, border);

@@ -257,8 +257,9 @@ fn nearest_taps<L: Layout, const MIXED: bool>(
     v: f32x4,
 ) -> (AxisTaps, AxisTaps) {
     let (wrap_u, wrap_v) = sampler.wrap();
-    let i = floor4(texel_space4(u, levels.columns.size_f, f32x4::ZERO));
-    let j = floor4(texel_space4(v, levels.rows.size_f, f32x4::ZERO));
+    let [dx, dy] = sampler.offset();
+    let i = floor4(texel_space4(u, levels.columns.size_f, f32x4::ZERO)).shifted(dx);
+    let j = floor4(texel_space4(v, levels.rows.size_f, f32x4::ZERO)).shifted(dy);
     (
         columns::<L, MIXED>(levels, wrap4(wrap_u, i, &levels.columns)),
         rows::<L, MIXED>(levels, wrap4(wrap_v, j, &levels.rows)),
@@ -273,6 +274,22 @@ fn footprint_taps<L: Layout, const MIXED: bool>(
     y_pair: [Wrapped; 2],
 ) -> ([AxisTaps; 2], [AxisTaps; 2]) {
     (x_pair.map(|w| columns::<L, MIXED>(levels, w)), y_pair.map(|w| rows::<L, MIXED>(levels, w)))
+}
+
+/// The column and row offsets of texels `(x, y)` (in range) of the lanes' levels.
+#[inline(always)]
+fn texel_axes<L: Layout, const MIXED: bool>(levels: &LevelLanes, x: i32x4, y: i32x4) -> (AxisTaps, AxisTaps) {
+    let inside = |index| Wrapped { index, outside: i32x4::ZERO };
+    (columns::<L, MIXED>(levels, inside(x)), rows::<L, MIXED>(levels, inside(y)))
+}
+
+/// The layout offsets of texels `(x, y)` (each in range) within the lanes'
+/// levels.
+#[inline(always)]
+pub(crate) fn texel_offsets4<L: Layout>(levels: &LevelLanes, x: i32x4, y: i32x4) -> [u32; 4] {
+    let (x, y) = addressed!(L, levels, texel_axes(levels, x, y));
+    // Local offsets are u32 values (a level holds at most 2^32 texels).
+    cast(x.offset + y.offset)
 }
 
 /// Nearest on the lanes' levels, channel-major.
@@ -364,6 +381,9 @@ pub(crate) fn footprint4<L: Layout>(
     // Fractions exactly as the reference: x - floor(x).
     let a = nearest.select(f32x4::ZERO, x - i0.float);
     let b = nearest.select(f32x4::ZERO, y - j0.float);
+    // The sampler's constant offset moves every tap.
+    let [dx, dy] = sampler.offset();
+    let (i0, j0) = (i0.shifted(dx), j0.shifted(dy));
     let (x_pair, y_pair) = (wrap_pair4(wrap_u, i0, &levels.columns), wrap_pair4(wrap_v, j0, &levels.rows));
     let ([x0, x1], [y0, y1]) = addressed!(L, levels, footprint_taps(levels, x_pair, y_pair));
     // A nearest lane reads its one texel four times, not its neighbours with

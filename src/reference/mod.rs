@@ -14,7 +14,10 @@
 //! assert_eq!(reference::sample(&Sampler::BILINEAR, &texture, 0.5, 0.5)[0], 1.5);
 //! ```
 
+mod direct;
 mod ewa;
+
+pub use direct::{fetch, gather};
 
 pub(crate) use ewa::EwaAxes;
 pub use ewa::ewa;
@@ -28,8 +31,9 @@ use crate::texel::Texel;
 use crate::texture::Texture;
 use crate::wrap::texel_space;
 
-/// Texel `(i, j)` of `level` after wrapping (spec section 2): the border colour
-/// where `ClampToBorder` sends a tap outside.
+/// Texel `(i, j)` of `level`, moved by the sampler's constant offset, after
+/// wrapping (spec section 2): the border colour where `ClampToBorder` sends
+/// a tap outside. Every filter of the reference reads its texels here.
 ///
 /// ```
 /// # use mipfilter::*;
@@ -49,6 +53,9 @@ pub fn wrapped_texel<T: Texel, L: Layout>(
     j: i32,
 ) -> [f32; 4] {
     let (wrap_u, wrap_v) = sampler.wrap();
+    let [dx, dy] = sampler.offset();
+    // |i|, |j| <= 2^24 + 1 from the filters; any i32 is safe here.
+    let (i, j) = (i.saturating_add(dx), j.saturating_add(dy));
     match (wrap_u.apply(i, level.width), wrap_v.apply(j, level.height)) {
         (Some(x), Some(y)) => texture.fetch(level, x, y).to_linear(),
         _ => sampler.border(),

@@ -46,6 +46,8 @@ pub struct Oracle {
     pub bias: f64,
     pub min_lod: f64,
     pub max_lod: f64,
+    /// The constant texel offset, added to every tap's indices.
+    pub offset: (i64, i64),
 }
 
 /// A value with what the oracle knows about it.
@@ -146,6 +148,7 @@ impl Oracle {
             bias: f64::from(s.lod_bias()),
             min_lod: f64::from(s.min_lod()),
             max_lod: f64::from(s.max_lod()),
+            offset: (i64::from(s.offset()[0]), i64::from(s.offset()[1])),
         }
     }
 
@@ -157,9 +160,11 @@ impl Oracle {
         (self.levels[0].width as f64, self.levels[0].height as f64)
     }
 
-    /// Texel `(i, j)` of level `k` after wrapping, or the border.
+    /// Texel `(i, j)` of level `k`, moved by the constant offset, after
+    /// wrapping, or the border.
     pub fn texel(&self, k: usize, i: i64, j: i64) -> [f64; 4] {
         let level = &self.levels[k];
+        let (i, j) = (i + self.offset.0, j + self.offset.1);
         match (wrap_index(self.wrap.0, i, level.width), wrap_index(self.wrap.1, j, level.height)) {
             (Some(x), Some(y)) => level.texels[(y * level.width + x) as usize],
             _ => self.border,
@@ -366,8 +371,8 @@ impl Oracle {
                 let reach = (e.abs() * n + pad + 2.0).min(4.0 * COORD_LIMIT);
                 ((centre - reach).floor() as i64, (centre + reach).ceil() as i64)
             };
-            let (x0, x1) = span(u, extent[0], w);
-            let (y0, y1) = span(v, extent[1], h);
+            let ((x0, x1), (y0, y1)) = (span(u, extent[0], w), span(v, extent[1], h));
+            let (x0, x1, y0, y1) = (x0 + self.offset.0, x1 + self.offset.0, y0 + self.offset.1, y1 + self.offset.1);
             let (xs, ys) =
                 (wrapped_range(self.wrap.0, x0, x1, level.width), wrapped_range(self.wrap.1, y0, y1, level.height));
             for &(y, y_inside) in &ys {

@@ -54,9 +54,14 @@ pub fn sampler() -> impl Strategy<Value = Sampler> {
         prop_oneof![3 => -1.0f32..1.0, 1 => -4.0f32..4.0],
         prop_oneof![3 => 0.0f32..3.0, 1 => -3.0f32..0.0],
         prop_oneof![3 => 0.0f32..12.0, 1 => -2.0f32..2.0],
+        // Constant texel offsets: mostly none; some past the -8..=7 clamp.
+        prop_oneof![3 => Just([0, 0]), 1 => [-10i32..=9, -10i32..=9]],
     )
-        .prop_map(|(choice, wu, wv, border, aniso, bias, min_lod, max_lod)| {
-            sampler_from(choice, wu, wv, border, aniso).with_lod_bias(bias).with_lod_range(min_lod, max_lod)
+        .prop_map(|(choice, wu, wv, border, aniso, bias, min_lod, max_lod, offset)| {
+            sampler_from(choice, wu, wv, border, aniso)
+                .with_lod_bias(bias)
+                .with_lod_range(min_lod, max_lod)
+                .with_offset(offset)
         })
 }
 
