@@ -36,7 +36,7 @@ fn main() {
     let scale = 2.0 / SIZE as f32;
     let clamp = Wrap::ClampToEdge;
     let sampler = match filter.as_str() {
-        "nearest" => Sampler::NEAREST,
+        "nearest" | "fetch" => Sampler::NEAREST,
         "trilinear" | "trilinear-grad" | "trilinear-lod" | "trilinear-quad-batch" | "trilinear-quad-single" => {
             Sampler::TRILINEAR
         }
@@ -81,6 +81,9 @@ fn main() {
             [at(0, 0), at(1, 0), at(0, 1), at(1, 1)]
         })
         .collect();
+    // The nearest texels of the coordinates, for texel fetch.
+    let texel_xy: Vec<[i32; 2]> =
+        uv.iter().map(|p| p.map(|c| ((c * SIZE as f32) as i32).min(SIZE as i32 - 1))).collect();
     let mut quad_out = vec![[[0.0f32; 4]; 4]; POOL / 4];
     let mut out = vec![[0.0f32; 4]; POOL];
     let n = n.min(POOL);
@@ -128,6 +131,8 @@ fn main() {
                 &ddy[r.clone()],
                 &mut out[r.clone()],
             ),
+            "gather" => sampler.gather_batch(&texture, &uv[r.clone()], 1, &mut out[r.clone()]),
+            "fetch" => sampler.fetch_batch(&texture, &texel_xy[r.clone()], 0, &mut out[r.clone()]),
             _ => sampler.sample_batch(&texture, &uv[r.clone()], &mut out[r.clone()]),
         }
         .unwrap();

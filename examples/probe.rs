@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! cargo run --release --example probe -- --texture FILE.png [--filter nearest|bilinear|trilinear|aniso]
-//!     [--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb]
-//!     [--precision f32|gpu8] [--mips-from DIR] [--dump-mips DIR]
+//!     [--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--format NAME]
+//!     [--precision f32|gpu8] [--offset DX DY] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]
 //! ```
 //!
 //! Queries come on stdin, one a line: `u v` (LOD 0), `u v lod`, or
@@ -17,11 +17,24 @@
 //! `--precision gpu8` filters as GPUs do for 8-bit textures (8-bit bilinear
 //! weights, integer blends, sRGB through a 12-bit table; spec section 7a);
 //! the default `f32` is the reference arithmetic.
+//! `--format NAME` converts the PNG's RGBA8 pixels to that format first
+//! (`rgba8`, the default; `rgba8-srgb`, as `--srgb`; `bgra8` and
+//! `bgra8-srgb`, the bytes reordered; `r8`, `rg8`, `r16`, `rgb565`,
+//! `rgba4444`, `rgba5551`, `rgb10a2`, `rgba16f`, `r32f`, `rgba32f`: each
+//! channel `byte / 255` encoded by the format's `from_linear`, i.e. the
+//! nearest code, halves up, or the nearest half float, ties to even).
+//! `--offset DX DY` is a constant texel offset (-8 to 7, clamped) for
+//! sampling, gather and fetch. `--fetch` reads queries `x y level`
+//! (integers) and prints the stored texel decoded, `0 0 0 0` outside the
+//! level. `--gather C` reads queries `u v` and prints component C (0 to 3)
+//! of the four footprint texels on level 0, in Vulkan's order `i0j1 i1j1
+//! i1j0 i0j0`.
 //! `--mips-from DIR` reads every level from `DIR/level0.png`, `level1.png`, ...
 //! instead of generating them; `--dump-mips DIR` writes the levels used there.
 
 use mipfilter::{
-    BuildOptions, Filter, Geometry, Layout, MipMode, Precision, Rgba8, Rgba8Srgb, Sampler, Texel, Texture, Tiled, Wrap,
+    Bgra8, Bgra8Srgb, BuildOptions, Filter, Geometry, Layout, MipMode, Precision, R8, R16, R32F, Rg8, Rgb10a2, Rgb565,
+    Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Rgba4444, Rgba5551, Sampler, Texel, Texture, Tiled, Wrap,
 };
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -36,13 +49,52 @@ struct Options {
     precision: Precision,
     mips_from: Option<PathBuf>,
     dump_mips: Option<PathBuf>,
+    format: String,
+    offset: [i32; 2],
+    queries: Queries,
 }
 
+/// What a query line asks for.
+#[derive(Clone, Copy, PartialEq)]
+enum Queries {
+    /// `u v [lod | dudx dvdx dudy dvdy]`.
+    Sample,
+    /// `x y level`.
+    Fetch,
+    /// `u v`, one component of the footprint's four texels.
+    Gather(usize),
+}
+
+/// The `--format` names.
+const FORMATS: [&str; 14] = [
+    "rgba8",
+    "rgba8-srgb",
+    "bgra8",
+    "bgra8-srgb",
+    "r8",
+    "rg8",
+    "r16",
+    "rgb565",
+    "rgba4444",
+    "rgba5551",
+    "rgb10a2",
+    "rgba16f",
+    "r32f",
+    "rgba32f",
+];
+
 const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|trilinear|aniso] \
-[--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--precision f32|gpu8] \
-[--mips-from DIR] [--dump-mips DIR]\n\
+[--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--format NAME] [--precision f32|gpu8] \
+[--offset DX DY] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]\n\
+  queries on stdin: u v | u v lod | u v dudx dvdx dudy dvdy; prints r g b a (linear)\n\
   --precision gpu8: GPU precision (8-bit bilinear weights, integer blends, sRGB via a 12-bit table);\n\
-  the default f32 is the reference arithmetic.";
+  the default f32 is the reference arithmetic.\n\
+  --format NAME: rgba8 (default), rgba8-srgb (= --srgb), bgra8, bgra8-srgb (bytes reordered), r8, rg8, r16,\n\
+  rgb565, rgba4444, rgba5551, rgb10a2, rgba16f, r32f, rgba32f: the PNG's channels (byte / 255) encoded by the\n\
+  format (nearest code, halves up; rgba16f: nearest half, ties to even).\n\
+  --offset DX DY: constant texel offset for sampling, gather and fetch (-8..7, clamped).\n\
+  --fetch: queries x y level (integers); prints the stored texel decoded, 0 0 0 0 outside the level.\n\
+  --gather C: queries u v; prints component C of the four footprint texels on level 0, order i0j1 i1j1 i1j0 i0j0.";
 
 fn parse_options() -> Result<Options, String> {
     let mut args = std::env::args().skip(1);
@@ -55,6 +107,9 @@ fn parse_options() -> Result<Options, String> {
         precision: Precision::F32,
         mips_from: None,
         dump_mips: None,
+        format: "rgba8".into(),
+        offset: [0, 0],
+        queries: Queries::Sample,
     };
     let mut texture = None;
     while let Some(arg) = args.next() {
@@ -82,6 +137,26 @@ fn parse_options() -> Result<Options, String> {
                 options.max_aniso = text.parse().map_err(|_| format!("--max-aniso: not a number: {text:?}"))?;
             }
             "--srgb" => options.srgb = true,
+            "--format" => {
+                options.format = value()?;
+                if !FORMATS.contains(&options.format.as_str()) {
+                    return Err(format!("unknown format {:?} (one of {})", options.format, FORMATS.join(", ")));
+                }
+            }
+            "--offset" => {
+                let mut component = || -> Result<i32, String> {
+                    let text = args.next().ok_or("--offset needs DX and DY")?;
+                    text.parse().map_err(|_| format!("--offset: not an integer: {text:?}"))
+                };
+                options.offset = [component()?, component()?];
+            }
+            "--fetch" => options.queries = Queries::Fetch,
+            "--gather" => {
+                let text = value()?;
+                let c =
+                    text.parse().ok().filter(|c| *c < 4).ok_or_else(|| format!("--gather: not 0 to 3: {text:?}"))?;
+                options.queries = Queries::Gather(c);
+            }
             "--precision" => {
                 options.precision = match value()?.as_str() {
                     "f32" => Precision::F32,
@@ -106,34 +181,52 @@ fn sampler(options: &Options) -> Sampler {
         "aniso" => Sampler::anisotropic(options.max_aniso),
         _ => Sampler::TRILINEAR,
     };
-    sampler.with_wrap(options.wrap, options.wrap).with_precision(options.precision)
+    sampler.with_wrap(options.wrap, options.wrap).with_precision(options.precision).with_offset(options.offset)
 }
 
 fn load_rgba(path: &Path) -> Result<image::RgbaImage, String> {
     Ok(image::open(path).map_err(|e| format!("{}: {e}", path.display()))?.to_rgba8())
 }
 
-/// A texel format the probe can read from and write to RGBA8 PNG bytes.
+/// A texel format the probe can read from and write to RGBA8 PNG bytes:
+/// by default each channel `byte / 255` through the format's encoding, and
+/// back through `Rgba8`'s.
 trait PngTexel: Texel + Default {
-    fn from_bytes(bytes: [u8; 4]) -> Self;
-    fn to_bytes(self) -> [u8; 4];
-}
-impl PngTexel for Rgba8 {
     fn from_bytes(bytes: [u8; 4]) -> Self {
-        Rgba8(bytes)
+        Self::from_linear(Rgba8(bytes).to_linear())
     }
     fn to_bytes(self) -> [u8; 4] {
-        self.0
+        Rgba8::from_linear(self.to_linear()).0
     }
 }
-impl PngTexel for Rgba8Srgb {
-    fn from_bytes(bytes: [u8; 4]) -> Self {
-        Rgba8Srgb(bytes)
-    }
-    fn to_bytes(self) -> [u8; 4] {
-        self.0
-    }
+/// Formats stored as the PNG's bytes, or the bytes reordered.
+macro_rules! bytes_texel {
+    ($name:ident, |$b:ident| $from:expr, |$t:ident| $to:expr) => {
+        impl PngTexel for $name {
+            fn from_bytes($b: [u8; 4]) -> Self {
+                $from
+            }
+            fn to_bytes(self) -> [u8; 4] {
+                let $t = self;
+                $to
+            }
+        }
+    };
 }
+bytes_texel!(Rgba8, |b| Rgba8(b), |t| t.0);
+bytes_texel!(Rgba8Srgb, |b| Rgba8Srgb(b), |t| t.0);
+bytes_texel!(Bgra8, |b| Bgra8([b[2], b[1], b[0], b[3]]), |t| [t.0[2], t.0[1], t.0[0], t.0[3]]);
+bytes_texel!(Bgra8Srgb, |b| Bgra8Srgb([b[2], b[1], b[0], b[3]]), |t| [t.0[2], t.0[1], t.0[0], t.0[3]]);
+impl PngTexel for R8 {}
+impl PngTexel for Rg8 {}
+impl PngTexel for R16 {}
+impl PngTexel for Rgb565 {}
+impl PngTexel for Rgba4444 {}
+impl PngTexel for Rgba5551 {}
+impl PngTexel for Rgb10a2 {}
+impl PngTexel for Rgba16F {}
+impl PngTexel for R32F {}
+impl PngTexel for Rgba32F {}
 
 fn run<T: PngTexel>(options: &Options) -> Result<bool, String> {
     let base = load_rgba(&options.texture)?;
@@ -187,6 +280,12 @@ fn run<T: PngTexel>(options: &Options) -> Result<bool, String> {
         if line.trim().is_empty() || line.trim_start().starts_with('#') {
             continue;
         }
+        if let Some(result) = direct_read(options, &sampler, &texture, index, &line, &mut all_good) {
+            if let Some(result) = result {
+                writeln!(out, "{} {} {} {}", result[0], result[1], result[2], result[3]).map_err(|e| e.to_string())?;
+            }
+            continue;
+        }
         let numbers: Result<Vec<f32>, _> = line.split_whitespace().map(str::parse::<f32>).collect();
         let result = match numbers.as_deref() {
             Ok(&[u, v]) => sampler.sample(&texture, u, v),
@@ -208,6 +307,44 @@ fn run<T: PngTexel>(options: &Options) -> Result<bool, String> {
     Ok(all_good)
 }
 
+/// A `--fetch` or `--gather` query line: `None` when the mode is sampling,
+/// `Some(None)` for a malformed line (reported on stderr).
+fn direct_read<T: PngTexel>(
+    options: &Options,
+    sampler: &Sampler,
+    texture: &Texture<'_, T, Tiled>,
+    index: usize,
+    line: &str,
+    all_good: &mut bool,
+) -> Option<Option<[f32; 4]>> {
+    let mut malformed = |message: String| {
+        eprintln!("line {}: {message}", index + 1);
+        *all_good = false;
+        Some(None)
+    };
+    match options.queries {
+        Queries::Sample => None,
+        Queries::Fetch => match line.split_whitespace().map(str::parse::<i64>).collect::<Result<Vec<_>, _>>() {
+            Ok(numbers) => match numbers.as_slice() {
+                &[x, y, level] => {
+                    let to_i32 = |n: i64| n.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
+                    let level = u32::try_from(level).unwrap_or(u32::MAX);
+                    Some(Some(sampler.fetch(texture, to_i32(x), to_i32(y), level)))
+                }
+                other => malformed(format!("expected x y level, got {} numbers", other.len())),
+            },
+            Err(e) => malformed(format!("{e}: {line:?}")),
+        },
+        Queries::Gather(c) => match line.split_whitespace().map(str::parse::<f32>).collect::<Result<Vec<_>, _>>() {
+            Ok(numbers) => match numbers.as_slice() {
+                &[u, v] => Some(Some(sampler.gather(texture, u, v, c))),
+                other => malformed(format!("expected u v, got {} numbers", other.len())),
+            },
+            Err(e) => malformed(format!("{e}: {line:?}")),
+        },
+    }
+}
+
 fn main() -> ExitCode {
     let options = match parse_options() {
         Ok(options) => options,
@@ -216,7 +353,23 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let result = if options.srgb { run::<Rgba8Srgb>(&options) } else { run::<Rgba8>(&options) };
+    let format = if options.srgb { "rgba8-srgb" } else { options.format.as_str() };
+    let result = match format {
+        "rgba8-srgb" => run::<Rgba8Srgb>(&options),
+        "bgra8" => run::<Bgra8>(&options),
+        "bgra8-srgb" => run::<Bgra8Srgb>(&options),
+        "r8" => run::<R8>(&options),
+        "rg8" => run::<Rg8>(&options),
+        "r16" => run::<R16>(&options),
+        "rgb565" => run::<Rgb565>(&options),
+        "rgba4444" => run::<Rgba4444>(&options),
+        "rgba5551" => run::<Rgba5551>(&options),
+        "rgb10a2" => run::<Rgb10a2>(&options),
+        "rgba16f" => run::<Rgba16F>(&options),
+        "r32f" => run::<R32F>(&options),
+        "rgba32f" => run::<Rgba32F>(&options),
+        _ => run::<Rgba8>(&options),
+    };
     match result {
         // Malformed lines were reported on stderr; the rest ran.
         Ok(_) => ExitCode::SUCCESS,

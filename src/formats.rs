@@ -94,6 +94,18 @@ macro_rules! packed_unorm {
         impl Texel for $name {
             const CHANNELS: usize = $channels;
             const UNIT_RANGE: bool = true;
+            const RAW_DIVISOR: [f32; 4] = {
+                let mut divisor = [1.0; 4];
+                let mut c = 0;
+                while c < 4 {
+                    if let Some(field) = Self::FIELDS[c] {
+                        // At most 65535: exact in f32.
+                        divisor[c] = field.max() as f32;
+                    }
+                    c += 1;
+                }
+                divisor
+            };
             const RAW_SCALE: [f32; 4] = {
                 let mut scale = [1.0; 4];
                 let mut c = 0;
@@ -134,16 +146,22 @@ macro_rules! packed_unorm {
             }
             #[inline]
             fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-                // One word per texel; each field a shift and a mask for all four.
-                let words = u32x4::from(texels.map(Self::word));
-                [0, 1, 2, 3].map(|c| match Self::FIELDS[c] {
-                    Some(field) => {
-                        let codes = (words >> field.shift) & u32x4::splat(field.max());
-                        // Codes are below 2^16: exact as i32 and f32.
-                        bytemuck::cast::<u32x4, i32x4>(codes).round_float().to_array()
-                    }
-                    None => [substitute(c); 4],
-                })
+                // One word per texel; each field a shift and a mask for all
+                // four (a loop over constant fields: it unrolls and folds).
+                let [a, b, c, d] = texels;
+                let words = u32x4::from([a.word(), b.word(), c.word(), d.word()]);
+                let mut raw = [[0.0; 4]; 4];
+                for (channel, lanes) in raw.iter_mut().enumerate() {
+                    *lanes = match Self::FIELDS[channel & 3] {
+                        Some(field) => {
+                            let codes = (words >> field.shift) & u32x4::splat(field.max());
+                            // Codes are below 2^16: exact as i32 and f32.
+                            bytemuck::cast::<u32x4, i32x4>(codes).round_float().to_array()
+                        }
+                        None => [substitute(channel); 4],
+                    };
+                }
+                raw
             }
             fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
                 Self::from_codes(area_average_codes(&taps.map(|row| row.map(Self::codes)), wx, wy, alpha))

@@ -7,7 +7,7 @@ use crate::area::{AreaTaps, AxisWeights};
 use crate::average::AlphaMode;
 use crate::texel::Texel;
 use bytemuck::{Pod, Zeroable};
-use wide::{f32x4, i32x4};
+use wide::{f32x4, i32x4, i32x8, u16x8};
 
 /// 16-bit float RGBA (half floats, HDR), each channel's IEEE binary16 bits.
 /// Decodes exactly; encodes and averages levels rounding once, to nearest
@@ -35,8 +35,16 @@ const MIN_SUBNORMAL: f32 = 1.0 / 16_777_216.0;
 fn decode4(bits: i32x4) -> f32x4 {
     let sign = (bits & i32x4::splat(0x8000)) << 16;
     let magnitude = bits & i32x4::splat(0x7fff);
-    // Exponent bias 15 -> 127: add 112 to the exponent field.
-    let normal: f32x4 = bytemuck::cast((magnitude << 13) + i32x4::splat(112 << 23));
+    // Exponent bias 15 -> 127: add 112 to the exponent field; zero stays 0.
+    let is_zero = magnitude.simd_eq(i32x4::ZERO);
+    let normal = !is_zero & ((magnitude << 13) + i32x4::splat(112 << 23));
+    // Most texels are normal or zero: one test, then the rare lanes.
+    let rare =
+        (magnitude - i32x4::ONE).simd_lt(i32x4::splat(0x3ff)) & !is_zero | magnitude.simd_gt(i32x4::splat(0x7bff));
+    if !rare.any() {
+        return bytemuck::cast(sign | normal);
+    }
+    let normal: f32x4 = bytemuck::cast(normal);
     let subnormal = magnitude.round_float() * f32x4::splat(MIN_SUBNORMAL);
     let special: f32x4 = bytemuck::cast(i32x4::splat(0x7f80_0000) | ((magnitude & i32x4::splat(0x3ff)) << 13));
     let is_subnormal: f32x4 = bytemuck::cast(magnitude.simd_lt(i32x4::splat(0x400)));
@@ -179,7 +187,15 @@ impl Texel for Rgba16F {
     }
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        [0, 1, 2, 3].map(|c| decode4(i32x4::from(texels.map(|t| i32::from(t.0[c & 3])))).to_array())
+        // Two texels (eight halves) widened at once, each texel's four
+        // halves decoded together, then a transpose to channel-major.
+        let [a, b, c, d] = texels;
+        let widen = |first: Self, second: Self| -> [i32x4; 2] {
+            let halves = u16x8::from([first.0, second.0].as_flattened().try_into().unwrap_or([0; 8]));
+            bytemuck::cast(i32x8::from_u16x8(halves))
+        };
+        let ([ra, rb], [rc, rd]) = (widen(a, b), widen(c, d));
+        f32x4::transpose([decode4(ra), decode4(rb), decode4(rc), decode4(rd)]).map(|channel| channel.to_array())
     }
     fn from_linear(linear: [f32; 4]) -> Self {
         Rgba16F(linear.map(from_f32))

@@ -41,7 +41,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`).
+//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|
@@ -73,6 +73,10 @@
 //! | NaN sampler settings | the defaults: bias 0, `max_anisotropy` 1, LOD range `[0, MAX_LOD]`, border channel 0 |
 //! | out-of-range sampler settings | clamped: anisotropy to [1, 16], bias and LODs to ±`MAX_LOD`, border to ±`MAX_BORDER`; `max_lod < min_lod` is raised to `min_lod` |
 //! | NaN or infinite texels in a float texture | data: a tap that reads one makes that channel of the result non-finite, whatever its weight (even 0); other channels and other samples stay finite |
+//! | `fetch` outside the level, at a level the texture does not have, or at coordinates that overflow with the offset | `[0, 0, 0, 0]` |
+//! | `gather` at NaN or infinite `u`, `v` | as sampling: NaN reads as 0, infinities clamp to ±2^24 texels, then wrap |
+//! | `gather` of a component above 3 | reads alpha (component 3) |
+//! | a constant offset outside -8..=7 (`with_offset`) | clamped to -8..=7, never an error |
 //! | any of the sampling rows above with `Precision::Gpu8` | the same rule; results in `[0, 1]` and within 1/255 of the `f32` ones (the border clamped to `[0, 1]`) |
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel

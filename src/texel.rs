@@ -88,6 +88,13 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     #[doc(hidden)]
     const RAW_SCALE: [f32; 4] = [1.0; 4];
 
+    /// The exact form of [`Texel::RAW_SCALE`]: [`Texel::to_linear`] is
+    /// `to_raw / RAW_DIVISOR` channel by channel, bit for bit (the unorm
+    /// maxima; 1 where raw units are linear already). The reads that do not
+    /// filter (fetch, gather) decode four texels at a time through it.
+    #[doc(hidden)]
+    const RAW_DIVISOR: [f32; 4] = [1.0; 4];
+
     /// For GPU precision (spec section 7a): each channel's largest integer
     /// code, `None` for formats without that path (they filter in `f32`).
     #[doc(hidden)]
@@ -206,6 +213,7 @@ fn bytes_to_lanes(bytes: [u8; 4]) -> f32x4 {
 impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [INV_255; 4];
+    const RAW_DIVISOR: [f32; 4] = [255.0; 4];
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
     #[inline]
@@ -251,6 +259,7 @@ impl Texel for Rgba8 {
 impl Texel for Rgba8Srgb {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [1.0, 1.0, 1.0, INV_255];
+    const RAW_DIVISOR: [f32; 4] = [1.0, 1.0, 1.0, 255.0];
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([4095, 4095, 4095, 255]);
     #[inline]
@@ -313,6 +322,7 @@ impl Texel for Rgba8Srgb {
 impl Texel for R8 {
     const CHANNELS: usize = 1;
     const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
+    const RAW_DIVISOR: [f32; 4] = [255.0, 1.0, 1.0, 1.0];
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
     #[inline]
@@ -425,6 +435,7 @@ macro_rules! bgra_as_rgba {
             const CHANNELS: usize = 4;
             // Raw texels are in RGBA order (`to_raw` swaps first).
             const RAW_SCALE: [f32; 4] = $rgba::RAW_SCALE;
+            const RAW_DIVISOR: [f32; 4] = $rgba::RAW_DIVISOR;
             const UNIT_RANGE: bool = true;
             const GPU8_MAX: Option<[u32; 4]> = $rgba::GPU8_MAX;
             #[inline]

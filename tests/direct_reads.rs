@@ -55,6 +55,13 @@ fn fetch_returns_the_stored_texel_and_zero_outside() {
             fetch_is_the_stored_texel::<R32F, Tiled>(w, h, 3, offset);
             fetch_is_the_stored_texel::<Rgba16F, Linear>(w, h, 4, offset);
             fetch_is_the_stored_texel::<Rgb565, Tiled>(w, h, 5, offset);
+            fetch_is_the_stored_texel::<Bgra8, Linear>(w, h, 6, offset);
+            fetch_is_the_stored_texel::<Rg8, Tiled>(w, h, 7, offset);
+            fetch_is_the_stored_texel::<R16, Linear>(w, h, 8, offset);
+            fetch_is_the_stored_texel::<Rgb10a2, Tiled>(w, h, 9, offset);
+            fetch_is_the_stored_texel::<Rgba4444, Linear>(w, h, 10, offset);
+            fetch_is_the_stored_texel::<R8, Tiled>(w, h, 11, offset);
+            fetch_is_the_stored_texel::<Rgba32F, Linear>(w, h, 12, offset);
         }
     }
 }

@@ -203,6 +203,8 @@ struct SamplingInput {
     lod_bias: f32,
     min_lod: f32,
     max_lod: f32,
+    offset: [i8; 2],
+    gather_component: u8,
     queries: Vec<Query>,
 }
 
@@ -238,6 +240,17 @@ impl UnitTexel for R32F {
         R32F(f32::from(b[0]) / 255.0)
     }
 }
+/// The further formats, encoded from the bytes as unit values.
+macro_rules! unit_texel_by_from_linear {
+    ($($name:ident),*) => {$(
+        impl UnitTexel for $name {
+            fn from_bytes(b: [u8; 4]) -> Self {
+                $name::from_linear(b.map(|c| f32::from(c) / 255.0))
+            }
+        }
+    )*};
+}
+unit_texel_by_from_linear!(Bgra8, Bgra8Srgb, Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F);
 
 fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
     let (w, h) = (1 + u32::from(input.width % 24), 1 + u32::from(input.height % 24));
@@ -260,6 +273,7 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
             .with_anisotropy(if input.ewa { Anisotropy::Ewa } else { Anisotropy::Footprint })
             .with_lod_bias(input.lod_bias)
             .with_lod_range(input.min_lod, input.max_lod)
+            .with_offset(input.offset.map(i32::from))
     };
     // The main check: a border in [-4, 4], so every value read is within 4
     // of 0 and the tolerance is that of f32 blending on such data.
@@ -369,6 +383,21 @@ fn sample_with<T: UnitTexel, L: Layout>(
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
     }
+    // Gather and fetch: batches equal single calls (which are the reference).
+    let component = usize::from(input.gather_component);
+    sampler.gather_batch(&texture, &uv, component, &mut out).expect("lengths match");
+    for (q, got) in queries.iter().zip(&out) {
+        let single = reference::gather(&sampler, &texture, q.u, q.v, component);
+        assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "gather_batch {got:?} vs {single:?} at {q:?}");
+        assert!(got.iter().all(|x| x.is_finite()), "gather {got:?} at {q:?}");
+    }
+    let xy: Vec<[i32; 2]> = queries.iter().map(|q| [q.u as i32, q.v as i32]).collect();
+    let level = input.mip.into();
+    sampler.fetch_batch(&texture, &xy, level, &mut out).expect("lengths match");
+    for (p, got) in xy.iter().zip(&out) {
+        let single = reference::fetch(&sampler, &texture, p[0], p[1], level);
+        assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "fetch_batch {got:?} vs {single:?} at {p:?}");
+    }
     // Quads of four consecutive queries (and one more of the queries
     // rotated, so each query is also a quad's first pixel): one at a time,
     // and all of them as one batch.
@@ -402,16 +431,13 @@ fn sample_with<T: UnitTexel, L: Layout>(
 /// Fuzz target `sampling`.
 pub fn check_sampling(data: &[u8]) {
     let Ok(input) = SamplingInput::arbitrary(&mut Unstructured::new(data)) else { return };
-    match (input.format % 5, input.tiled) {
-        (0, true) => sample_all::<Rgba8, Tiled>(&input),
-        (1, true) => sample_all::<Rgba8Srgb, Tiled>(&input),
-        (2, true) => sample_all::<R8, Tiled>(&input),
-        (3, true) => sample_all::<Rgba32F, Tiled>(&input),
-        (_, true) => sample_all::<R32F, Tiled>(&input),
-        (0, false) => sample_all::<Rgba8, Linear>(&input),
-        (1, false) => sample_all::<Rgba8Srgb, Linear>(&input),
-        (2, false) => sample_all::<R8, Linear>(&input),
-        (3, false) => sample_all::<Rgba32F, Linear>(&input),
-        (_, false) => sample_all::<R32F, Linear>(&input),
+    macro_rules! dispatch {
+        ($($k:pat => $t:ty),*) => {
+            match (input.format % 14, input.tiled) {
+                $(($k, true) => sample_all::<$t, Tiled>(&input), ($k, false) => sample_all::<$t, Linear>(&input),)*
+            }
+        };
     }
+    dispatch!(0 => Rgba8, 1 => Rgba8Srgb, 2 => R8, 3 => Rgba32F, 4 => R32F, 5 => Bgra8, 6 => Bgra8Srgb, 7 => Rg8,
+        8 => R16, 9 => Rgb565, 10 => Rgba4444, 11 => Rgba5551, 12 => Rgb10a2, _ => Rgba16F);
 }

@@ -82,6 +82,21 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.bench_function("nearest-kernel-batch", |b| {
         b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
     });
+    // Reads that do not filter, on the same samples: gather (one component
+    // of the bilinear footprint) and texel fetch (of the nearest texels).
+    g.bench_function("gather-batch", |b| {
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.gather_batch(&texture, uv, 1, o).unwrap()))
+    });
+    let texel_xy: Vec<[i32; 2]> =
+        rotated_uv.iter().map(|p| p.map(|c| ((c * SIZE as f32) as i32).min(SIZE as i32 - 1))).collect();
+    g.bench_function("fetch-batch", |b| {
+        b.iter(|| {
+            for row in 0..SCREEN {
+                let r = row * SCREEN..(row + 1) * SCREEN;
+                nearest.fetch_batch(&texture, &texel_xy[r.clone()], 0, &mut out[r]).unwrap();
+            }
+        })
+    });
     let lods = vec![1.5f32; SCREEN];
     // GPU precision (8-bit weights, integer blends) on the same samples.
     let gpu_bilinear = bilinear.with_precision(Precision::Gpu8);
@@ -242,6 +257,43 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
 
 /// The pattern's pixels as 2x2 quads (top-left, top-right, bottom-left,
 /// bottom-right), quad rows in screen order.
+/// The bilinear batch of format `T` on the rotated-minified pattern, its
+/// texels the noise bytes encoded by the format (`byte / 255`).
+fn bilinear_format<T: Texel + Default>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    bytes: &[[u8; 4]],
+    uv: &[[f32; 2]],
+) {
+    let texels: Vec<T> = bytes.iter().map(|b| T::from_linear(Rgba8(*b).to_linear())).collect();
+    let storage = build(&texels);
+    let texture = Texture::<T>::from_levels(&storage, SIZE, SIZE).unwrap();
+    let bilinear = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    let mut out = vec![[0.0f32; 4]; uv.len()];
+    g.bench_function(name, |b| {
+        b.iter(|| rows(uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
+    });
+}
+
+/// Every format's bilinear batch beside `Rgba8`'s, one group.
+fn bench_formats(c: &mut criterion::Criterion) {
+    let bytes = noise((SIZE * SIZE) as usize, 1);
+    let rotated = Pattern::rotated_minified(SIZE);
+    let uv = rotated.uv();
+    let mut g = group(c, "formats-rotated-minified", rotated.len());
+    bilinear_format::<Rgba8>(&mut g, "rgba8", &bytes, &uv);
+    bilinear_format::<Bgra8>(&mut g, "bgra8", &bytes, &uv);
+    bilinear_format::<Bgra8Srgb>(&mut g, "bgra8-srgb", &bytes, &uv);
+    bilinear_format::<Rg8>(&mut g, "rg8", &bytes, &uv);
+    bilinear_format::<R16>(&mut g, "r16", &bytes, &uv);
+    bilinear_format::<Rgb565>(&mut g, "rgb565", &bytes, &uv);
+    bilinear_format::<Rgba4444>(&mut g, "rgba4444", &bytes, &uv);
+    bilinear_format::<Rgba5551>(&mut g, "rgba5551", &bytes, &uv);
+    bilinear_format::<Rgb10a2>(&mut g, "rgb10a2", &bytes, &uv);
+    bilinear_format::<Rgba16F>(&mut g, "rgba16f", &bytes, &uv);
+    g.finish();
+}
+
 fn quads_of(p: &Pattern) -> Vec<[[f32; 2]; 4]> {
     let at = |x: usize, y: usize| [p.u[y * SCREEN + x], p.v[y * SCREEN + x]];
     (0..SCREEN / 2)
@@ -298,5 +350,6 @@ fn main() {
     let mut c = criterion();
     bench_rgba8(&mut c);
     bench_r8(&mut c);
+    bench_formats(&mut c);
     c.final_summary();
 }

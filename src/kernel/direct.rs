@@ -5,11 +5,12 @@
 
 use super::lanes::LevelLanes;
 use super::taps::{OneLevel, Source, border_of, footprint4, texel_offsets4};
-use super::{lanes_of, pairs4};
+use super::{lanes_of, pairs4, store4};
 use crate::layout::Layout;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
 use crate::texture::Texture;
+use bytemuck::cast;
 use wide::{f32x4, i32x4};
 
 /// `Sampler::fetch_batch`: `out[k]` from `xy[k]` (lengths checked by the caller).
@@ -30,19 +31,47 @@ pub(crate) fn fetch_batch<T: Texel, L: Layout>(
     // Level sizes are at most 2^16: exact as i32.
     let (width, height) = (i32x4::splat(info.width as i32), i32x4::splat(info.height as i32));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
-        let four = lanes_of(xy, chunk * 4, [0, 0]);
+        // Two loads of [x0 y0 x1 y1], [x2 y2 x3 y3], then four unpacks (as `pairs4`).
+        let [first, second]: [i32x4; 2] = cast(lanes_of(xy, chunk * 4, [0, 0]));
+        let (x, y) = deinterleave(first, second);
         // A wrapping add: a coordinate near i32::MAX wraps negative, outside
         // like the reference's saturated one.
-        let x = i32x4::from(four.map(|p| p[0])) + i32x4::splat(dx);
-        let y = i32x4::from(four.map(|p| p[1])) + i32x4::splat(dy);
+        let (x, y) = (x + i32x4::splat(dx), y + i32x4::splat(dy));
         let inside = !x.simd_lt(i32x4::ZERO) & x.simd_lt(width) & !y.simd_lt(i32x4::ZERO) & y.simd_lt(height);
         // Lanes outside read texel (0, 0) and are replaced by zero.
         let local = texel_offsets4::<L>(&levels, inside & x, inside & y);
         let inside = inside.to_array();
         for (k, slot) in results.iter_mut().enumerate() {
-            *slot = if inside[k & 3] != 0 { source.texel(k, local[k & 3]).to_linear() } else { [0.0; 4] };
+            *slot = if inside[k & 3] != 0 { linear(source.texel(k, local[k & 3])) } else { [0.0; 4] };
         }
     }
+}
+
+/// `[x0 y0 x1 y1]`, `[x2 y2 x3 y3]` as `[x0 x1 x2 x3]`, `[y0 y1 y2 y3]`.
+#[inline(always)]
+fn deinterleave(first: i32x4, second: i32x4) -> (i32x4, i32x4) {
+    let (first, second): (f32x4, f32x4) = (cast(first), cast(second));
+    let (low, high) = (first.unpack_lo(second), first.unpack_hi(second)); // [x0 x2 y0 y2], [x1 x3 y1 y3]
+    (cast(low.unpack_lo(high)), cast(low.unpack_hi(high)))
+}
+
+/// One texel decoded exactly as `to_linear` decodes it, in one division
+/// of its raw lanes (none where every divisor is 1).
+#[inline(always)]
+fn linear<T: Texel>(texel: T) -> [f32; 4] {
+    if T::RAW_DIVISOR == [1.0; 4] {
+        return texel.to_linear();
+    }
+    (f32x4::from(texel.to_raw()) / f32x4::from(T::RAW_DIVISOR)).to_array()
+}
+
+/// Channel `c` of four texels, decoded exactly as `to_linear` decodes it.
+#[inline(always)]
+fn decoded_channel<T: Texel>(texels: [T; 4], c: usize) -> f32x4 {
+    let raw = f32x4::from(T::to_raw_lanes(texels)[c & 3]);
+    // A divisor of 1 (a constant) leaves the raw value, NaN payloads included.
+    let divisor = T::RAW_DIVISOR[c & 3];
+    if divisor == 1.0 { raw } else { raw / f32x4::splat(divisor) }
 }
 
 /// `Sampler::gather_batch`: `out[k]` from `uv[k]` (lengths checked by the caller).
@@ -56,18 +85,24 @@ pub(crate) fn gather_batch<T: Texel, L: Layout>(
     let levels = LevelLanes::splat(t.geometry(), 0);
     let source = OneLevel::new(t.texels(), levels.offset[0]);
     let c = component.min(3);
-    let border = border_of::<T>(s).map(|_| s.border()[c]);
+    let border = border_of::<T>(s).map(|_| f32x4::splat(s.border()[c]));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         let (u, v) = pairs4(uv, chunk * 4);
         let footprint = footprint4::<L>(s, &levels, u, v, f32x4::ZERO);
-        // Vulkan's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+        // Vulkan's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0); each the
+        // component of four samples.
         let taps = [footprint.tap(0, 1), footprint.tap(1, 1), footprint.tap(1, 0), footprint.tap(0, 0)];
-        for (k, slot) in results.iter_mut().enumerate() {
-            let k = k & 3;
-            *slot = taps.map(|(local, outside)| match border {
-                Some(colour) if outside[k] != 0 => colour,
-                _ => source.texel(k, local[k]).to_linear()[c],
-            });
+        // Loops, not `array::map` of closures: those are not always inlined.
+        let mut components = [f32x4::ZERO; 4];
+        for (lanes, (local, outside)) in components.iter_mut().zip(taps) {
+            let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
+            let value = decoded_channel::<T>([t0, t1, t2, t3], c);
+            *lanes = match border {
+                Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
+                None => value,
+            };
         }
+        let samples: [[f32; 4]; 4] = cast(f32x4::transpose(components));
+        store4(results, samples);
     }
 }

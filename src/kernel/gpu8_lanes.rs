@@ -7,7 +7,7 @@
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;
 use super::taps::{Source, footprint4, nearest_tap4, with_source};
-use super::{Lambdas, LanePlan, Lods, RunFilter, lanes_of, lod_runs, pairs4};
+use super::{Lambdas, LanePlan, Lods, RunFilter, lanes_of, lod_runs, pairs4, store4};
 use crate::gpu8;
 use crate::layout::Layout;
 use crate::lod::{AnisotropicPlan, LevelChoice, tap_fraction};
@@ -155,11 +155,7 @@ fn grad4<T: Texel, L: Layout>(
 #[inline(always)]
 fn by_chunks(out: &mut [[f32; 4]], mut chunk: impl FnMut(usize) -> [[f32; 4]; 4]) {
     for (index, results) in out.chunks_mut(4).enumerate() {
-        let samples = chunk(index * 4);
-        match results {
-            [a, b, c, d] => [*a, *b, *c, *d] = samples,
-            rest => rest.copy_from_slice(&samples[..rest.len()]),
-        }
+        store4(results, chunk(index * 4));
     }
 }
 

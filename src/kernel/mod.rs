@@ -482,9 +482,7 @@ fn lod_runs<T: Texel, L: Layout>(
         // One LOD for the four (a quad's pixels): one choice.
         let shared = four[1..].iter().all(|l| l.to_bits() == four[0].to_bits());
         let choices = if shared { [choice(four[0]); 4] } else { four.map(choice) };
-        let samples = filter.chunk(cache.plan(s, t, &choices), us, vs);
-        let results = &mut out[start..end];
-        results.copy_from_slice(&samples[..results.len()]);
+        store4(&mut out[start..end], filter.chunk(cache.plan(s, t, &choices), us, vs));
         start = end;
     }
 }
@@ -579,16 +577,22 @@ fn blend_levels(first: Raw4, second: Raw4, weights: f32x4) -> Raw4 {
     out
 }
 
+/// Four samples into `results` (at most four long): whole chunks by value,
+/// without the `memmove` call a variable-length copy costs.
+#[inline(always)]
+fn store4(results: &mut [[f32; 4]], samples: [[f32; 4]; 4]) {
+    match results {
+        [a, b, c, d] => [*a, *b, *c, *d] = samples,
+        rest => rest.copy_from_slice(samples.get(..rest.len()).unwrap_or(&[])),
+    }
+}
+
 /// Fill `out` four samples at a time from `chunk(start)` (raw, channel-major).
 /// One call site for `chunk`, so it inlines into the loop.
 #[inline(always)]
 fn by_chunks<T: Texel>(out: &mut [[f32; 4]], bounds: Bounds, mut chunk: impl FnMut(usize) -> Raw4) {
     for (index, results) in out.chunks_mut(4).enumerate() {
-        let samples: [[f32; 4]; 4] = bytemuck::cast(finish4::<T>(chunk(index * 4), bounds));
-        match results {
-            [a, b, c, d] => [*a, *b, *c, *d] = samples,
-            rest => rest.copy_from_slice(&samples[..rest.len()]),
-        }
+        store4(results, bytemuck::cast(finish4::<T>(chunk(index * 4), bounds)));
     }
 }
 

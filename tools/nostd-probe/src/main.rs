@@ -8,8 +8,8 @@
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use mipfilter::{
-    Anisotropy, BuildOptions, Filter, Linear, MipMode, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Sampler, Texel, Texture, Tiled,
-    Wrap, reference,
+    Anisotropy, BuildOptions, Filter, Linear, MipMode, R8, R32F, Rgb565, Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Sampler,
+    Texel, Texture, Tiled, Wrap, reference,
 };
 
 const W: u32 = 13;
@@ -49,6 +49,11 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
             let _ = s.sample_lod_batch(&texture, &uv, &lod, out);
             let _ = s.sample_grad_batch(&texture, &uv, &ddx, &ddy, out);
             sum += out[3][0] + s.sample_quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.2], [0.2, 0.2]])[0][0];
+            let moved = s.with_offset([1, -2]);
+            sum += moved.sample(&texture, u[0], v[0])[0] + moved.gather(&texture, u[1], v[1], 2)[0];
+            sum += s.fetch(&texture, 1, 2, 0)[0] + moved.fetch(&texture, -1, 9, 1)[0];
+            let _ = moved.gather_batch(&texture, &uv, 1, out);
+            let _ = moved.fetch_batch(&texture, &[[0, 1], [2, 3], [-1, 0], [99, 99]], 1, out);
         }
     }
     if let Ok(texture) = Texture::<T>::generate_in_place(storage, W, H, BuildOptions::default()) {
@@ -60,7 +65,6 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
     sum += f32::from(u8::from(reference::generate_levels::<T, Tiled>(storage, W, H, BuildOptions::default()).is_ok()));
     sum
 }
-
 
 /// The entry point the linker keeps; everything it calls is linked.
 #[unsafe(no_mangle)]
@@ -74,6 +78,12 @@ pub extern "C" fn _start() -> ! {
     sum += exercise(&base, &mut storage, &mut out);
     let base = black_box([R8(9); (W * H) as usize]);
     let mut storage = [R8(0); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    let base = black_box([Rgba16F([0x3c00; 4]); (W * H) as usize]);
+    let mut storage = [Rgba16F([0; 4]); Tiled::required_len(W, H)];
+    sum += exercise(&base, &mut storage, &mut out);
+    let base = black_box([Rgb565(0x1234); (W * H) as usize]);
+    let mut storage = [Rgb565(0); Tiled::required_len(W, H)];
     sum += exercise(&base, &mut storage, &mut out);
     let base = black_box([Rgba32F([0.5; 4]); (W * H) as usize]);
     let mut storage = [Rgba32F([0.0; 4]); Tiled::required_len(W, H)];
