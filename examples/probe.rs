@@ -29,12 +29,19 @@
 //! level. `--gather C` reads queries `u v` and prints component C (0 to 3)
 //! of the four footprint texels on level 0, in Vulkan's order `i0j1 i1j1
 //! i1j0 i0j0`.
+//! `--compare OP` (`never less lequal equal greater notequal gequal
+//! always`) samples a depth map instead: depth is the PNG's red channel
+//! `R / 255` (16-bit greyscale PNGs: `v / 65535`), stored as
+//! `--depth-format d32f` (the default) or `d16` (`round(d * 65535)`);
+//! queries `u v dref [lod | dudx dvdx dudy dvdy]`, each texel compared as
+//! `dref OP depth` before filtering, the result printed in all four
+//! columns (with `--gather`: the four comparisons).
 //! `--mips-from DIR` reads every level from `DIR/level0.png`, `level1.png`, ...
 //! instead of generating them; `--dump-mips DIR` writes the levels used there.
 
 use mipfilter::{
-    Bgra8, Bgra8Srgb, BuildOptions, Filter, Geometry, Layout, MipMode, Precision, R8, R16, R32F, Rg8, Rgb10a2, Rgb565,
-    Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Rgba4444, Rgba5551, Sampler, Texel, Texture, Tiled, Wrap,
+    Bgra8, Bgra8Srgb, BuildOptions, CompareOp, D16, D32F, Filter, Geometry, Layout, MipMode, Precision, R8, R16, R32F,
+    Rg8, Rgb10a2, Rgb565, Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Rgba4444, Rgba5551, Sampler, Texel, Texture, Tiled, Wrap,
 };
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -52,6 +59,8 @@ struct Options {
     format: String,
     offset: [i32; 2],
     queries: Queries,
+    compare: Option<CompareOp>,
+    depth_format: String,
 }
 
 /// What a query line asks for.
@@ -94,7 +103,10 @@ const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|
   format (nearest code, halves up; rgba16f: nearest half, ties to even).\n\
   --offset DX DY: constant texel offset for sampling, gather and fetch (-8..7, clamped).\n\
   --fetch: queries x y level (integers); prints the stored texel decoded, 0 0 0 0 outside the level.\n\
-  --gather C: queries u v; prints component C of the four footprint texels on level 0, order i0j1 i1j1 i1j0 i0j0.";
+  --gather C: queries u v; prints component C of the four footprint texels on level 0, order i0j1 i1j1 i1j0 i0j0.\n\
+  --compare never|less|lequal|equal|greater|notequal|gequal|always [--depth-format d32f|d16]: a depth map\n\
+  (red / 255; 16-bit grey / 65535); queries u v dref [lod | dudx dvdx dudy dvdy]; the comparison dref OP depth\n\
+  per texel, then the filter; printed in all four columns (with --gather: the four comparisons).";
 
 fn parse_options() -> Result<Options, String> {
     let mut args = std::env::args().skip(1);
@@ -110,6 +122,8 @@ fn parse_options() -> Result<Options, String> {
         format: "rgba8".into(),
         offset: [0, 0],
         queries: Queries::Sample,
+        compare: None,
+        depth_format: "d32f".into(),
     };
     let mut texture = None;
     while let Some(arg) = args.next() {
@@ -149,6 +163,25 @@ fn parse_options() -> Result<Options, String> {
                     text.parse().map_err(|_| format!("--offset: not an integer: {text:?}"))
                 };
                 options.offset = [component()?, component()?];
+            }
+            "--compare" => {
+                options.compare = Some(match value()?.as_str() {
+                    "never" => CompareOp::Never,
+                    "less" => CompareOp::Less,
+                    "lequal" => CompareOp::LessOrEqual,
+                    "equal" => CompareOp::Equal,
+                    "greater" => CompareOp::Greater,
+                    "notequal" => CompareOp::NotEqual,
+                    "gequal" => CompareOp::GreaterOrEqual,
+                    "always" => CompareOp::Always,
+                    other => return Err(format!("unknown compare op {other:?}")),
+                })
+            }
+            "--depth-format" => {
+                options.depth_format = value()?;
+                if !["d32f", "d16"].contains(&options.depth_format.as_str()) {
+                    return Err(format!("unknown depth format {:?} (d32f or d16)", options.depth_format));
+                }
             }
             "--fetch" => options.queries = Queries::Fetch,
             "--gather" => {
@@ -345,6 +378,87 @@ fn direct_read<T: PngTexel>(
     }
 }
 
+/// A depth format the probe builds from depths in [0, 1].
+trait DepthTexel: Texel + Default {
+    fn from_depth(depth: f32) -> Self;
+}
+impl DepthTexel for D32F {
+    fn from_depth(depth: f32) -> Self {
+        D32F(depth)
+    }
+}
+impl DepthTexel for D16 {
+    fn from_depth(depth: f32) -> Self {
+        // In [0, 65535] after the clamp: the cast is exact.
+        D16((depth.clamp(0.0, 1.0) * 65535.0).round() as u16)
+    }
+}
+
+/// `--compare`: a depth map, queries `u v dref [lod | derivatives]`.
+fn run_depth<T: DepthTexel>(options: &Options, op: CompareOp) -> Result<bool, String> {
+    let image = image::open(&options.texture).map_err(|e| format!("{}: {e}", options.texture.display()))?;
+    let (width, height) = (image.width(), image.height());
+    let depths: Vec<T> = match &image {
+        image::DynamicImage::ImageLuma16(grey) => {
+            grey.pixels().map(|p| T::from_depth(f32::from(p.0[0]) / 65535.0)).collect()
+        }
+        _ => image.to_rgba8().pixels().map(|p| T::from_depth(f32::from(p.0[0]) / 255.0)).collect(),
+    };
+    let mut storage = vec![T::default(); Tiled::required_len(width, height)];
+    let texture = Texture::<T>::build(&depths, width, height, width as usize, &mut storage, BuildOptions::default())
+        .map_err(|e| e.to_string())?;
+    let sampler = sampler(options).with_compare(op);
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    let mut all_good = true;
+    for (index, line) in std::io::stdin().lock().lines().enumerate() {
+        let line = line.map_err(|e| e.to_string())?;
+        if line.trim().is_empty() || line.trim_start().starts_with('#') {
+            continue;
+        }
+        let numbers: Result<Vec<f32>, _> = line.split_whitespace().map(str::parse::<f32>).collect();
+        let result = match (numbers.as_deref(), options.queries) {
+            (Ok(&[u, v, dref]), Queries::Gather(_)) => sampler.gather_compare(&texture, u, v, dref),
+            (Ok(&[u, v, dref]), _) => [sampler.sample_compare(&texture, u, v, dref); 4],
+            (Ok(&[u, v, dref, lod]), _) => [sampler.sample_compare_lod(&texture, u, v, dref, lod); 4],
+            (Ok(&[u, v, dref, dudx, dvdx, dudy, dvdy]), _) => {
+                [sampler.sample_compare_grad(&texture, u, v, dref, [dudx, dvdx], [dudy, dvdy]); 4]
+            }
+            (Ok(other), _) => {
+                eprintln!("line {}: expected 3, 4 or 7 numbers, got {}", index + 1, other.len());
+                all_good = false;
+                continue;
+            }
+            (Err(e), _) => {
+                eprintln!("line {}: {e}: {line:?}", index + 1);
+                all_good = false;
+                continue;
+            }
+        };
+        writeln!(out, "{} {} {} {}", result[0], result[1], result[2], result[3]).map_err(|e| e.to_string())?;
+    }
+    Ok(all_good)
+}
+
+/// Run the probe on the PNG converted to `format` (a `--format` name).
+fn run_format(options: &Options, format: &str) -> Result<bool, String> {
+    match format {
+        "rgba8-srgb" => run::<Rgba8Srgb>(options),
+        "bgra8" => run::<Bgra8>(options),
+        "bgra8-srgb" => run::<Bgra8Srgb>(options),
+        "r8" => run::<R8>(options),
+        "rg8" => run::<Rg8>(options),
+        "r16" => run::<R16>(options),
+        "rgb565" => run::<Rgb565>(options),
+        "rgba4444" => run::<Rgba4444>(options),
+        "rgba5551" => run::<Rgba5551>(options),
+        "rgb10a2" => run::<Rgb10a2>(options),
+        "rgba16f" => run::<Rgba16F>(options),
+        "r32f" => run::<R32F>(options),
+        "rgba32f" => run::<Rgba32F>(options),
+        _ => run::<Rgba8>(options),
+    }
+}
+
 fn main() -> ExitCode {
     let options = match parse_options() {
         Ok(options) => options,
@@ -354,21 +468,10 @@ fn main() -> ExitCode {
         }
     };
     let format = if options.srgb { "rgba8-srgb" } else { options.format.as_str() };
-    let result = match format {
-        "rgba8-srgb" => run::<Rgba8Srgb>(&options),
-        "bgra8" => run::<Bgra8>(&options),
-        "bgra8-srgb" => run::<Bgra8Srgb>(&options),
-        "r8" => run::<R8>(&options),
-        "rg8" => run::<Rg8>(&options),
-        "r16" => run::<R16>(&options),
-        "rgb565" => run::<Rgb565>(&options),
-        "rgba4444" => run::<Rgba4444>(&options),
-        "rgba5551" => run::<Rgba5551>(&options),
-        "rgb10a2" => run::<Rgb10a2>(&options),
-        "rgba16f" => run::<Rgba16F>(&options),
-        "r32f" => run::<R32F>(&options),
-        "rgba32f" => run::<Rgba32F>(&options),
-        _ => run::<Rgba8>(&options),
+    let result = match (options.compare, format) {
+        (Some(op), _) if options.depth_format == "d16" => run_depth::<D16>(&options, op),
+        (Some(op), _) => run_depth::<D32F>(&options, op),
+        (None, format) => run_format(&options, format),
     };
     match result {
         // Malformed lines were reported on stderr; the rest ran.

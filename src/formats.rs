@@ -250,3 +250,16 @@ packed_unorm!(
     Rgb10a2(u32), word: |t| t.0, from_word: |w| Rgb10a2(w),
     channels: 4, fields: [field(0, 10), field(10, 10), field(20, 10), field(30, 2)]
 );
+
+packed_unorm!(
+    /// 16-bit unsigned normalised depth (Vulkan `D16_UNORM`): `d / 65535`,
+    /// read as `[d, 0, 0, 1]`; the compare entry points compare it (the
+    /// reference depth clamped to `[0, 1]`).
+    ///
+    /// ```
+    /// use mipfilter::{D16, Texel};
+    /// assert_eq!(D16::from_linear([0.25, 0.0, 0.0, 1.0]), D16(16384));
+    /// ```
+    D16(u16), word: |t| u32::from(t.0), from_word: |w| D16(w as u16),
+    channels: 1, fields: [field(0, 16), None, None, None]
+);

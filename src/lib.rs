@@ -41,7 +41,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`).
+//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`, the depth rows in `tests/depth_compare.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|
@@ -77,6 +77,8 @@
 //! | `gather` at NaN or infinite `u`, `v` | as sampling: NaN reads as 0, infinities clamp to ±2^24 texels, then wrap |
 //! | `gather` of a component above 3 | reads alpha (component 3) |
 //! | a constant offset outside -8..=7 (`with_offset`) | clamped to -8..=7, never an error |
+//! | a NaN reference depth (`*_compare`) | IEEE comparisons: passes only `NotEqual` and `Always`; results stay in `[0, 1]` |
+//! | a reference depth outside `[0, 1]` on a unorm depth format (`D16`) | clamped to `[0, 1]` first (Vulkan); float depth (`D32F`) compares it as given |
 //! | any of the sampling rows above with `Precision::Gpu8` | the same rule; results in `[0, 1]` and within 1/255 of the `f32` ones (the border clamped to `[0, 1]`) |
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
@@ -115,7 +117,7 @@ pub mod wrap;
 pub use average::AlphaMode;
 pub use build::BuildOptions;
 pub use error::Error;
-pub use formats::{R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
+pub use formats::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
 pub use half::Rgba16F;
 #[cfg(feature = "image")]
 pub use image_interop::ImageTexture;
@@ -123,9 +125,9 @@ pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Til
 #[cfg(feature = "alloc")]
 pub use owned::OwnedTexture;
 pub use sampler::{
-    Anisotropy, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
+    Anisotropy, CompareOp, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
 };
-pub use texel::{Bgra8, Bgra8Srgb, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
+pub use texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
 pub use wrap::Wrap;
 

@@ -386,6 +386,122 @@ impl Sampler {
         })
     }
 
+    /// Depth comparison, then filtering (Vulkan's "Depth Compare
+    /// Operation"; shadow maps): each texel's depth (its first channel) is
+    /// compared with `reference` by [`Sampler::compare`] (1 where
+    /// `reference OP depth` holds, else 0) before the sampler filters the
+    /// results at LOD 0, so bilinear is percentage-closer filtering. The
+    /// reference is clamped to `[0, 1]` for unorm formats such as
+    /// [`D16`](crate::D16); a NaN reference passes only `NotEqual` and
+    /// `Always`. Under `ClampToBorder` the border colour's red is the depth.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, CompareOp, D32F, Sampler, Texture, Tiled, Wrap};
+    /// let depths = [D32F(0.2), D32F(0.6)];
+    /// let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge).with_compare(CompareOp::LessOrEqual);
+    /// assert_eq!(s.sample_compare(&shadow_map, 0.5, 0.5, 0.5), 0.5); // one texel of two lit
+    /// assert_eq!(s.sample_compare(&shadow_map, 0.5, 0.5, 0.1), 1.0);
+    /// ```
+    #[must_use]
+    pub fn sample_compare(&self, texture: &impl AsTexture, u: f32, v: f32, reference: f32) -> f32 {
+        self.sample_compare_lod(texture, u, v, reference, 0.0)
+    }
+
+    /// [`Sampler::sample_compare`] at LOD `lod` (trilinear blends two
+    /// levels' comparisons).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, D32F, Sampler, Texture, Tiled};
+    /// # let depths = [D32F(0.2), D32F(0.6)];
+    /// # let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// # let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// // Level 1 is the 1x1 mean depth, 0.4: lit for a reference of 0.3.
+    /// assert_eq!(Sampler::TRILINEAR.sample_compare_lod(&shadow_map, 0.5, 0.5, 0.3, 1.0), 1.0);
+    /// ```
+    #[must_use]
+    pub fn sample_compare_lod(&self, texture: &impl AsTexture, u: f32, v: f32, reference: f32, lod: f32) -> f32 {
+        texture.with_texture(|texture| {
+            let compared = reference::Compared::new(texture, self.compare(), reference);
+            reference::sample_lod(self, &compared, u, v, lod)[0]
+        })
+    }
+
+    /// [`Sampler::sample_compare`] with the LOD and anisotropy from
+    /// derivatives (every tap compared, then averaged).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, D32F, Sampler, Texture, Tiled};
+    /// # let depths = [D32F(0.2), D32F(0.6)];
+    /// # let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// # let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let lit = Sampler::anisotropic(4.0).sample_compare_grad(&shadow_map, 0.5, 0.5, 0.9, [0.5, 0.0], [0.0, 0.5]);
+    /// assert_eq!(lit, 0.0);
+    /// ```
+    #[must_use]
+    pub fn sample_compare_grad(
+        &self,
+        texture: &impl AsTexture,
+        u: f32,
+        v: f32,
+        reference: f32,
+        ddx: [f32; 2],
+        ddy: [f32; 2],
+    ) -> f32 {
+        texture.with_texture(|texture| {
+            let compared = reference::Compared::new(texture, self.compare(), reference);
+            reference::sample_grad(self, &compared, u, v, ddx, ddy)[0]
+        })
+    }
+
+    /// [`Sampler::sample_compare`] for many samples: `out[k]` from `uv[k]`
+    /// and `references[k]`, four at a time (percentage-closer filtering in
+    /// lanes). The batch convention of the other entry points.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, D32F, Sampler, Texture, Tiled, Wrap};
+    /// # let depths = [D32F(0.2), D32F(0.6)];
+    /// # let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// # let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    /// let mut lit = [0.0; 2];
+    /// s.sample_compare_batch(&shadow_map, &[[0.5, 0.5], [0.5, 0.5]], &[0.5, 0.1], &mut lit).unwrap();
+    /// assert_eq!(lit, [0.5, 1.0]);
+    /// ```
+    pub fn sample_compare_batch(
+        &self,
+        texture: &impl AsTexture,
+        uv: &[[f32; 2]],
+        references: &[f32],
+        out: &mut [f32],
+    ) -> Result<(), Error> {
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[references.len()], out.len())?;
+            crate::kernel::compare_batch(self, texture, uv, references, &mut out[..uv.len()]);
+            Ok(())
+        })
+    }
+
+    /// Gather of depth comparisons (Vulkan's gather with a reference): the
+    /// comparisons (1 or 0) of the four texels [`Sampler::gather`] returns,
+    /// in its order.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, D32F, Sampler, Texture, Tiled, Wrap};
+    /// # let depths = [D32F(0.2), D32F(0.6)];
+    /// # let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// # let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    /// assert_eq!(s.gather_compare(&shadow_map, 0.5, 0.5, 0.5), [0.0, 1.0, 1.0, 0.0]);
+    /// ```
+    #[must_use]
+    pub fn gather_compare(&self, texture: &impl AsTexture, u: f32, v: f32, reference: f32) -> [f32; 4] {
+        texture.with_texture(|texture| {
+            reference::gather(self, &reference::Compared::new(texture, self.compare(), reference), u, v, 0)
+        })
+    }
+
     /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
     ///
     /// ```

@@ -103,11 +103,66 @@ pub struct Sampler {
     max_lod: f32,
     precision: Precision,
     offset: [i8; 2],
+    compare: CompareOp,
 }
 
 /// The largest LOD bias and |LOD clamp| accepted (Vulkan's `maxSamplerLodBias`
 /// is typically 15; levels never exceed 17).
 pub const MAX_LOD: f32 = 1000.0;
+
+/// A depth comparison (Vulkan `VkCompareOp`): `passes(reference, depth)` is
+/// `reference OP depth`, IEEE comparisons (so a NaN on either side passes
+/// only `NotEqual` and `Always`).
+///
+/// ```
+/// use mipfilter::CompareOp;
+/// assert!(CompareOp::LessOrEqual.passes(0.5, 0.5));
+/// assert!(!CompareOp::Less.passes(0.5, 0.5));
+/// assert!(CompareOp::NotEqual.passes(f32::NAN, 0.5));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CompareOp {
+    /// Never passes (0).
+    Never,
+    /// `reference < depth`.
+    Less,
+    /// `reference == depth`.
+    Equal,
+    /// `reference <= depth` (the default: lit where the reference is not
+    /// behind the stored depth).
+    #[default]
+    LessOrEqual,
+    /// `reference > depth`.
+    Greater,
+    /// `reference != depth`.
+    NotEqual,
+    /// `reference >= depth`.
+    GreaterOrEqual,
+    /// Always passes (1).
+    Always,
+}
+
+impl CompareOp {
+    /// Whether `reference OP depth` holds.
+    ///
+    /// ```
+    /// assert!(mipfilter::CompareOp::Greater.passes(0.7, 0.2));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn passes(self, reference: f32, depth: f32) -> bool {
+        match self {
+            CompareOp::Never => false,
+            CompareOp::Less => reference < depth,
+            CompareOp::Equal => reference == depth,
+            CompareOp::LessOrEqual => reference <= depth,
+            CompareOp::Greater => reference > depth,
+            CompareOp::NotEqual => reference != depth,
+            CompareOp::GreaterOrEqual => reference >= depth,
+            CompareOp::Always => true,
+        }
+    }
+}
 
 /// The smallest constant texel offset (Vulkan's `minTexelOffset` is at most -8).
 pub const MIN_TEXEL_OFFSET: i32 = -8;
@@ -174,6 +229,7 @@ impl Sampler {
             max_lod: MAX_LOD,
             precision: Precision::F32,
             offset: [0, 0],
+            compare: CompareOp::LessOrEqual,
         }
     }
 
@@ -322,6 +378,31 @@ impl Sampler {
     #[must_use]
     pub const fn offset(&self) -> [i32; 2] {
         [self.offset[0] as i32, self.offset[1] as i32]
+    }
+
+    /// The depth comparison of the `*_compare` entry points (default
+    /// [`CompareOp::LessOrEqual`]).
+    ///
+    /// ```
+    /// use mipfilter::{CompareOp, Sampler};
+    /// const SHADOW: Sampler = Sampler::BILINEAR.with_compare(CompareOp::Less);
+    /// assert_eq!(SHADOW.compare(), CompareOp::Less);
+    /// ```
+    #[must_use]
+    pub const fn with_compare(mut self, op: CompareOp) -> Self {
+        self.compare = op;
+        self
+    }
+
+    /// The depth comparison.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::BILINEAR.compare(), mipfilter::CompareOp::LessOrEqual);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn compare(&self) -> CompareOp {
+        self.compare
     }
 
     /// Set the LOD bias, clamped to `±MAX_LOD` (NaN gives 0).

@@ -471,3 +471,36 @@ macro_rules! bgra_as_rgba {
 
 bgra_as_rgba!(Bgra8, Rgba8);
 bgra_as_rgba!(Bgra8Srgb, Rgba8Srgb);
+
+pod_texel!(
+    /// 32-bit float depth (Vulkan `D32_SFLOAT`), read as `[d, 0, 0, 1]`;
+    /// the compare entry points compare it. Everything as [`R32F`].
+    ///
+    /// ```
+    /// use mipfilter::{D32F, Texel};
+    /// assert_eq!(D32F(0.75).to_linear(), [0.75, 0.0, 0.0, 1.0]);
+    /// ```
+    D32F(f32)
+);
+
+impl Texel for D32F {
+    const CHANNELS: usize = 1;
+    #[inline]
+    fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
+        R32F::to_raw_lanes(texels.map(|t| R32F(t.0)))
+    }
+    #[inline]
+    fn to_linear(self) -> [f32; 4] {
+        R32F(self.0).to_linear()
+    }
+    #[inline]
+    fn from_linear(linear: [f32; 4]) -> Self {
+        D32F(R32F::from_linear(linear).0)
+    }
+    fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
+        D32F(R32F::area_average(&taps.map(|row| row.map(|t| R32F(t.0))), wx, wy, alpha).0)
+    }
+    fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
+        R32F::box_2x2(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst), alpha);
+    }
+}

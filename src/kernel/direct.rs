@@ -1,13 +1,17 @@
 //! The batch forms of the reads that do not filter (the reference's
-//! `fetch` and `gather`): the layout offsets four at a time with the
-//! filters' lane-wise index math, one scalar load and decode a texel.
-//! Results equal the reference's bit for bit.
+//! `fetch` and `gather`) and of depth comparison (spec section 13): the
+//! layout offsets four at a time with the filters' lane-wise index math,
+//! one scalar load and decode a texel. Fetch and gather equal the reference
+//! bit for bit; compared samples are blended as the kernels blend (1e-5).
 
+use super::LanePlan;
 use super::lanes::LevelLanes;
-use super::taps::{OneLevel, Source, border_of, footprint4, texel_offsets4};
+use super::taps::{OneLevel, Source, border_of, footprint4, nearest_tap4, texel_offsets4};
 use super::{lanes_of, pairs4, store4};
 use crate::layout::Layout;
-use crate::sampler::Sampler;
+use crate::lod::LevelChoice;
+use crate::reference::compare_reference;
+use crate::sampler::{CompareOp, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use bytemuck::cast;
@@ -105,4 +109,93 @@ pub(crate) fn gather_batch<T: Texel, L: Layout>(
         let samples: [[f32; 4]; 4] = cast(f32x4::transpose(components));
         store4(results, samples);
     }
+}
+
+/// `Sampler::sample_compare_batch`: each sample's depth comparisons at the
+/// LOD-0 level choice, filtered (nearest, or bilinear: percentage-closer
+/// filtering; blended with the next level where the choice does), four
+/// samples at a time (lengths checked by the caller).
+pub(crate) fn compare_batch<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]],
+    references: &[f32],
+    out: &mut [f32],
+) {
+    let choice = LevelChoice::new(s, s.clamp_lambda(0.0), t.level_count());
+    let plan = LanePlan::uniform(s, t, &choice);
+    let compare = Comparison { op: s.compare(), border: border_of::<T>(s).map(|_| f32x4::splat(s.border()[0])) };
+    for (chunk, results) in out.chunks_mut(4).enumerate() {
+        let start = chunk * 4;
+        let (u, v) = pairs4(uv, start);
+        let reference = f32x4::from(lanes_of(references, start, 0.0).map(compare_reference::<T>));
+        let level =
+            |levels: &LevelLanes| compared_level4::<T, L>(s, t, levels, plan.all_nearest, u, v, reference, &compare);
+        let first = level(&plan.first);
+        let value = match &plan.second {
+            None => first,
+            Some((next, weights)) => weights.mul_add(level(next) - first, first),
+        };
+        for (slot, value) in results.iter_mut().zip(value.to_array()) {
+            *slot = value;
+        }
+    }
+}
+
+/// A batch's comparison: the operator, and the border colour's depth
+/// (red) where a wrap mode can read it.
+struct Comparison {
+    op: CompareOp,
+    border: Option<f32x4>,
+}
+
+/// Four samples' comparisons on the lanes' level, filtered by nearest or
+/// bilinear: each tap 1 where `reference OP depth` holds, else 0.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn compared_level4<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    levels: &LevelLanes,
+    nearest: bool,
+    u: f32x4,
+    v: f32x4,
+    reference: f32x4,
+    compare: &Comparison,
+) -> f32x4 {
+    let source = OneLevel::new(t.texels(), levels.offset[0]);
+    let passes = |(local, outside): ([u32; 4], [i32; 4])| {
+        let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
+        let depth = decoded_channel::<T>([t0, t1, t2, t3], 0);
+        let depth = match compare.border {
+            Some(border) => cast::<[i32; 4], f32x4>(outside).select(border, depth),
+            None => depth,
+        };
+        passes4(compare.op, reference, depth)
+    };
+    if nearest {
+        return passes(nearest_tap4::<L>(s, levels, u, v));
+    }
+    let footprint = footprint4::<L>(s, levels, u, v, f32x4::ZERO);
+    let (t00, t10) = (passes(footprint.tap(0, 0)), passes(footprint.tap(1, 0)));
+    let (t01, t11) = (passes(footprint.tap(0, 1)), passes(footprint.tap(1, 1)));
+    let top = footprint.a.mul_add(t10 - t00, t00);
+    let bottom = footprint.a.mul_add(t11 - t01, t01);
+    footprint.b.mul_add(bottom - top, top)
+}
+
+/// `CompareOp::passes` lane-wise, as 1.0 or 0.0 (the same IEEE comparisons).
+#[inline(always)]
+fn passes4(op: CompareOp, reference: f32x4, depth: f32x4) -> f32x4 {
+    let mask = match op {
+        CompareOp::Never => f32x4::ZERO,
+        CompareOp::Less => reference.simd_lt(depth),
+        CompareOp::Equal => reference.simd_eq(depth),
+        CompareOp::LessOrEqual => reference.simd_le(depth),
+        CompareOp::Greater => reference.simd_gt(depth),
+        CompareOp::NotEqual => reference.simd_ne(depth),
+        CompareOp::GreaterOrEqual => reference.simd_ge(depth),
+        CompareOp::Always => cast([u32::MAX; 4]),
+    };
+    mask & f32x4::ONE
 }

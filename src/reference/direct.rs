@@ -2,7 +2,7 @@
 //! one stored texel by integer coordinates, and the four texels of a
 //! bilinear footprint.
 
-use super::wrapped_texel;
+use super::{Source, wrapped_texel};
 use crate::layout::Layout;
 use crate::sampler::Sampler;
 use crate::texel::Texel;
@@ -44,6 +44,7 @@ pub fn fetch<T: Texel, L: Layout>(
 /// a bilinear footprint at `(u, v)` reads on level 0, in Vulkan's order
 /// `(i0, j1), (i1, j1), (i1, j0), (i0, j0)`; wrapped, offset and bordered
 /// as the filters read them. Missing channels read as their substitutes.
+/// On a [`Compared`](super::Compared) texture: the four comparisons.
 ///
 /// ```
 /// # use mipfilter::*;
@@ -54,13 +55,7 @@ pub fn fetch<T: Texel, L: Layout>(
 /// assert_eq!(reference::gather(&Sampler::BILINEAR, &t, 0.5, 0.5, 0), [2.0, 3.0, 1.0, 0.0]);
 /// ```
 #[must_use]
-pub fn gather<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    u: f32,
-    v: f32,
-    component: usize,
-) -> [f32; 4] {
+pub fn gather<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32, component: usize) -> [f32; 4] {
     let level = texture.geometry().level_clamped(0);
     let x = texel_space(u, level.width, 0.5);
     let y = texel_space(v, level.height, 0.5);

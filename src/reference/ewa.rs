@@ -3,12 +3,9 @@
 //! reconstruction term), a truncated Gaussian weight from a table, on the two
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
 
-use super::{bilinear, clamp_keeping_nan, lerp4, wrapped_texel};
-use crate::layout::Layout;
+use super::{Source, bilinear, clamp_keeping_nan, height_of, lerp4, width_of, wrapped_texel};
 use crate::lod::LevelChoice;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::texture::Texture;
 use crate::wrap::texel_space;
 
 /// Entries of the Gaussian weight table.
@@ -84,22 +81,22 @@ impl EwaAxes {
 /// assert!(c[0] >= 0.0 && c[0] <= 3.0);
 /// ```
 #[must_use]
-pub fn ewa<T: Texel, L: Layout>(
+pub fn ewa<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     u: f32,
     v: f32,
     ddx: [f32; 2],
     ddy: [f32; 2],
 ) -> [f32; 4] {
     let Some(EwaAxes { major, mut minor, major_len, mut minor_len }) =
-        EwaAxes::new(ddx, ddy, texture.width(), texture.height())
+        EwaAxes::new(ddx, ddy, width_of(texture), height_of(texture))
     else {
         // NaN, infinite, or a zero minor axis (a line or a point): the
         // isotropic rule of spec section 5 (the coarsest level, or the LOD
         // of the major axis, magnification for a point).
         let isotropic = sampler.with_max_anisotropy(1.0);
-        let (w, h, count) = (texture.width(), texture.height(), texture.level_count());
+        let (w, h, count) = (width_of(texture), height_of(texture), texture.geometry().level_count());
         let plan = crate::lod::anisotropic_plan(&isotropic, ddx, ddy, w, h, count);
         return super::sample_at_lambda(sampler, texture, u, v, plan.lambda);
     };
@@ -116,7 +113,7 @@ pub fn ewa<T: Texel, L: Layout>(
     }
     // The mip mode picks the level(s) as for every filter (spec sections 5
     // and 6); EWA takes the place of the min filter within each level.
-    let choice = LevelChoice::new(sampler, lambda, texture.level_count());
+    let choice = LevelChoice::new(sampler, lambda, texture.geometry().level_count());
     let first = ewa_level(sampler, texture, choice.level, u, v, major, minor);
     if choice.next_weight == 0.0 {
         return first;
@@ -126,9 +123,9 @@ pub fn ewa<T: Texel, L: Layout>(
 }
 
 /// EWA on one level; `major`, `minor` in level-0 texels.
-fn ewa_level<T: Texel, L: Layout>(
+fn ewa_level<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     level: usize,
     u: f32,
     v: f32,
@@ -136,7 +133,8 @@ fn ewa_level<T: Texel, L: Layout>(
     minor: [f32; 2],
 ) -> [f32; 4] {
     let info = *texture.geometry().level_clamped(level);
-    let (scale_x, scale_y) = (info.width as f32 / texture.width() as f32, info.height as f32 / texture.height() as f32);
+    let (scale_x, scale_y) =
+        (info.width as f32 / width_of(texture) as f32, info.height as f32 / height_of(texture) as f32);
     let mut a0 = [major[0] * scale_x, major[1] * scale_y];
     let mut a1 = [minor[0] * scale_x, minor[1] * scale_y];
     let longest = libm::hypotf(a0[0], a0[1]).max(libm::hypotf(a1[0], a1[1]));

@@ -20,20 +20,33 @@ mod ewa;
 pub use direct::{fetch, gather};
 
 pub(crate) use ewa::EwaAxes;
+
+/// Level 0's width.
+#[inline]
+fn width_of<S: Source + ?Sized>(texture: &S) -> u32 {
+    texture.geometry().level_clamped(0).width
+}
+
+/// Level 0's height.
+#[inline]
+fn height_of<S: Source + ?Sized>(texture: &S) -> u32 {
+    texture.geometry().level_clamped(0).height
+}
 pub use ewa::ewa;
 
 use crate::build::BuildOptions;
 use crate::error::Error;
 use crate::layout::{Geometry, Layout, Level};
 use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
-use crate::sampler::{Anisotropy, Filter, Sampler};
+use crate::sampler::{Anisotropy, CompareOp, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use crate::wrap::texel_space;
 
 /// Texel `(i, j)` of `level`, moved by the sampler's constant offset, after
 /// wrapping (spec section 2): the border colour where `ClampToBorder` sends
-/// a tap outside. Every filter of the reference reads its texels here.
+/// a tap outside. Every filter of the reference reads its texels here,
+/// through its [`Source`] (a texture, or a texture's depth comparisons).
 ///
 /// ```
 /// # use mipfilter::*;
@@ -45,20 +58,112 @@ use crate::wrap::texel_space;
 /// ```
 #[inline]
 #[must_use]
-pub fn wrapped_texel<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    level: &Level,
-    i: i32,
-    j: i32,
-) -> [f32; 4] {
+pub fn wrapped_texel<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: &Level, i: i32, j: i32) -> [f32; 4] {
     let (wrap_u, wrap_v) = sampler.wrap();
     let [dx, dy] = sampler.offset();
     // |i|, |j| <= 2^24 + 1 from the filters; any i32 is safe here.
     let (i, j) = (i.saturating_add(dx), j.saturating_add(dy));
     match (wrap_u.apply(i, level.width), wrap_v.apply(j, level.height)) {
-        (Some(x), Some(y)) => texture.fetch(level, x, y).to_linear(),
-        _ => sampler.border(),
+        (Some(x), Some(y)) => texture.stored(level, x, y),
+        _ => texture.border(sampler),
+    }
+}
+
+/// What the reference's filters read (sealed): a chain's geometry and its
+/// texels decoded to linear RGBA. A [`Texture`] reads its texels;
+/// [`Compared`] reads each texel's depth comparison instead (docs/spec.md
+/// section 13), so every filter becomes its percentage-closer form.
+pub trait Source: source::Sealed {
+    /// The chain's geometry.
+    fn geometry(&self) -> &Geometry;
+    /// Texel `(x, y)` of `level` (in range), decoded.
+    fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4];
+    /// What a tap outside the level reads under `ClampToBorder`.
+    fn border(&self, sampler: &Sampler) -> [f32; 4];
+}
+
+mod source {
+    /// Implemented for [`Texture`](crate::Texture) and [`Compared`](super::Compared) only.
+    pub trait Sealed {}
+}
+
+impl<T: Texel, L: Layout> source::Sealed for Texture<'_, T, L> {}
+
+impl<T: Texel, L: Layout> Source for Texture<'_, T, L> {
+    #[inline]
+    fn geometry(&self) -> &Geometry {
+        Texture::geometry(self)
+    }
+    #[inline]
+    fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4] {
+        self.fetch(level, x, y).to_linear()
+    }
+    #[inline]
+    fn border(&self, sampler: &Sampler) -> [f32; 4] {
+        sampler.border()
+    }
+}
+
+/// A texture read through a depth comparison (docs/spec.md section 13):
+/// each texel's first channel `D` (and the border colour's red) gives
+/// `[1, 0, 0, 1]` where `reference OP D` holds and `[0, 0, 0, 1]` where it
+/// does not; the reference depth is clamped to `[0, 1]` for unorm formats.
+/// Any reference filter on it is compare-then-filter (percentage-closer
+/// filtering for bilinear).
+///
+/// ```
+/// use mipfilter::{reference::{self, Compared}, BuildOptions, CompareOp, D32F, Linear, Sampler, Texture};
+/// let base = [D32F(0.2), D32F(0.6)];
+/// let mut storage = [D32F(0.0); Linear::required_len(2, 1)];
+/// let t = Texture::<D32F, Linear>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+/// // Lit (1) where 0.5 <= D: only the second texel; halfway between them, half lit.
+/// let shadow = Compared::new(&t, CompareOp::LessOrEqual, 0.5);
+/// let s = Sampler::BILINEAR.with_wrap(mipfilter::Wrap::ClampToEdge, mipfilter::Wrap::ClampToEdge);
+/// assert_eq!(reference::sample(&s, &shadow, 0.5, 0.5)[0], 0.5);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Compared<'t, 'a, T: Texel, L: Layout> {
+    texture: &'t Texture<'a, T, L>,
+    op: CompareOp,
+    reference: f32,
+}
+
+impl<'t, 'a, T: Texel, L: Layout> Compared<'t, 'a, T, L> {
+    /// `texture` compared against `reference` by `op`.
+    #[must_use]
+    pub fn new(texture: &'t Texture<'a, T, L>, op: CompareOp, reference: f32) -> Self {
+        Compared { texture, op, reference: compare_reference::<T>(reference) }
+    }
+
+    /// The comparison of depth `depth` as a texel value.
+    #[inline]
+    fn texel_of(&self, depth: f32) -> [f32; 4] {
+        [if self.op.passes(self.reference, depth) { 1.0 } else { 0.0 }, 0.0, 0.0, 1.0]
+    }
+}
+
+/// The reference depth as a comparison with texels of `T` reads it:
+/// clamped to `[0, 1]` for unorm formats (Vulkan), NaN kept.
+#[inline]
+#[must_use]
+pub(crate) fn compare_reference<T: Texel>(reference: f32) -> f32 {
+    if T::UNIT_RANGE { clamp_keeping_nan(reference, 0.0, 1.0) } else { reference }
+}
+
+impl<T: Texel, L: Layout> source::Sealed for Compared<'_, '_, T, L> {}
+
+impl<T: Texel, L: Layout> Source for Compared<'_, '_, T, L> {
+    #[inline]
+    fn geometry(&self) -> &Geometry {
+        self.texture.geometry()
+    }
+    #[inline]
+    fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4] {
+        self.texel_of(self.texture.fetch(level, x, y).to_linear()[0])
+    }
+    #[inline]
+    fn border(&self, sampler: &Sampler) -> [f32; 4] {
+        self.texel_of(sampler.border()[0])
     }
 }
 
@@ -112,13 +217,7 @@ pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 /// assert_eq!(reference::nearest(&Sampler::NEAREST, &t, 0, 0.9, 0.1)[0], 1.0);
 /// ```
 #[must_use]
-pub fn nearest<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    level: usize,
-    u: f32,
-    v: f32,
-) -> [f32; 4] {
+pub fn nearest<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: usize, u: f32, v: f32) -> [f32; 4] {
     let level = texture.geometry().level_clamped(level);
     // texel_space clamps to ±2^24, so the casts to i32 are exact.
     let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32;
@@ -143,9 +242,9 @@ pub fn nearest<T: Texel, L: Layout>(
 ///
 /// Computed as two lerps along x and one along y, which is the same sum.
 #[must_use]
-pub fn bilinear_texel_space<T: Texel, L: Layout>(
+pub fn bilinear_texel_space<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     level: usize,
     x: f32,
     y: f32,
@@ -175,13 +274,7 @@ pub fn bilinear_texel_space<T: Texel, L: Layout>(
 /// assert_eq!(reference::bilinear(&Sampler::BILINEAR, &t, 0, 0.5, 0.5)[0], 1.5);
 /// ```
 #[must_use]
-pub fn bilinear<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    level: usize,
-    u: f32,
-    v: f32,
-) -> [f32; 4] {
+pub fn bilinear<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: usize, u: f32, v: f32) -> [f32; 4] {
     let info = texture.geometry().level_clamped(level);
     let x = texel_space(u, info.width, 0.5);
     let y = texel_space(v, info.height, 0.5);
@@ -199,9 +292,9 @@ pub fn bilinear<T: Texel, L: Layout>(
 /// ```
 #[inline]
 #[must_use]
-pub fn filter_level<T: Texel, L: Layout>(
+pub fn filter_level<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     filter: Filter,
     level: usize,
     u: f32,
@@ -226,14 +319,8 @@ pub fn filter_level<T: Texel, L: Layout>(
 /// assert_eq!(reference::sample_at_lambda(&Sampler::TRILINEAR, &t, 0.5, 0.5, 0.5)[0], 1.5);
 /// ```
 #[must_use]
-pub fn sample_at_lambda<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    u: f32,
-    v: f32,
-    lambda: f32,
-) -> [f32; 4] {
-    let choice = LevelChoice::new(sampler, lambda, texture.level_count());
+pub fn sample_at_lambda<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32, lambda: f32) -> [f32; 4] {
+    let choice = LevelChoice::new(sampler, lambda, texture.geometry().level_count());
     let first = filter_level(sampler, texture, choice.filter, choice.level, u, v);
     if choice.next_weight == 0.0 {
         return first;
@@ -253,13 +340,7 @@ pub fn sample_at_lambda<T: Texel, L: Layout>(
 /// assert_eq!(reference::sample_lod(&Sampler::TRILINEAR, &t, 0.25, 0.25, 1.0)[0], 1.5);
 /// ```
 #[must_use]
-pub fn sample_lod<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
-    u: f32,
-    v: f32,
-    lod: f32,
-) -> [f32; 4] {
+pub fn sample_lod<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32, lod: f32) -> [f32; 4] {
     sample_at_lambda(sampler, texture, u, v, sampler.clamp_lambda(lod))
 }
 
@@ -273,7 +354,7 @@ pub fn sample_lod<T: Texel, L: Layout>(
 /// assert_eq!(reference::sample(&Sampler::NEAREST, &t, 0.75, 0.75)[0], 3.0);
 /// ```
 #[must_use]
-pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L>, u: f32, v: f32) -> [f32; 4] {
+pub fn sample<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32) -> [f32; 4] {
     sample_lod(sampler, texture, u, v, 0.0)
 }
 
@@ -293,9 +374,9 @@ pub fn sample<T: Texel, L: Layout>(sampler: &Sampler, texture: &Texture<'_, T, L
 /// assert!(c[0] >= 0.0 && c[0] <= 3.0);
 /// ```
 #[must_use]
-pub fn anisotropic_taps<T: Texel, L: Layout>(
+pub fn anisotropic_taps<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     u: f32,
     v: f32,
     plan: &AnisotropicPlan,
@@ -332,9 +413,9 @@ pub fn anisotropic_taps<T: Texel, L: Layout>(
 /// assert_eq!(reference::sample_grad(&Sampler::TRILINEAR, &t, 0.3, 0.3, [1.0, 0.0], [0.0, 1.0])[0], 1.5);
 /// ```
 #[must_use]
-pub fn sample_grad<T: Texel, L: Layout>(
+pub fn sample_grad<S: Source + ?Sized>(
     sampler: &Sampler,
-    texture: &Texture<'_, T, L>,
+    texture: &S,
     u: f32,
     v: f32,
     ddx: [f32; 2],
@@ -344,7 +425,8 @@ pub fn sample_grad<T: Texel, L: Layout>(
         return ewa(sampler, texture, u, v, ddx, ddy);
     }
     // With max_anisotropy 1 the plan is one tap at log2(P_max): spec section 5.
-    let plan = anisotropic_plan(sampler, ddx, ddy, texture.width(), texture.height(), texture.level_count());
+    let plan =
+        anisotropic_plan(sampler, ddx, ddy, width_of(texture), height_of(texture), texture.geometry().level_count());
     anisotropic_taps(sampler, texture, u, v, &plan)
 }
 

@@ -64,7 +64,7 @@ macro_rules! test_texel_by_from_linear {
         }
     )*};
 }
-test_texel_by_from_linear!(Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F, Bgra8);
+test_texel_by_from_linear!(Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F, Bgra8, D16, D32F);
 impl TestTexel for Bgra8Srgb {
     const NAME: &'static str = "Bgra8Srgb";
     fn from_unit(v: [f32; 4]) -> Self {

@@ -53,6 +53,12 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
             sum += moved.sample(&texture, u[0], v[0])[0] + moved.gather(&texture, u[1], v[1], 2)[0];
             sum += s.fetch(&texture, 1, 2, 0)[0] + moved.fetch(&texture, -1, 9, 1)[0];
             let _ = moved.gather_batch(&texture, &uv, 1, out);
+            sum += s.sample_compare(&texture, u[0], v[0], 0.5)
+                + s.sample_compare_grad(&texture, u[1], v[1], 0.5, ddx[1], ddy[1]);
+            sum += s.gather_compare(&texture, u[2], v[2], lod[3])[1];
+            let mut lit = [0.0f32; 4];
+            let _ = s.sample_compare_batch(&texture, &uv, &lod, &mut lit);
+            sum += lit[2];
             let _ = moved.fetch_batch(&texture, &[[0, 1], [2, 3], [-1, 0], [99, 99]], 1, out);
         }
     }
