@@ -294,6 +294,38 @@ fn bench_formats(c: &mut criterion::Criterion) {
     g.finish();
 }
 
+/// Shadow-map filtering: bilinear percentage-closer filtering of a D32F map
+/// beside the bilinear batch of an R32F texture of the same values.
+fn bench_depth(c: &mut criterion::Criterion) {
+    let bytes = noise((SIZE * SIZE) as usize, 3);
+    let depth = |b: &[u8; 4]| f32::from(b[0]) / 255.0;
+    let r32f = build(&bytes.iter().map(|b| R32F(depth(b))).collect::<Vec<_>>());
+    let d32f = build(&bytes.iter().map(|b| D32F(depth(b))).collect::<Vec<_>>());
+    let (r32f, d32f) = (
+        Texture::<R32F>::from_levels(&r32f, SIZE, SIZE).unwrap(),
+        Texture::<D32F>::from_levels(&d32f, SIZE, SIZE).unwrap(),
+    );
+    let rotated = Pattern::rotated_minified(SIZE);
+    let uv = rotated.uv();
+    let references: Vec<f32> = (0..uv.len()).map(|k| (k % 251) as f32 / 250.0).collect();
+    let bilinear = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    let mut out = vec![[0.0f32; 4]; uv.len()];
+    let mut lit = vec![0.0f32; uv.len()];
+    let mut g = group(c, "depth-rotated-minified", rotated.len());
+    g.bench_function("r32f-bilinear-batch", |b| {
+        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&r32f, uv, o).unwrap()))
+    });
+    g.bench_function("d32f-pcf-bilinear-batch", |b| {
+        b.iter(|| {
+            for row in 0..SCREEN {
+                let r = row * SCREEN..(row + 1) * SCREEN;
+                bilinear.sample_compare_batch(&d32f, &uv[r.clone()], &references[r.clone()], &mut lit[r]).unwrap();
+            }
+        })
+    });
+    g.finish();
+}
+
 fn quads_of(p: &Pattern) -> Vec<[[f32; 2]; 4]> {
     let at = |x: usize, y: usize| [p.u[y * SCREEN + x], p.v[y * SCREEN + x]];
     (0..SCREEN / 2)
@@ -351,5 +383,6 @@ fn main() {
     bench_rgba8(&mut c);
     bench_r8(&mut c);
     bench_formats(&mut c);
+    bench_depth(&mut c);
     c.final_summary();
 }
