@@ -4,6 +4,7 @@
 
 use crate::lod_math::LodRange;
 use crate::wrap::Wrap;
+use wide::f32x4;
 
 /// Filter within one level.
 ///
@@ -151,16 +152,109 @@ impl CompareOp {
     #[inline]
     #[must_use]
     pub fn passes(self, reference: f32, depth: f32) -> bool {
+        self.test(reference, depth)
+    }
+
+    /// `reference OP depth` for one value or four lanes: the operator table,
+    /// written once for the reference and the kernels.
+    #[inline(always)]
+    pub(crate) fn test<F: Comparisons>(self, reference: F, depth: F) -> F::Mask {
         match self {
-            CompareOp::Never => false,
-            CompareOp::Less => reference < depth,
-            CompareOp::Equal => reference == depth,
-            CompareOp::LessOrEqual => reference <= depth,
-            CompareOp::Greater => reference > depth,
-            CompareOp::NotEqual => reference != depth,
-            CompareOp::GreaterOrEqual => reference >= depth,
-            CompareOp::Always => true,
+            CompareOp::Never => F::never(),
+            CompareOp::Less => reference.lt(depth),
+            CompareOp::Equal => reference.eq(depth),
+            CompareOp::LessOrEqual => reference.le(depth),
+            CompareOp::Greater => reference.gt(depth),
+            CompareOp::NotEqual => reference.ne(depth),
+            CompareOp::GreaterOrEqual => reference.ge(depth),
+            CompareOp::Always => F::always(),
         }
+    }
+}
+
+/// The IEEE comparisons [`CompareOp`] is made of, for one `f32` (a `bool`)
+/// and for four lanes (an all-bits mask per lane).
+pub(crate) trait Comparisons: Copy {
+    type Mask;
+    fn never() -> Self::Mask;
+    fn always() -> Self::Mask;
+    fn lt(self, other: Self) -> Self::Mask;
+    fn le(self, other: Self) -> Self::Mask;
+    fn eq(self, other: Self) -> Self::Mask;
+    fn ne(self, other: Self) -> Self::Mask;
+    fn gt(self, other: Self) -> Self::Mask;
+    fn ge(self, other: Self) -> Self::Mask;
+}
+
+impl Comparisons for f32 {
+    type Mask = bool;
+    #[inline(always)]
+    fn never() -> bool {
+        false
+    }
+    #[inline(always)]
+    fn always() -> bool {
+        true
+    }
+    #[inline(always)]
+    fn lt(self, other: f32) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn le(self, other: f32) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn eq(self, other: f32) -> bool {
+        self == other
+    }
+    #[inline(always)]
+    fn ne(self, other: f32) -> bool {
+        self != other
+    }
+    #[inline(always)]
+    fn gt(self, other: f32) -> bool {
+        self > other
+    }
+    #[inline(always)]
+    fn ge(self, other: f32) -> bool {
+        self >= other
+    }
+}
+
+impl Comparisons for f32x4 {
+    type Mask = f32x4;
+    #[inline(always)]
+    fn never() -> f32x4 {
+        f32x4::ZERO
+    }
+    #[inline(always)]
+    fn always() -> f32x4 {
+        f32x4::splat(f32::from_bits(u32::MAX))
+    }
+    #[inline(always)]
+    fn lt(self, other: f32x4) -> f32x4 {
+        self.simd_lt(other)
+    }
+    #[inline(always)]
+    fn le(self, other: f32x4) -> f32x4 {
+        self.simd_le(other)
+    }
+    #[inline(always)]
+    fn eq(self, other: f32x4) -> f32x4 {
+        self.simd_eq(other)
+    }
+    #[inline(always)]
+    fn ne(self, other: f32x4) -> f32x4 {
+        self.simd_ne(other)
+    }
+    #[inline(always)]
+    fn gt(self, other: f32x4) -> f32x4 {
+        self.simd_gt(other)
+    }
+    #[inline(always)]
+    fn ge(self, other: f32x4) -> f32x4 {
+        self.simd_ge(other)
     }
 }
 

@@ -184,18 +184,8 @@ fn compared_level4<T: Texel, L: Layout>(
     footprint.b.mul_add(bottom - top, top)
 }
 
-/// `CompareOp::passes` lane-wise, as 1.0 or 0.0 (the same IEEE comparisons).
+/// `CompareOp::passes` lane-wise (the same table), as 1.0 or 0.0.
 #[inline(always)]
 fn passes4(op: CompareOp, reference: f32x4, depth: f32x4) -> f32x4 {
-    let mask = match op {
-        CompareOp::Never => f32x4::ZERO,
-        CompareOp::Less => reference.simd_lt(depth),
-        CompareOp::Equal => reference.simd_eq(depth),
-        CompareOp::LessOrEqual => reference.simd_le(depth),
-        CompareOp::Greater => reference.simd_gt(depth),
-        CompareOp::NotEqual => reference.simd_ne(depth),
-        CompareOp::GreaterOrEqual => reference.simd_ge(depth),
-        CompareOp::Always => cast([u32::MAX; 4]),
-    };
-    mask & f32x4::ONE
+    op.test(reference, depth) & f32x4::ONE
 }
