@@ -3,7 +3,7 @@
 //! below both).
 
 use crate::error::Error;
-use crate::kernel::Lods;
+use crate::kernel::{Gathered, Lods};
 use crate::reference;
 use crate::sampler::Sampler;
 use crate::texture::AsTexture;
@@ -381,7 +381,7 @@ impl Sampler {
     ) -> Result<(), Error> {
         texture.with_texture(|texture| {
             check_batch(uv.len(), &[], out.len())?;
-            crate::kernel::gather_batch(self, texture, uv, component, &mut out[..uv.len()]);
+            crate::kernel::gather_batch(self, texture, uv, Gathered::Component(component), &mut out[..uv.len()]);
             Ok(())
         })
     }
@@ -499,6 +499,34 @@ impl Sampler {
     pub fn gather_compare(&self, texture: &impl AsTexture, u: f32, v: f32, reference: f32) -> [f32; 4] {
         texture.with_texture(|texture| {
             reference::gather(self, &reference::Compared::new(texture, self.compare(), reference), u, v, 0)
+        })
+    }
+
+    /// [`Sampler::gather_compare`] for many samples: `out[k]` from `uv[k]`
+    /// and `references[k]`, four at a time. The batch convention of the
+    /// other entry points.
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, D32F, Sampler, Texture, Tiled, Wrap};
+    /// # let depths = [D32F(0.2), D32F(0.6)];
+    /// # let mut storage = [D32F(0.0); Tiled::required_len(2, 1)];
+    /// # let shadow_map = Texture::<D32F>::build(&depths, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    /// let mut out = [[0.0; 4]; 2];
+    /// s.gather_compare_batch(&shadow_map, &[[0.5, 0.5]; 2], &[0.5, 0.1], &mut out).unwrap();
+    /// assert_eq!(out, [[0.0, 1.0, 1.0, 0.0], [1.0; 4]]);
+    /// ```
+    pub fn gather_compare_batch(
+        &self,
+        texture: &impl AsTexture,
+        uv: &[[f32; 2]],
+        references: &[f32],
+        out: &mut [[f32; 4]],
+    ) -> Result<(), Error> {
+        texture.with_texture(|texture| {
+            check_batch(uv.len(), &[references.len()], out.len())?;
+            crate::kernel::gather_batch(self, texture, uv, Gathered::Compared(references), &mut out[..uv.len()]);
+            Ok(())
         })
     }
 

@@ -113,6 +113,11 @@ fn compare_is_filtering_the_comparisons<T: DepthTexel, L: Layout>(
         prop_assert!((0.0..=1.0).contains(got), "{got} at {q:?}");
         results.push(got.to_bits());
     }
+    let mut gathered = vec![[f32::NAN; 4]; uv.len()];
+    s.gather_compare_batch(&t, &uv, &references, &mut gathered).unwrap();
+    for (q, got) in queries.iter().zip(&gathered) {
+        prop_assert_eq!(*got, s.gather_compare(&t, q.u, q.v, reference), "gather_compare_batch at {:?}", q);
+    }
     Ok(results)
 }
 

@@ -22,6 +22,9 @@ fn all_entry_points<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, q: 
     ]
 }
 
+/// How many formats `for_format!` numbers.
+const FORMATS: u8 = 16;
+
 /// Run `check::<T, Tiled>` for the format numbered `format`.
 macro_rules! for_format {
     ($format:expr, $check:ident ( $($arg:expr),* )) => {
@@ -30,7 +33,18 @@ macro_rules! for_format {
             1 => $check::<Rgba8Srgb>($($arg),*),
             2 => $check::<R8>($($arg),*),
             3 => $check::<Rgba32F>($($arg),*),
-            _ => $check::<R32F>($($arg),*),
+            4 => $check::<R32F>($($arg),*),
+            5 => $check::<Bgra8>($($arg),*),
+            6 => $check::<Bgra8Srgb>($($arg),*),
+            7 => $check::<Rg8>($($arg),*),
+            8 => $check::<R16>($($arg),*),
+            9 => $check::<Rgb565>($($arg),*),
+            10 => $check::<Rgba4444>($($arg),*),
+            11 => $check::<Rgba5551>($($arg),*),
+            12 => $check::<Rgb10a2>($($arg),*),
+            13 => $check::<Rgba16F>($($arg),*),
+            14 => $check::<D16>($($arg),*),
+            _ => $check::<D32F>($($arg),*),
         }
     };
 }
@@ -68,7 +82,7 @@ proptest! {
     #![proptest_config(config(256))]
     #[test]
     fn p1_constant_texture_gives_the_constant(
-        w in dimension(), h in dimension(), format in 0u8..5,
+        w in dimension(), h in dimension(), format in 0u8..FORMATS,
         value in [0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0, 0.0f32..=1.0],
         s in sampler(), queries in prop::collection::vec(query(), 8)
     ) {
@@ -111,7 +125,7 @@ proptest! {
     #![proptest_config(config(256))]
     #[test]
     fn p3_bilinear_at_a_texel_centre_is_the_texel(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), wrap in 0usize..5,
+        w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(), wrap in 0usize..5,
         picks in prop::collection::vec((any::<u32>(), any::<u32>()), 8)
     ) {
         for_format!(format, centre_returns_texel(w, h, seed, wrap, &picks))?;
@@ -183,7 +197,7 @@ proptest! {
     #![proptest_config(config(256))]
     #[test]
     fn p5_repeat_is_shift_invariant(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), mip in 0u32..3,
+        w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(), mip in 0u32..3,
         points in prop::collection::vec((0.0f32..1.0, 0.0f32..1.0, -8i32..8, -8i32..8, -1.0f32..8.0), 8)
     ) {
         for_format!(format, repeat_shift_invariant(w, h, seed, mip, &points))?;
@@ -213,16 +227,25 @@ fn means_are_kept<T: TestTexel>(w: u32, h: u32, seed: u64) -> Result<(), TestCas
     let base = level_mean(&texture, 0);
     for level in 1..texture.level_count() {
         let mean = level_mean(&texture, level);
-        // Floats: 1e-5 relative. 8-bit: half a step of rounding per level.
-        // sRGB: half an encoded step per level, which in linear light is at
-        // most 0.5 * 2.4 / 255 (the curve's steepest slope near 1 is ~2.4).
+        // Floats: 1e-5 relative. Unorm: half a step of rounding per level
+        // (a step is 1 / (2^bits - 1) of each channel). sRGB: half an
+        // encoded step per level, which in linear light is at most
+        // 0.5 * 2.4 / 255 (the curve's steepest slope near 1 is ~2.4). Half
+        // floats: half a unit in the last of their 11 bits, per level.
+        let step = |bits: [u32; 4]| bits.map(|b| if b == 0 { 0.0 } else { 0.5 / f64::from((1u32 << b) - 1) });
         let per_level = match T::NAME {
-            "Rgba8" | "R8" => 0.5 / 255.0,
-            "Rgba8Srgb" => 0.5 * 2.4 / 255.0,
-            _ => 0.0,
+            "Rgba8" | "R8" | "Bgra8" | "Rg8" => step([8; 4]),
+            "Rgba8Srgb" | "Bgra8Srgb" => [0.5 * 2.4 / 255.0; 4],
+            "R16" | "D16" => step([16; 4]),
+            "Rgb565" => step([5, 6, 5, 0]),
+            "Rgba4444" => step([4; 4]),
+            "Rgba5551" => step([5, 5, 5, 1]),
+            "Rgb10a2" => step([10, 10, 10, 2]),
+            "Rgba16F" => base.map(|b| b.abs().max(1.0 / 16384.0) / 2048.0),
+            _ => [0.0; 4],
         };
         for c in 0..4 {
-            let tolerance = per_level * level as f64 + 1e-5 * base[c].abs().max(1e-3);
+            let tolerance = per_level[c] * level as f64 + 1e-5 * base[c].abs().max(1e-3);
             prop_assert!(
                 (mean[c] - base[c]).abs() <= tolerance,
                 "{} level {level} channel {c}: {} vs {}",
@@ -238,7 +261,7 @@ fn means_are_kept<T: TestTexel>(w: u32, h: u32, seed: u64) -> Result<(), TestCas
 proptest! {
     #![proptest_config(config(256))]
     #[test]
-    fn p6_every_level_keeps_the_mean(w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>()) {
+    fn p6_every_level_keeps_the_mean(w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>()) {
         for_format!(format, means_are_kept(w, h, seed))?;
     }
 }
@@ -289,7 +312,7 @@ proptest! {
     #![proptest_config(config(192))]
     #[test]
     fn p7_integer_lod_is_bilinear_and_isotropic_aniso_is_trilinear(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(), wrap in 0usize..5,
+        w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(), wrap in 0usize..5,
         points in prop::collection::vec((-0.5f32..1.5, -0.5f32..1.5, -1.0f32..8.0), 6)
     ) {
         for_format!(format, integer_lod_and_isotropic(w, h, seed, wrap, &points))?;
@@ -354,7 +377,7 @@ proptest! {
     #![proptest_config(config(256))]
     #[test]
     fn p9_tiled_and_linear_are_bit_identical(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
+        w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(),
         s in sampler(), queries in prop::collection::vec(query(), 8)
     ) {
         for_format!(format, layouts_agree(w, h, seed, s, &queries))?;
@@ -384,7 +407,7 @@ proptest! {
     #![proptest_config(config(256))]
     #[test]
     fn p10_nan_and_infinity_have_defined_results(
-        w in dimension(), h in dimension(), format in 0u8..5, seed in any::<u64>(),
+        w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(),
         s in sampler(), u in -2.0f32..2.0, v in -2.0f32..2.0
     ) {
         for_format!(format, bad_input_defined(w, h, seed, s, u, v))?;

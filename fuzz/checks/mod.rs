@@ -208,6 +208,17 @@ struct SamplingInput {
     queries: Vec<Query>,
 }
 
+const COMPARE_OPS: [CompareOp; 8] = [
+    CompareOp::Never,
+    CompareOp::Less,
+    CompareOp::Equal,
+    CompareOp::LessOrEqual,
+    CompareOp::Greater,
+    CompareOp::NotEqual,
+    CompareOp::GreaterOrEqual,
+    CompareOp::Always,
+];
+
 const WRAPS: [Wrap; 5] =
     [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
 
@@ -250,7 +261,7 @@ macro_rules! unit_texel_by_from_linear {
         }
     )*};
 }
-unit_texel_by_from_linear!(Bgra8, Bgra8Srgb, Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F);
+unit_texel_by_from_linear!(Bgra8, Bgra8Srgb, Rg8, R16, Rgb565, Rgba4444, Rgba5551, Rgb10a2, Rgba16F, D16, D32F);
 
 fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
     let (w, h) = (1 + u32::from(input.width % 24), 1 + u32::from(input.height % 24));
@@ -391,6 +402,23 @@ fn sample_with<T: UnitTexel, L: Layout>(
         assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "gather_batch {got:?} vs {single:?} at {q:?}");
         assert!(got.iter().all(|x| x.is_finite()), "gather {got:?} at {q:?}");
     }
+    // Depth comparison (the LOD as the reference depth): the batches within
+    // the tolerance of the compare-then-filter reference, in [0, 1].
+    let compared = sampler.with_compare(COMPARE_OPS[usize::from(input.gather_component) % 8]);
+    let mut lit = vec![0.0f32; queries.len()];
+    compared.sample_compare_batch(&texture, &uv, &lod, &mut lit).expect("lengths match");
+    compared.gather_compare_batch(&texture, &uv, &lod, &mut out).expect("lengths match");
+    for ((q, got), gathered) in queries.iter().zip(&lit).zip(&out) {
+        let single = compared.sample_compare(&texture, q.u, q.v, q.lod);
+        assert!(
+            (0.0..=1.0).contains(got) && (got - single).abs() <= tolerance.max(1e-5),
+            "compare {got} vs {single} at {q:?}"
+        );
+        let by_hand = compared.gather_compare(&texture, q.u, q.v, q.lod);
+        assert!(gathered.map(f32::to_bits) == by_hand.map(f32::to_bits), "gather_compare {gathered:?} vs {by_hand:?}");
+        let lod_value = compared.sample_compare_grad(&texture, q.u, q.v, q.lod, q.ddx, q.ddy);
+        assert!((0.0..=1.0).contains(&lod_value), "compare_grad {lod_value} at {q:?}");
+    }
     let xy: Vec<[i32; 2]> = queries.iter().map(|q| [q.u as i32, q.v as i32]).collect();
     let level = input.mip.into();
     sampler.fetch_batch(&texture, &xy, level, &mut out).expect("lengths match");
@@ -433,11 +461,11 @@ pub fn check_sampling(data: &[u8]) {
     let Ok(input) = SamplingInput::arbitrary(&mut Unstructured::new(data)) else { return };
     macro_rules! dispatch {
         ($($k:pat => $t:ty),*) => {
-            match (input.format % 14, input.tiled) {
+            match (input.format % 16, input.tiled) {
                 $(($k, true) => sample_all::<$t, Tiled>(&input), ($k, false) => sample_all::<$t, Linear>(&input),)*
             }
         };
     }
     dispatch!(0 => Rgba8, 1 => Rgba8Srgb, 2 => R8, 3 => Rgba32F, 4 => R32F, 5 => Bgra8, 6 => Bgra8Srgb, 7 => Rg8,
-        8 => R16, 9 => Rgb565, 10 => Rgba4444, 11 => Rgba5551, 12 => Rgb10a2, _ => Rgba16F);
+        8 => R16, 9 => Rgb565, 10 => Rgba4444, 11 => Rgba5551, 12 => Rgb10a2, 13 => Rgba16F, 14 => D16, _ => D32F);
 }

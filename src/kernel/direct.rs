@@ -78,21 +78,40 @@ fn decoded_channel<T: Texel>(texels: [T; 4], c: usize) -> f32x4 {
     if divisor == 1.0 { raw } else { raw / f32x4::splat(divisor) }
 }
 
-/// `Sampler::gather_batch`: `out[k]` from `uv[k]` (lengths checked by the caller).
+/// What a gather batch returns: one component of the texels, or their
+/// depth comparisons with a reference per sample.
+#[derive(Clone, Copy)]
+pub(crate) enum Gathered<'a> {
+    Component(usize),
+    Compared(&'a [f32]),
+}
+
+/// `Sampler::gather_batch` and `gather_compare_batch`: `out[k]` from
+/// `uv[k]` (lengths checked by the caller).
 pub(crate) fn gather_batch<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     uv: &[[f32; 2]],
-    component: usize,
+    what: Gathered<'_>,
     out: &mut [[f32; 4]],
 ) {
     let levels = LevelLanes::splat(t.geometry(), 0);
     let source = OneLevel::new(t.texels(), levels.offset[0]);
-    let c = component.min(3);
+    // A comparison reads the depth, the first channel.
+    let c = match what {
+        Gathered::Component(c) => c.min(3),
+        Gathered::Compared(_) => 0,
+    };
     let border = border_of::<T>(s).map(|_| f32x4::splat(s.border()[c]));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         let (u, v) = pairs4(uv, chunk * 4);
         let footprint = footprint4::<L>(s, &levels, u, v, f32x4::ZERO);
+        let reference = match what {
+            Gathered::Compared(references) => {
+                Some(f32x4::from(lanes_of(references, chunk * 4, 0.0).map(compare_reference::<T>)))
+            }
+            Gathered::Component(_) => None,
+        };
         // Vulkan's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0); each the
         // component of four samples.
         let taps = [footprint.tap(0, 1), footprint.tap(1, 1), footprint.tap(1, 0), footprint.tap(0, 0)];
@@ -101,8 +120,12 @@ pub(crate) fn gather_batch<T: Texel, L: Layout>(
         for (lanes, (local, outside)) in components.iter_mut().zip(taps) {
             let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
             let value = decoded_channel::<T>([t0, t1, t2, t3], c);
-            *lanes = match border {
+            let value = match border {
                 Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
+                None => value,
+            };
+            *lanes = match reference {
+                Some(reference) => passes4(s.compare(), reference, value),
                 None => value,
             };
         }

@@ -46,7 +46,7 @@ mod plan;
 mod single;
 mod taps;
 
-pub(crate) use direct::{compare_batch, fetch_batch, gather_batch};
+pub(crate) use direct::{Gathered, compare_batch, fetch_batch, gather_batch};
 
 use crate::gpu8;
 use crate::layout::Layout;

@@ -58,6 +58,7 @@ fn exercise<T: Texel + Default>(base: &[T], storage: &mut [T], out: &mut [[f32; 
             sum += s.gather_compare(&texture, u[2], v[2], lod[3])[1];
             let mut lit = [0.0f32; 4];
             let _ = s.sample_compare_batch(&texture, &uv, &lod, &mut lit);
+            let _ = s.gather_compare_batch(&texture, &uv, &lod, out);
             sum += lit[2];
             let _ = moved.fetch_batch(&texture, &[[0, 1], [2, 3], [-1, 0], [99, 99]], 1, out);
         }
