@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! cargo run --release --example probe -- --texture FILE.png [--filter nearest|bilinear|trilinear|aniso]
-//!     [--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--format NAME]
+//!     [--wrap repeat|clamp|mirror|border|mirror-clamp] [--wrap-t MODE] [--max-aniso N] [--srgb] [--format NAME]
 //!     [--precision f32|gpu8] [--offset DX DY] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]
 //! ```
 //!
@@ -23,7 +23,8 @@
 //! `rgba4444`, `rgba5551`, `rgb10a2`, `rgba16f`, `r32f`, `rgba32f`: each
 //! channel `byte / 255` encoded by the format's `from_linear`, i.e. the
 //! nearest code, halves up, or the nearest half float, ties to even).
-//! `--offset DX DY` is a constant texel offset (-8 to 7, clamped) for
+//! `--wrap-t MODE` sets the wrap on `v` (Vulkan's `t`) when it differs from
+//! `--wrap`. `--offset DX DY` is a constant texel offset (-8 to 7, clamped) for
 //! sampling, gather and fetch. `--fetch` reads queries `x y level`
 //! (integers) and prints the stored texel decoded, `0 0 0 0` outside the
 //! level. `--gather C` reads queries `u v` and prints component C (0 to 3)
@@ -51,6 +52,8 @@ struct Options {
     texture: PathBuf,
     filter: String,
     wrap: Wrap,
+    /// The wrap on `v` (`t`) when it differs from `--wrap`.
+    wrap_t: Option<Wrap>,
     max_aniso: f32,
     srgb: bool,
     precision: Precision,
@@ -93,9 +96,10 @@ const FORMATS: [&str; 14] = [
 ];
 
 const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|trilinear|aniso] \
-[--wrap repeat|clamp|mirror|border|mirror-clamp] [--max-aniso N] [--srgb] [--format NAME] [--precision f32|gpu8] \
+[--wrap repeat|clamp|mirror|border|mirror-clamp] [--wrap-t MODE] [--max-aniso N] [--srgb] [--format NAME] [--precision f32|gpu8] \
 [--offset DX DY] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]\n\
   queries on stdin: u v | u v lod | u v dudx dvdx dudy dvdy; prints r g b a (linear)\n\
+  --wrap-t MODE: the wrap on v (t) when it differs from --wrap (which then sets u only).\n\
   --precision gpu8: GPU precision (8-bit bilinear weights, integer blends, sRGB via a 12-bit table);\n\
   the default f32 is the reference arithmetic.\n\
   --format NAME: rgba8 (default), rgba8-srgb (= --srgb), bgra8, bgra8-srgb (bytes reordered), r8, rg8, r16,\n\
@@ -108,12 +112,25 @@ const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|
   (red / 255; 16-bit grey / 65535); queries u v dref [lod | dudx dvdx dudy dvdy]; the comparison dref OP depth\n\
   per texel, then the filter; printed in all four columns (with --gather: the four comparisons).";
 
+/// A `--wrap` / `--wrap-t` name.
+fn wrap_mode(name: &str) -> Result<Wrap, String> {
+    Ok(match name {
+        "repeat" => Wrap::Repeat,
+        "clamp" => Wrap::ClampToEdge,
+        "mirror" => Wrap::MirroredRepeat,
+        "border" => Wrap::ClampToBorder,
+        "mirror-clamp" => Wrap::MirrorClampToEdge,
+        other => return Err(format!("unknown wrap mode {other:?}")),
+    })
+}
+
 fn parse_options() -> Result<Options, String> {
     let mut args = std::env::args().skip(1);
     let mut options = Options {
         texture: PathBuf::new(),
         filter: "trilinear".into(),
         wrap: Wrap::Repeat,
+        wrap_t: None,
         max_aniso: 16.0,
         srgb: false,
         precision: Precision::F32,
@@ -136,16 +153,8 @@ fn parse_options() -> Result<Options, String> {
                     return Err(format!("unknown filter {:?}", options.filter));
                 }
             }
-            "--wrap" => {
-                options.wrap = match value()?.as_str() {
-                    "repeat" => Wrap::Repeat,
-                    "clamp" => Wrap::ClampToEdge,
-                    "mirror" => Wrap::MirroredRepeat,
-                    "border" => Wrap::ClampToBorder,
-                    "mirror-clamp" => Wrap::MirrorClampToEdge,
-                    other => return Err(format!("unknown wrap mode {other:?}")),
-                }
-            }
+            "--wrap" => options.wrap = wrap_mode(&value()?)?,
+            "--wrap-t" => options.wrap_t = Some(wrap_mode(&value()?)?),
             "--max-aniso" => {
                 let text = value()?;
                 options.max_aniso = text.parse().map_err(|_| format!("--max-aniso: not a number: {text:?}"))?;
@@ -214,7 +223,8 @@ fn sampler(options: &Options) -> Sampler {
         "aniso" => Sampler::anisotropic(options.max_aniso),
         _ => Sampler::TRILINEAR,
     };
-    sampler.with_wrap(options.wrap, options.wrap).with_precision(options.precision).with_offset(options.offset)
+    let wrap_t = options.wrap_t.unwrap_or(options.wrap);
+    sampler.with_wrap(options.wrap, wrap_t).with_precision(options.precision).with_offset(options.offset)
 }
 
 fn load_rgba(path: &Path) -> Result<image::RgbaImage, String> {
