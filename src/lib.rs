@@ -25,13 +25,18 @@
 //!
 //! ## Shape
 //!
-//! * [`Texel`] formats decode to linear RGBA `f32`: [`Rgba8`], [`Rgba8Srgb`],
-//!   [`R8`], [`Rgba32F`], [`R32F`].
+//! * [`Texel`] formats decode to linear RGBA `f32` by Vulkan's conversion
+//!   formulas: [`Rgba8`], [`Rgba8Srgb`], [`Bgra8`], [`Bgra8Srgb`], [`R8`],
+//!   [`Rg8`], [`R16`], [`Rgb565`], [`Rgba4444`], [`Rgba5551`], [`Rgb10a2`],
+//!   [`Rgba16F`], [`Rgba32F`], [`R32F`], and the depth formats [`D16`],
+//!   [`D32F`].
 //! * [`Layout`] places texel `(level, x, y)` in the buffer: [`Tiled`] (16x16
 //!   Morton tiles, the default) or [`Linear`] (row-major).
 //! * [`Texture`] borrows the buffer; [`Texture::build`] generates levels with
 //!   an exact area filter (spec section 4).
-//! * [`Sampler`] describes filtering and is the entry point for sampling.
+//! * [`Sampler`] describes filtering and is the entry point for sampling,
+//!   and for the reads that do not filter (texel fetch, gather), with
+//!   constant texel offsets and depth comparison ([`CompareOp`]).
 //! * [`reference`](mod@reference) is the executable spec every fast path is tested against.
 //!
 //! The behaviour contract, section by section (the docs cite it as "spec
