@@ -459,13 +459,30 @@ fn sample_with<T: UnitTexel, L: Layout>(
 /// Fuzz target `sampling`.
 pub fn check_sampling(data: &[u8]) {
     let Ok(input) = SamplingInput::arbitrary(&mut Unstructured::new(data)) else { return };
-    macro_rules! dispatch {
-        ($($k:pat => $t:ty),*) => {
-            match (input.format % 16, input.tiled) {
-                $(($k, true) => sample_all::<$t, Tiled>(&input), ($k, false) => sample_all::<$t, Linear>(&input),)*
-            }
-        };
+    // The first five formats on both layouts; the others, whose layout
+    // addressing is the same code, on the default one (each instance of
+    // `sample_all` is a large function to compile).
+    match (input.format % 16, input.tiled) {
+        (0, true) => sample_all::<Rgba8, Tiled>(&input),
+        (0, false) => sample_all::<Rgba8, Linear>(&input),
+        (1, true) => sample_all::<Rgba8Srgb, Tiled>(&input),
+        (1, false) => sample_all::<Rgba8Srgb, Linear>(&input),
+        (2, true) => sample_all::<R8, Tiled>(&input),
+        (2, false) => sample_all::<R8, Linear>(&input),
+        (3, true) => sample_all::<Rgba32F, Tiled>(&input),
+        (3, false) => sample_all::<Rgba32F, Linear>(&input),
+        (4, true) => sample_all::<R32F, Tiled>(&input),
+        (4, false) => sample_all::<R32F, Linear>(&input),
+        (5, _) => sample_all::<Bgra8, Tiled>(&input),
+        (6, _) => sample_all::<Bgra8Srgb, Tiled>(&input),
+        (7, _) => sample_all::<Rg8, Tiled>(&input),
+        (8, _) => sample_all::<R16, Tiled>(&input),
+        (9, _) => sample_all::<Rgb565, Tiled>(&input),
+        (10, _) => sample_all::<Rgba4444, Tiled>(&input),
+        (11, _) => sample_all::<Rgba5551, Tiled>(&input),
+        (12, _) => sample_all::<Rgb10a2, Tiled>(&input),
+        (13, _) => sample_all::<Rgba16F, Tiled>(&input),
+        (14, _) => sample_all::<D16, Tiled>(&input),
+        _ => sample_all::<D32F, Tiled>(&input),
     }
-    dispatch!(0 => Rgba8, 1 => Rgba8Srgb, 2 => R8, 3 => Rgba32F, 4 => R32F, 5 => Bgra8, 6 => Bgra8Srgb, 7 => Rg8,
-        8 => R16, 9 => Rgb565, 10 => Rgba4444, 11 => Rgba5551, 12 => Rgb10a2, 13 => Rgba16F, 14 => D16, _ => D32F);
 }
