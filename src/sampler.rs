@@ -144,6 +144,22 @@ pub enum CompareOp {
 }
 
 impl CompareOp {
+    /// Every operator, in Vulkan's order.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::CompareOp::ALL.len(), 8);
+    /// ```
+    pub const ALL: [CompareOp; 8] = [
+        CompareOp::Never,
+        CompareOp::Less,
+        CompareOp::Equal,
+        CompareOp::LessOrEqual,
+        CompareOp::Greater,
+        CompareOp::NotEqual,
+        CompareOp::GreaterOrEqual,
+        CompareOp::Always,
+    ];
+
     /// Whether `reference OP depth` holds.
     ///
     /// ```

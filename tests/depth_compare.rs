@@ -12,17 +12,6 @@ use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
-const OPS: [CompareOp; 8] = [
-    CompareOp::Never,
-    CompareOp::Less,
-    CompareOp::Equal,
-    CompareOp::LessOrEqual,
-    CompareOp::Greater,
-    CompareOp::NotEqual,
-    CompareOp::GreaterOrEqual,
-    CompareOp::Always,
-];
-
 /// Vulkan's table, written out: does `reference OP depth` hold?
 fn holds(op: CompareOp, reference: f32, depth: f32) -> bool {
     let (r, d) = (f64::from(reference), f64::from(depth));
@@ -130,7 +119,7 @@ proptest! {
                                  2 => -0.2f32..1.2, 1 => Just(f32::NAN)],
         s in sampler(), queries in prop::collection::vec(query(), 1..8)
     ) {
-        let op = OPS[op];
+        let op = CompareOp::ALL[op];
         let (tiled, linear) = if unorm {
             (compare_is_filtering_the_comparisons::<D16, Tiled>(w, h, seed, s, op, reference, &queries)?,
              compare_is_filtering_the_comparisons::<D16, Linear>(w, h, seed, s, op, reference, &queries)?)
@@ -165,7 +154,7 @@ fn bad_references_are_defined() {
     let depths = [D16(0), D16(32768), D16(65535), D16(16384)];
     let mut storage = [D16(0); Tiled::required_len(2, 2)];
     let map = Texture::<D16>::build(&depths, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
-    for op in OPS {
+    for op in CompareOp::ALL {
         let s = Sampler::BILINEAR.with_compare(op);
         let nan = s.sample_compare(&map, 0.3, 0.6, f32::NAN);
         // IEEE: a NaN reference passes only NotEqual and Always.

@@ -208,17 +208,6 @@ struct SamplingInput {
     queries: Vec<Query>,
 }
 
-const COMPARE_OPS: [CompareOp; 8] = [
-    CompareOp::Never,
-    CompareOp::Less,
-    CompareOp::Equal,
-    CompareOp::LessOrEqual,
-    CompareOp::Greater,
-    CompareOp::NotEqual,
-    CompareOp::GreaterOrEqual,
-    CompareOp::Always,
-];
-
 const WRAPS: [Wrap; 5] =
     [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
 
@@ -404,7 +393,7 @@ fn sample_with<T: UnitTexel, L: Layout>(
     }
     // Depth comparison (the LOD as the reference depth): the batches within
     // the tolerance of the compare-then-filter reference, in [0, 1].
-    let compared = sampler.with_compare(COMPARE_OPS[usize::from(input.gather_component) % 8]);
+    let compared = sampler.with_compare(CompareOp::ALL[usize::from(input.gather_component) % 8]);
     let mut lit = vec![0.0f32; queries.len()];
     compared.sample_compare_batch(&texture, &uv, &lod, &mut lit).expect("lengths match");
     compared.gather_compare_batch(&texture, &uv, &lod, &mut out).expect("lengths match");

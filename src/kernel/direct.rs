@@ -59,23 +59,24 @@ fn deinterleave(first: i32x4, second: i32x4) -> (i32x4, i32x4) {
     (cast(low.unpack_lo(high)), cast(low.unpack_hi(high)))
 }
 
-/// One texel decoded exactly as `to_linear` decodes it, in one division
-/// of its raw lanes (none where every divisor is 1).
+/// Raw lanes divided by `divisor` (`T::RAW_DIVISOR`, or one channel of it
+/// splatted): exactly what `to_linear` computes. A divisor of all 1s (a
+/// constant) leaves the raw value untouched, NaN payloads included.
+#[inline(always)]
+fn exact(raw: f32x4, divisor: [f32; 4]) -> f32x4 {
+    if divisor == [1.0; 4] { raw } else { raw / f32x4::from(divisor) }
+}
+
+/// One texel decoded exactly as `to_linear` decodes it.
 #[inline(always)]
 fn linear<T: Texel>(texel: T) -> [f32; 4] {
-    if T::RAW_DIVISOR == [1.0; 4] {
-        return texel.to_linear();
-    }
-    (f32x4::from(texel.to_raw()) / f32x4::from(T::RAW_DIVISOR)).to_array()
+    exact(f32x4::from(texel.to_raw()), T::RAW_DIVISOR).to_array()
 }
 
 /// Channel `c` of four texels, decoded exactly as `to_linear` decodes it.
 #[inline(always)]
 fn decoded_channel<T: Texel>(texels: [T; 4], c: usize) -> f32x4 {
-    let raw = f32x4::from(T::to_raw_lanes(texels)[c & 3]);
-    // A divisor of 1 (a constant) leaves the raw value, NaN payloads included.
-    let divisor = T::RAW_DIVISOR[c & 3];
-    if divisor == 1.0 { raw } else { raw / f32x4::splat(divisor) }
+    exact(f32x4::from(T::to_raw_lanes(texels)[c & 3]), [T::RAW_DIVISOR[c & 3]; 4])
 }
 
 /// What a gather batch returns: one component of the texels, or their
@@ -87,7 +88,8 @@ pub(crate) enum Gathered<'a> {
 }
 
 /// `Sampler::gather_batch` and `gather_compare_batch`: `out[k]` from
-/// `uv[k]` (lengths checked by the caller).
+/// `uv[k]` (lengths checked by the caller). The choice is made once, into
+/// one monomorphised loop each.
 pub(crate) fn gather_batch<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -95,22 +97,33 @@ pub(crate) fn gather_batch<T: Texel, L: Layout>(
     what: Gathered<'_>,
     out: &mut [[f32; 4]],
 ) {
+    match what {
+        // A comparison reads the depth, the first channel.
+        Gathered::Compared(references) => gather_loop::<T, L, true>(s, t, uv, 0, references, out),
+        Gathered::Component(c) => gather_loop::<T, L, false>(s, t, uv, c.min(3), &[], out),
+    }
+}
+
+/// The gather loop: component `c` of the footprints' texels, compared with
+/// `references` when `COMPARED`.
+fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]],
+    c: usize,
+    references: &[f32],
+    out: &mut [[f32; 4]],
+) {
     let levels = LevelLanes::splat(t.geometry(), 0);
     let source = OneLevel::new(t.texels(), levels.offset[0]);
-    // A comparison reads the depth, the first channel.
-    let c = match what {
-        Gathered::Component(c) => c.min(3),
-        Gathered::Compared(_) => 0,
-    };
-    let border = border_of::<T>(s).map(|_| f32x4::splat(s.border()[c]));
+    let border = border_of::<T>(s).map(|_| f32x4::splat(s.border()[c & 3]));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         let (u, v) = pairs4(uv, chunk * 4);
         let footprint = footprint4::<L>(s, &levels, u, v, f32x4::ZERO);
-        let reference = match what {
-            Gathered::Compared(references) => {
-                Some(f32x4::from(lanes_of(references, chunk * 4, 0.0).map(compare_reference::<T>)))
-            }
-            Gathered::Component(_) => None,
+        let reference = if COMPARED {
+            f32x4::from(lanes_of(references, chunk * 4, 0.0).map(compare_reference::<T>))
+        } else {
+            f32x4::ZERO
         };
         // Vulkan's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0); each the
         // component of four samples.
@@ -124,10 +137,7 @@ pub(crate) fn gather_batch<T: Texel, L: Layout>(
                 Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
                 None => value,
             };
-            *lanes = match reference {
-                Some(reference) => passes4(s.compare(), reference, value),
-                None => value,
-            };
+            *lanes = if COMPARED { passes4(s.compare(), reference, value) } else { value };
         }
         let samples: [[f32; 4]; 4] = cast(f32x4::transpose(components));
         store4(results, samples);
@@ -148,16 +158,21 @@ pub(crate) fn compare_batch<T: Texel, L: Layout>(
     let choice = LevelChoice::new(s, s.clamp_lambda(0.0), t.level_count());
     let plan = LanePlan::uniform(s, t, &choice);
     let compare = Comparison { op: s.compare(), border: border_of::<T>(s).map(|_| f32x4::splat(s.border()[0])) };
+    // Each level read through its own slice, made once per batch.
+    let source = |levels: &LevelLanes| OneLevel::new(t.texels(), levels.offset[0]);
+    let first = (plan.first, source(&plan.first));
+    let second = plan.second.map(|(levels, weights)| (levels, source(&levels), weights));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         let start = chunk * 4;
         let (u, v) = pairs4(uv, start);
         let reference = f32x4::from(lanes_of(references, start, 0.0).map(compare_reference::<T>));
-        let level =
-            |levels: &LevelLanes| compared_level4::<T, L>(s, t, levels, plan.all_nearest, u, v, reference, &compare);
-        let first = level(&plan.first);
-        let value = match &plan.second {
-            None => first,
-            Some((next, weights)) => weights.mul_add(level(next) - first, first),
+        let level = |levels: &LevelLanes, source: &OneLevel<'_, T>| {
+            compared_level4::<T, L>(s, source, levels, plan.all_nearest, u, v, reference, &compare)
+        };
+        let near = level(&first.0, &first.1);
+        let value = match &second {
+            None => near,
+            Some((levels, source, weights)) => weights.mul_add(level(levels, source) - near, near),
         };
         for (slot, value) in results.iter_mut().zip(value.to_array()) {
             *slot = value;
@@ -178,7 +193,7 @@ struct Comparison {
 #[allow(clippy::too_many_arguments)]
 fn compared_level4<T: Texel, L: Layout>(
     s: &Sampler,
-    t: &Texture<'_, T, L>,
+    source: &OneLevel<'_, T>,
     levels: &LevelLanes,
     nearest: bool,
     u: f32x4,
@@ -186,7 +201,6 @@ fn compared_level4<T: Texel, L: Layout>(
     reference: f32x4,
     compare: &Comparison,
 ) -> f32x4 {
-    let source = OneLevel::new(t.texels(), levels.offset[0]);
     let passes = |(local, outside): ([u32; 4], [i32; 4])| {
         let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
         let depth = decoded_channel::<T>([t0, t1, t2, t3], 0);

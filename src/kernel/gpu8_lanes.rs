@@ -206,7 +206,7 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     let mut runs = Gpu8Runs { s, t, border };
     match lods {
         Lods::Uniform(lod) => runs.run(uv, &LevelChoice::new(s, s.clamp_lambda(lod), count), out),
-        Lods::PerSample(lods) => lod_runs(s, t, uv, lods, Lambdas::Unclamped, out, &mut Gpu8Runs { s, t, border }),
+        Lods::PerSample(lods) => lod_runs(s, t, uv, lods, Lambdas::Unclamped, out, &mut runs),
         Lods::Gradients(ddx, ddy) => by_chunks(out, |start| {
             grad4(s, t, pairs4(uv, start), lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]), border)
         }),
