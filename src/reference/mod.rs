@@ -73,6 +73,18 @@ pub fn wrapped_texel<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: 
 /// texels decoded to linear RGBA. A [`Texture`] reads its texels;
 /// [`Compared`] reads each texel's depth comparison instead (docs/spec.md
 /// section 13), so every filter becomes its percentage-closer form.
+///
+/// ```
+/// # use mipfilter::*;
+/// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
+/// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
+/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// use mipfilter::reference::{Compared, Source};
+/// let level = *t.geometry().level(0).unwrap();
+/// assert_eq!(t.stored(&level, 1, 1), [3.0, 0.0, 0.0, 1.0]);
+/// // Compared with 2.5 by `Less`: 2.5 < 3 holds.
+/// assert_eq!(Compared::new(&t, CompareOp::Less, 2.5).stored(&level, 1, 1)[0], 1.0);
+/// ```
 pub trait Source: source::Sealed {
     /// The chain's geometry.
     fn geometry(&self) -> &Geometry;
