@@ -85,6 +85,33 @@ pub enum Error {
         /// Elements given.
         got: usize,
     },
+    /// A texture array (or cube-map array) with no layers, or more than
+    /// [`MAX_LAYERS`](crate::MAX_LAYERS).
+    LayerCount {
+        /// The layers asked for (six per cube for a cube-map array).
+        layers: u32,
+        /// The most an array holds.
+        max: u32,
+    },
+    /// Cube-map faces that are not square.
+    NotSquare {
+        /// The face width given.
+        width: u32,
+        /// The face height given.
+        height: u32,
+    },
+    /// A 3D texture larger than [`MAX_VOLUME_DIMENSION`](crate::MAX_VOLUME_DIMENSION) on an axis,
+    /// or with a zero one.
+    VolumeSize {
+        /// Width asked for.
+        width: u32,
+        /// Height asked for.
+        height: u32,
+        /// Depth asked for.
+        depth: u32,
+        /// The largest size an axis may have.
+        max: u32,
+    },
     /// The allocator could not provide an owning texture's storage; nothing
     /// was allocated.
     AllocationFailed {
@@ -122,6 +149,15 @@ impl fmt::Display for Error {
             }
             Error::OutputTooShort { needed, got } => {
                 write!(f, "output holds {got} elements, {needed} are needed")
+            }
+            Error::LayerCount { layers, max } => {
+                write!(f, "{layers} layers asked for, an array holds 1 to {max}")
+            }
+            Error::NotSquare { width, height } => {
+                write!(f, "cube-map faces must be square, got {width}x{height}")
+            }
+            Error::VolumeSize { width, height, depth, max } => {
+                write!(f, "3D texture size {width}x{height}x{depth} is not within 1 to {max} on every axis")
             }
             Error::AllocationFailed { texels } => {
                 write!(f, "could not allocate storage for {texels} texels")

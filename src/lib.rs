@@ -96,9 +96,11 @@
 extern crate alloc;
 
 pub mod area;
+mod array;
 mod average;
 mod box_filter;
 mod build;
+mod cube;
 mod error;
 mod formats;
 mod gpu8;
@@ -113,14 +115,18 @@ mod lod_math;
 mod owned;
 pub mod reference;
 mod sample;
+mod sample_array;
+mod sample_cube;
 mod sampler;
 pub mod srgb;
 mod texel;
 mod texture;
 pub mod wrap;
 
+pub use array::{MAX_LAYERS, TextureArray, layer_index};
 pub use average::AlphaMode;
 pub use build::BuildOptions;
+pub use cube::{CubeCoords, CubeFace, CubeTexture, cube_coords, cube_derivative, cube_texel_across_edge};
 pub use error::Error;
 pub use formats::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
 pub use half::Rgba16F;
@@ -128,7 +134,7 @@ pub use half::Rgba16F;
 pub use image_interop::ImageTexture;
 pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
 #[cfg(feature = "alloc")]
-pub use owned::OwnedTexture;
+pub use owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray};
 pub use sampler::{
     Anisotropy, CompareOp, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
 };

@@ -3,7 +3,9 @@
 //! the same [`Sampler`](crate::Sampler) entry points as the borrowed
 //! [`Texture`] (both are [`AsTexture`]).
 
+use crate::array::{ArrayShape, TextureArray};
 use crate::build::{BuildOptions, build_chain, generate_chain};
+use crate::cube::{CubeFace, CubeTexture, cube_shape};
 use crate::error::Error;
 use crate::layout::{Geometry, Layout, Tiled};
 use crate::texel::Texel;
@@ -186,6 +188,168 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
     #[must_use]
     pub fn into_texels(self) -> Vec<T> {
         self.texels
+    }
+}
+
+/// A texture array (see [`TextureArray`]) in storage it owns.
+///
+/// ```
+/// use mipfilter::{BuildOptions, OwnedTextureArray, R8, Sampler};
+/// let base = [[R8(0); 4], [R8(200); 4]].concat(); // two 2x2 layers, stacked
+/// let mut atlas = OwnedTextureArray::<R8>::new(&base, 2, 2, 2, 2, BuildOptions::default())?;
+/// assert!((Sampler::TRILINEAR.sample(&atlas.array().layer_at(1.0), 0.5, 0.5)[0] - 200.0 / 255.0).abs() < 1e-6);
+/// *atlas.texel_mut(1, 0, 0).unwrap() = R8(0);
+/// atlas.regenerate();
+/// assert_eq!(atlas.array().layer(1).unwrap().texel(1, 0, 0), Some(R8(150)));
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
+pub struct OwnedTextureArray<T: Texel, L: Layout = Tiled> {
+    texels: Vec<T>,
+    shape: ArrayShape<T, L>,
+    options: BuildOptions,
+}
+
+impl<T: Texel, L: Layout> Clone for OwnedTextureArray<T, L> {
+    fn clone(&self) -> Self {
+        OwnedTextureArray { texels: self.texels.clone(), shape: self.shape, options: self.options }
+    }
+}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for OwnedTextureArray<T, L> {
+    /// A summary (size, format, layout, levels, layers), never the texels.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        summary::<T, L>(f, "OwnedTextureArray", self.shape.chain.geometry())?;
+        write!(f, " x {} layers", self.shape.layers)
+    }
+}
+
+impl<T: Texel, L: Layout> OwnedTextureArray<T, L> {
+    /// Build from `layers` stacked row-major images (as
+    /// [`TextureArray::build`]); sizes are checked before anything is
+    /// allocated.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Error, OwnedTextureArray, R8};
+    /// let too_many = OwnedTextureArray::<R8>::new(&[], 1, 1, 5000, 1, BuildOptions::default());
+    /// assert!(matches!(too_many, Err(Error::LayerCount { layers: 5000, max: 2048 })));
+    /// ```
+    pub fn new(
+        base: &[T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let shape = ArrayShape::<T, L>::new(width, height, layers)?;
+        shape.check_base(base, stride)?;
+        let mut texels = allocate::<T>(shape.len)?;
+        shape.build(base, stride, &mut texels, options)?;
+        Ok(OwnedTextureArray { texels, shape, options })
+    }
+
+    /// The borrowed view: sample it, or its layers.
+    #[inline]
+    #[must_use]
+    pub fn array(&self) -> TextureArray<'_, T, L> {
+        self.shape.view(&self.texels)
+    }
+
+    /// Texel `(x, y)` of level 0 of `layer`, to edit in place; call
+    /// [`OwnedTextureArray::regenerate`] afterwards.
+    #[must_use]
+    pub fn texel_mut(&mut self, layer: u32, x: u32, y: u32) -> Option<&mut T> {
+        if layer >= self.shape.layers {
+            return None;
+        }
+        let index = self.shape.chain.texel_index(x, y)? + layer as usize * self.shape.layer_len();
+        self.texels.get_mut(index)
+    }
+
+    /// Generate every layer's levels 1 and below again from level 0.
+    pub fn regenerate(&mut self) {
+        // The storage has the shape's length: this cannot fail.
+        let _ = self.shape.generate(&mut self.texels, self.options);
+    }
+
+    /// The storage, given up.
+    #[must_use]
+    pub fn into_texels(self) -> Vec<T> {
+        self.texels
+    }
+}
+
+/// A cube map or cube-map array (see [`CubeTexture`]) in storage it owns.
+///
+/// ```
+/// use mipfilter::{BuildOptions, CubeFace, OwnedCubeTexture, R8, Sampler};
+/// let base: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect();
+/// let mut sky = OwnedCubeTexture::<R8>::new(&base, 2, 1, 2, BuildOptions::default())?;
+/// *sky.texel_mut(0, CubeFace::NegativeZ, 0, 0).unwrap() = R8(0);
+/// sky.regenerate();
+/// assert_eq!(sky.cube().face(0, CubeFace::NegativeZ).unwrap().texel(1, 0, 0), Some(R8(150)));
+/// assert_eq!(Sampler::NEAREST.sample_cube(&sky.cube(), [0.0, 1.0, 0.0])[0], 80.0 / 255.0);
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
+pub struct OwnedCubeTexture<T: Texel, L: Layout = Tiled> {
+    faces: OwnedTextureArray<T, L>,
+}
+
+impl<T: Texel, L: Layout> Clone for OwnedCubeTexture<T, L> {
+    fn clone(&self) -> Self {
+        OwnedCubeTexture { faces: self.faces.clone() }
+    }
+}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for OwnedCubeTexture<T, L> {
+    /// A summary (face size, format, layout, levels, cubes), never the texels.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        summary::<T, L>(f, "OwnedCubeTexture", self.faces.shape.chain.geometry())?;
+        write!(f, " x {} cubes", self.faces.shape.layers / 6)
+    }
+}
+
+impl<T: Texel, L: Layout> OwnedCubeTexture<T, L> {
+    /// Build from stacked face images (as [`CubeTexture::build`]); sizes
+    /// are checked before anything is allocated.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Error, OwnedCubeTexture, R8};
+    /// let err = OwnedCubeTexture::<R8>::new(&[R8(0); 6], 1, 0, 1, BuildOptions::default()).err();
+    /// assert_eq!(err, Some(Error::LayerCount { layers: 0, max: 2048 }));
+    /// ```
+    pub fn new(base: &[T], size: u32, cubes: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
+        let shape = cube_shape::<T, L>(size, size, cubes)?;
+        shape.check_base(base, stride)?;
+        let mut texels = allocate::<T>(shape.len)?;
+        shape.build(base, stride, &mut texels, options)?;
+        Ok(OwnedCubeTexture { faces: OwnedTextureArray { texels, shape, options } })
+    }
+
+    /// The borrowed view.
+    #[inline]
+    #[must_use]
+    pub fn cube(&self) -> CubeTexture<'_, T, L> {
+        CubeTexture::from_array(self.faces.array())
+    }
+
+    /// Texel `(x, y)` of level 0 of face `face` of cube `cube`, to edit in
+    /// place; call [`OwnedCubeTexture::regenerate`] afterwards.
+    #[must_use]
+    pub fn texel_mut(&mut self, cube: u32, face: CubeFace, x: u32, y: u32) -> Option<&mut T> {
+        let layer = cube.checked_mul(6)?.checked_add(face.index() as u32)?;
+        self.faces.texel_mut(layer, x, y)
+    }
+
+    /// Generate every face's levels 1 and below again from level 0.
+    pub fn regenerate(&mut self) {
+        self.faces.regenerate();
+    }
+
+    /// The storage, given up.
+    #[must_use]
+    pub fn into_texels(self) -> Vec<T> {
+        self.faces.into_texels()
     }
 }
 

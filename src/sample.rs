@@ -9,7 +9,7 @@ use crate::sampler::Sampler;
 use crate::texture::AsTexture;
 
 /// Batch lengths: every input as long as `uv`, the output at least as long.
-fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {
+pub(crate) fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {
     if let Some(&got) = others.iter().find(|&&len| len != expected) {
         return Err(Error::LengthMismatch { expected, got });
     }

@@ -14,9 +14,11 @@
 //! assert_eq!(reference::sample(&Sampler::BILINEAR, &texture, 0.5, 0.5)[0], 1.5);
 //! ```
 
+mod cube;
 mod direct;
 mod ewa;
 
+pub use cube::{CubeFaceSource, sample_cube, sample_cube_grad, sample_cube_lod};
 pub use direct::{fetch, gather};
 
 pub(crate) use ewa::EwaAxes;
@@ -59,6 +61,12 @@ use crate::wrap::texel_space;
 #[inline]
 #[must_use]
 pub fn wrapped_texel<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: &Level, i: i32, j: i32) -> [f32; 4] {
+    texture.read(sampler, level, i, j)
+}
+
+/// The 2D rule of [`wrapped_texel`]: the offset, then each axis's wrap.
+#[inline]
+fn offset_and_wrap<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: &Level, i: i32, j: i32) -> [f32; 4] {
     let (wrap_u, wrap_v) = sampler.wrap();
     let [dx, dy] = sampler.offset();
     // |i|, |j| <= 2^24 + 1 from the filters; any i32 is safe here.
@@ -92,10 +100,18 @@ pub trait Source: source::Sealed {
     fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4];
     /// What a tap outside the level reads under `ClampToBorder`.
     fn border(&self, sampler: &Sampler) -> [f32; 4];
+    /// Texel `(i, j)` of `level`, any integers: for a 2D chain the
+    /// sampler's offset and wrap, then [`Source::stored`] (or the border);
+    /// a cube-map face reads across its edges instead ([`CubeFace`]).
+    #[inline]
+    fn read(&self, sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
+        offset_and_wrap(sampler, self, level, i, j)
+    }
 }
 
 mod source {
-    /// Implemented for [`Texture`](crate::Texture) and [`Compared`](super::Compared) only.
+    /// Implemented for [`Texture`](crate::Texture), [`Compared`](super::Compared) and
+    /// [`CubeFaceSource`](super::CubeFaceSource) only.
     pub trait Sealed {}
 }
 

@@ -1,0 +1,415 @@
+//! Cube maps (spec section 15): six square faces in Vulkan's order, stored as
+//! a texture array of six layers per cube; the direction-to-face rule, the
+//! derivative transform and the rule that reads across a face's edges.
+
+use crate::array::{ArrayShape, TextureArray, layer_index};
+use crate::build::BuildOptions;
+use crate::error::Error;
+use crate::layout::{Geometry, Layout, Tiled};
+use crate::texel::Texel;
+use crate::texture::{Texture, summary};
+
+/// A cube-map face, in Vulkan's layer order.
+///
+/// ```
+/// use mipfilter::CubeFace;
+/// assert_eq!(CubeFace::ALL[3], CubeFace::NegativeY);
+/// assert_eq!(CubeFace::NegativeY.index(), 3);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CubeFace {
+    /// +X, layer 0.
+    PositiveX,
+    /// -X, layer 1.
+    NegativeX,
+    /// +Y, layer 2.
+    PositiveY,
+    /// -Y, layer 3.
+    NegativeY,
+    /// +Z, layer 4.
+    PositiveZ,
+    /// -Z, layer 5.
+    NegativeZ,
+}
+
+/// Which axis (0 = x, 1 = y, 2 = z) and sign each face coordinate takes from
+/// a direction: Vulkan's major-axis table ("Cube Map Face Selection").
+#[derive(Clone, Copy)]
+struct FaceAxes {
+    /// The major axis and its sign (`ma`).
+    major: (usize, f32),
+    /// `sc = sign * r[axis]`.
+    s: (usize, f32),
+    /// `tc = sign * r[axis]`.
+    t: (usize, f32),
+}
+
+/// The table, one row per face in layer order.
+const FACE_AXES: [FaceAxes; 6] = [
+    FaceAxes { major: (0, 1.0), s: (2, -1.0), t: (1, -1.0) },
+    FaceAxes { major: (0, -1.0), s: (2, 1.0), t: (1, -1.0) },
+    FaceAxes { major: (1, 1.0), s: (0, 1.0), t: (2, 1.0) },
+    FaceAxes { major: (1, -1.0), s: (0, 1.0), t: (2, -1.0) },
+    FaceAxes { major: (2, 1.0), s: (0, 1.0), t: (1, -1.0) },
+    FaceAxes { major: (2, -1.0), s: (0, -1.0), t: (1, -1.0) },
+];
+
+impl CubeFace {
+    /// The six faces in layer order.
+    pub const ALL: [CubeFace; 6] = [
+        CubeFace::PositiveX,
+        CubeFace::NegativeX,
+        CubeFace::PositiveY,
+        CubeFace::NegativeY,
+        CubeFace::PositiveZ,
+        CubeFace::NegativeZ,
+    ];
+
+    /// The face's layer within its cube (0 to 5).
+    #[inline]
+    #[must_use]
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    #[inline]
+    fn axes(self) -> FaceAxes {
+        FACE_AXES[self.index()]
+    }
+
+    /// The face whose major axis is `axis` with `positive` sign.
+    #[inline]
+    fn of_axis(axis: usize, positive: bool) -> CubeFace {
+        CubeFace::ALL[2 * axis.min(2) + usize::from(!positive)]
+    }
+}
+
+/// Where a direction meets the cube: the face, and the face coordinates
+/// `s, t` in `[0, 1]` (Vulkan's `s = (sc / |ma| + 1) / 2`, `t` alike).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CubeCoords {
+    /// The face the direction selects.
+    pub face: CubeFace,
+    /// Face coordinate along the face's `s` axis.
+    pub s: f32,
+    /// Face coordinate along the face's `t` axis.
+    pub t: f32,
+    /// `|ma|`, the major component's magnitude (0 for a zero direction).
+    pub major: f32,
+}
+
+/// The direction as the face rule reads it: NaN components as 0; where any
+/// component is infinite, the infinite ones as ±1 and the others as 0.
+#[inline]
+fn sanitised(direction: [f32; 3]) -> [f32; 3] {
+    let d = direction.map(|c| if c.is_nan() { 0.0 } else { c });
+    if d.iter().any(|c| c.is_infinite()) { d.map(|c| if c.is_infinite() { c.signum() } else { 0.0 }) } else { d }
+}
+
+/// Face selection (spec section 15, Vulkan's "Cube Map Face Selection"): the
+/// component of largest magnitude picks the face, ties to x before y before
+/// z, a zero component's sign (+0 or -0) counting as its sign. NaN
+/// components read as 0, infinite ones as described at [`sanitised`]; the
+/// zero direction reads the centre of +X (`s = t = 0.5`).
+///
+/// ```
+/// use mipfilter::{cube_coords, CubeFace};
+/// let c = cube_coords([1.0, 0.0, 0.0]);
+/// assert_eq!((c.face, c.s, c.t), (CubeFace::PositiveX, 0.5, 0.5));
+/// // +X's s runs towards -Z, its t towards -Y.
+/// let c = cube_coords([1.0, -0.5, -0.5]);
+/// assert_eq!((c.face, c.s, c.t), (CubeFace::PositiveX, 0.75, 0.75));
+/// assert_eq!(cube_coords([0.0, 0.0, 0.0]).s, 0.5);
+/// ```
+#[must_use]
+pub fn cube_coords(direction: [f32; 3]) -> CubeCoords {
+    let [x, y, z] = sanitised(direction);
+    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
+    let (axis, value) = if ax >= ay && ax >= az {
+        (0, x)
+    } else if ay >= az {
+        (1, y)
+    } else {
+        (2, z)
+    };
+    let face = CubeFace::of_axis(axis, value.is_sign_positive());
+    let major = value.abs();
+    if major == 0.0 {
+        return CubeCoords { face, s: 0.5, t: 0.5, major };
+    }
+    let axes = face.axes();
+    let r = [x, y, z];
+    let coordinate = |(axis, sign): (usize, f32)| 0.5 * (sign * r[axis] / major + 1.0);
+    CubeCoords { face, s: coordinate(axes.s), t: coordinate(axes.t), major }
+}
+
+/// A direction derivative (`d(x, y, z)` along one screen axis) as the
+/// derivative of the face coordinates `(ds, dt)` (Vulkan's "Cube Map
+/// Derivative Transformation"): `ds = (|ma| dsc - sc dma) / (2 ma^2)`,
+/// `dt` alike, where `dma` is the derivative of `|ma|`. A zero direction
+/// gives infinite derivatives (the coarsest level).
+///
+/// ```
+/// use mipfilter::{cube_coords, cube_derivative};
+/// let dir = [1.0, 0.0, 0.0];
+/// // Moving along -Z on +X's centre moves s at half the rate.
+/// assert_eq!(cube_derivative(dir, &cube_coords(dir), [0.0, 0.0, -0.5]), [0.25, 0.0]);
+/// ```
+#[must_use]
+pub fn cube_derivative(direction: [f32; 3], coords: &CubeCoords, derivative: [f32; 3]) -> [f32; 2] {
+    let r = sanitised(direction);
+    let axes = coords.face.axes();
+    let ma = coords.major;
+    if ma == 0.0 {
+        return [f32::INFINITY; 2];
+    }
+    let dma = axes.major.1 * derivative[axes.major.0];
+    let along = |(axis, sign): (usize, f32)| {
+        let (c, dc) = (sign * r[axis], sign * derivative[axis]);
+        (ma * dc - c * dma) / (2.0 * ma * ma)
+    };
+    [along(axes.s), along(axes.t)]
+}
+
+/// The texel a face's texel `(i, j)` reads when it lies outside the face on
+/// exactly one axis (spec section 15, Vulkan's "Cube Map Edge Handling"):
+/// the texel of the face that the direction through `(i, j)`'s centre meets.
+/// For a texel one step outside an edge that is the adjacent face's texel
+/// along the shared edge (Vulkan's edge table); further out (the taps of a
+/// long anisotropic footprint) it is where the direction lands.
+///
+/// Computed exactly in integers: in units of half a texel on a face `n`
+/// texels wide, the centre of `(i, j)` is `2i + 1 - n`, `2j + 1 - n` along
+/// `s` and `t` and `n` along the major axis.
+///
+/// ```
+/// use mipfilter::{cube_texel_across_edge, CubeFace};
+/// // Left of +X's column 0 (towards +Z) is +Z's last column, same row.
+/// assert_eq!(cube_texel_across_edge(CubeFace::PositiveX, -1, 2, 4), (CubeFace::PositiveZ, 3, 2));
+/// // Above +X's row 0 (towards +Y) is +Y's last column.
+/// assert_eq!(cube_texel_across_edge(CubeFace::PositiveX, 1, -1, 4), (CubeFace::PositiveY, 3, 2));
+/// ```
+#[must_use]
+pub fn cube_texel_across_edge(face: CubeFace, i: i32, j: i32, size: u32) -> (CubeFace, u32, u32) {
+    let n = i64::from(size.max(1));
+    let axes = face.axes();
+    let mut r = [0i64; 3];
+    // sign * r[axis] = c, so r[axis] = sign * c (signs are ±1).
+    let place = |r: &mut [i64; 3], (axis, sign): (usize, f32), c: i64| r[axis] = if sign > 0.0 { c } else { -c };
+    place(&mut r, axes.major, n);
+    place(&mut r, axes.s, 2 * i64::from(i) + 1 - n);
+    place(&mut r, axes.t, 2 * i64::from(j) + 1 - n);
+    let (ax, ay, az) = (r[0].abs(), r[1].abs(), r[2].abs());
+    let axis = if ax >= ay && ax >= az {
+        0
+    } else if ay >= az {
+        1
+    } else {
+        2
+    };
+    let target = CubeFace::of_axis(axis, r[axis] > 0);
+    let new = target.axes();
+    let major = r[axis].abs();
+    let texel = |(axis, sign): (usize, f32)| {
+        let c = if sign > 0.0 { r[axis] } else { -r[axis] };
+        // floor(n (c / major + 1) / 2), c in [-major, major]: in [0, n].
+        let index = (n * (c + major)).div_euclid(2 * major);
+        index.clamp(0, n - 1) as u32
+    };
+    (target, texel(new.s), texel(new.t))
+}
+
+/// A cube map, or an array of `cubes` cube maps: six square mip chains per
+/// cube, face `f` of cube `c` at layer `6 c + f` of a [`TextureArray`].
+/// Sample it with [`Sampler::sample_cube`](crate::Sampler::sample_cube) and
+/// its relatives; filtering is seamless.
+///
+/// ```
+/// use mipfilter::{BuildOptions, CubeTexture, R8, Sampler};
+/// // Six 2x2 faces, face k filled with 40 k.
+/// let base: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect();
+/// let mut storage = vec![R8(0); CubeTexture::<R8>::required_len(2, 1)];
+/// let cube = CubeTexture::<R8>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default())?;
+/// // Straight down -Y (face 3) reads 120.
+/// assert!((Sampler::BILINEAR.sample_cube(&cube, [0.0, -1.0, 0.0])[0] - 120.0 / 255.0).abs() < 1e-6);
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
+pub struct CubeTexture<'a, T: Texel, L: Layout = Tiled> {
+    array: TextureArray<'a, T, L>,
+}
+
+impl<T: Texel, L: Layout> Clone for CubeTexture<'_, T, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Texel, L: Layout> Copy for CubeTexture<'_, T, L> {}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for CubeTexture<'_, T, L> {
+    /// A summary (face size, format, layout, levels, cubes), never the texels.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        summary::<T, L>(f, "CubeTexture", self.array.geometry())?;
+        write!(f, " x {} cubes", self.cubes())
+    }
+}
+
+/// The array shape of `cubes` cubes of `size x size` faces, checked.
+pub(crate) fn cube_shape<T: Texel, L: Layout>(width: u32, height: u32, cubes: u32) -> Result<ArrayShape<T, L>, Error> {
+    if width != height {
+        return Err(Error::NotSquare { width, height });
+    }
+    let layers = cubes.checked_mul(6).ok_or(Error::LayerCount { layers: u32::MAX, max: crate::array::MAX_LAYERS })?;
+    ArrayShape::new(width, height, layers)
+}
+
+impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
+    /// Texels `cubes` cubes of `size x size` faces need (0 for a size or
+    /// count the crate rejects: more than `MAX_LAYERS / 6` cubes).
+    ///
+    /// ```
+    /// use mipfilter::{CubeTexture, R8, Linear};
+    /// assert_eq!(CubeTexture::<R8, Linear>::required_len(2, 1), 6 * 5);
+    /// ```
+    #[must_use]
+    pub const fn required_len(size: u32, cubes: u32) -> usize {
+        match cubes.checked_mul(6) {
+            Some(layers) => TextureArray::<T, L>::required_len(size, size, layers),
+            None => 0,
+        }
+    }
+
+    /// Lay the faces' row-major images into `storage` and generate every
+    /// level of every face: face `f` of cube `c` starts at texel
+    /// `(6 c + f) * stride * size` of `base` (the faces stacked in
+    /// [`CubeFace`] order), rows `stride` texels apart. Row 0 of a face is
+    /// `t = 0`, column 0 is `s = 0`.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, CubeTexture, Error, R8};
+    /// let mut short = [R8(0); 8];
+    /// let bad = CubeTexture::<R8>::build(&[R8(0); 24], 2, 1, 2, &mut short, BuildOptions::default());
+    /// assert!(matches!(bad, Err(Error::StorageTooShort { got: 8, .. })));
+    /// ```
+    pub fn build(
+        base: &[T],
+        size: u32,
+        cubes: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_faces(base, size, size, cubes, stride, storage, options)
+    }
+
+    /// [`CubeTexture::build`] from faces of `width x height`: an
+    /// `Error::NotSquare` unless they are square (for callers holding
+    /// images of unchecked sizes).
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, CubeTexture, Error, R8};
+    /// let mut storage = vec![R8(0); 256];
+    /// let bad = CubeTexture::<R8>::build_faces(&[R8(0); 48], 4, 2, 1, 4, &mut storage, BuildOptions::default());
+    /// assert!(matches!(bad, Err(Error::NotSquare { width: 4, height: 2 })));
+    /// ```
+    pub fn build_faces(
+        base: &[T],
+        width: u32,
+        height: u32,
+        cubes: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let shape = cube_shape::<T, L>(width, height, cubes)?;
+        shape.build(base, stride, storage, options)?;
+        Ok(CubeTexture { array: shape.view(storage) })
+    }
+
+    /// Wrap a buffer that already holds every level of every face.
+    pub fn from_levels(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
+        let shape = cube_shape::<T, L>(size, size, cubes)?;
+        shape.check_storage(storage.len())?;
+        Ok(CubeTexture { array: shape.view(storage) })
+    }
+
+    /// The faces as a texture array (layer `6 c + f`).
+    pub(crate) fn from_array(array: TextureArray<'a, T, L>) -> Self {
+        CubeTexture { array }
+    }
+
+    /// How many cubes.
+    #[inline]
+    #[must_use]
+    pub fn cubes(&self) -> u32 {
+        self.array.layers() / 6
+    }
+
+    /// The face size (level 0).
+    #[inline]
+    #[must_use]
+    pub fn size(&self) -> u32 {
+        self.array.width()
+    }
+
+    /// Levels of each face's chain.
+    #[inline]
+    #[must_use]
+    pub fn level_count(&self) -> usize {
+        self.array.level_count()
+    }
+
+    /// One face's chain geometry.
+    #[inline]
+    #[must_use]
+    pub fn geometry(&self) -> &Geometry {
+        self.array.geometry()
+    }
+
+    /// The faces as a texture array of `6 * cubes` layers.
+    #[inline]
+    #[must_use]
+    pub fn as_array(&self) -> &TextureArray<'a, T, L> {
+        &self.array
+    }
+
+    /// Face `face` of cube `cube` as a texture, `None` past the last cube.
+    ///
+    /// ```
+    /// # use mipfilter::{CubeFace, CubeTexture, R8, Linear};
+    /// let texels: Vec<R8> = (0..6).map(R8).collect(); // one cube of 1x1 faces
+    /// let cube = CubeTexture::<R8, Linear>::from_levels(&texels, 1, 1).unwrap();
+    /// assert_eq!(cube.face(0, CubeFace::PositiveZ).unwrap().texel(0, 0, 0), Some(R8(4)));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn face(&self, cube: u32, face: CubeFace) -> Option<Texture<'a, T, L>> {
+        (cube < self.cubes()).then(|| self.array.layer_unchecked(cube * 6 + face.index() as u32))
+    }
+
+    /// The cube a cube-array layer coordinate selects
+    /// (`clamp(round_ties_even(l), 0, cubes - 1)`), as a one-cube texture.
+    ///
+    /// ```
+    /// # use mipfilter::{CubeFace, CubeTexture, R8, Linear};
+    /// let texels: Vec<R8> = (0..12).map(R8).collect(); // two cubes of 1x1 faces
+    /// let cubes = CubeTexture::<R8, Linear>::from_levels(&texels, 1, 2).unwrap();
+    /// assert_eq!(cubes.cube_at(0.9).face(0, CubeFace::PositiveX).unwrap().texel(0, 0, 0), Some(R8(6)));
+    /// ```
+    #[must_use]
+    pub fn cube_at(&self, coordinate: f32) -> CubeTexture<'a, T, L> {
+        let cube = layer_index(coordinate, self.cubes()) as usize;
+        let len = self.array.layer_len();
+        let texels = self.array.texels();
+        let start = cube.saturating_mul(6 * len).min(texels.len());
+        let end = start.saturating_add(6 * len).min(texels.len());
+        // Six layers of the same chain: the shape is valid.
+        let one = TextureArray::from_parts(&texels[start..end], self.array, 6);
+        CubeTexture { array: one }
+    }
+
+    /// Face `face` of cube 0 (the one a single cube has).
+    #[inline]
+    pub(crate) fn face_of_first(&self, face: CubeFace) -> Texture<'a, T, L> {
+        self.array.layer_unchecked(face.index() as u32)
+    }
+}

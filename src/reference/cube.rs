@@ -1,0 +1,139 @@
+//! Cube maps in the reference (spec section 15): face selection, the
+//! derivative transform, then any 2D filter on the selected face read
+//! through [`CubeFaceSource`], whose texels cross the face's edges.
+
+use super::{Source, sample_grad, sample_lod, source};
+use crate::cube::{CubeFace, CubeTexture, cube_coords, cube_derivative, cube_texel_across_edge};
+use crate::layout::{Geometry, Layout, Level};
+use crate::sampler::Sampler;
+use crate::texel::Texel;
+
+/// One face of a cube (cube 0 of a [`CubeTexture`]) as the reference's
+/// filters read it: texels inside the face are the face's; a texel outside
+/// it on one axis is [`cube_texel_across_edge`]'s; a texel outside on both
+/// axes (a corner) is the average of the three texels that meet there: the
+/// face's corner texel and the two across its edges (Vulkan's rule). The
+/// sampler's wrap modes, border and offsets do not apply (Vulkan: cube maps
+/// filter seamlessly and take no offsets).
+///
+/// ```
+/// use mipfilter::{reference::{self, CubeFaceSource}, CubeFace, CubeTexture, R32F, Linear, Sampler};
+/// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect(); // 1x1 faces
+/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// let face = CubeFaceSource::new(&cube, CubeFace::PositiveX);
+/// let level = *cube.geometry().level(0).unwrap();
+/// // Left of +X is +Z (4); its top-left corner meets +Y (2) and +Z (4).
+/// assert_eq!(reference::wrapped_texel(&Sampler::BILINEAR, &face, &level, -1, 0)[0], 4.0);
+/// assert_eq!(reference::wrapped_texel(&Sampler::BILINEAR, &face, &level, -1, -1)[0], 2.0);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct CubeFaceSource<'c, 'a, T: Texel, L: Layout> {
+    cube: &'c CubeTexture<'a, T, L>,
+    face: CubeFace,
+}
+
+impl<'c, 'a, T: Texel, L: Layout> CubeFaceSource<'c, 'a, T, L> {
+    /// Face `face` of `cube`'s first cube.
+    #[must_use]
+    pub fn new(cube: &'c CubeTexture<'a, T, L>, face: CubeFace) -> Self {
+        CubeFaceSource { cube, face }
+    }
+
+    /// Texel `(x, y)` of `level` of face `face`, decoded.
+    #[inline]
+    fn on_face(&self, face: CubeFace, level: &Level, x: u32, y: u32) -> [f32; 4] {
+        self.cube.as_array().texel_of_layer(face.index() as u32, level, x, y).to_linear()
+    }
+}
+
+impl<T: Texel, L: Layout> source::Sealed for CubeFaceSource<'_, '_, T, L> {}
+
+impl<T: Texel, L: Layout> Source for CubeFaceSource<'_, '_, T, L> {
+    #[inline]
+    fn geometry(&self) -> &Geometry {
+        self.cube.geometry()
+    }
+    #[inline]
+    fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4] {
+        self.on_face(self.face, level, x, y)
+    }
+    #[inline]
+    fn border(&self, sampler: &Sampler) -> [f32; 4] {
+        sampler.border()
+    }
+    fn read(&self, _sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
+        let n = level.width;
+        let last = n as i32 - 1;
+        let inside = |c: i32| (0..=last).contains(&c);
+        let across = |i: i32, j: i32| {
+            let (face, x, y) = cube_texel_across_edge(self.face, i, j, n);
+            self.on_face(face, level, x, y)
+        };
+        match (inside(i), inside(j)) {
+            // Both in range: the casts are exact.
+            (true, true) => self.stored(level, i as u32, j as u32),
+            (false, true) | (true, false) => across(i, j),
+            (false, false) => {
+                let (ci, cj) = (i.clamp(0, last), j.clamp(0, last));
+                let corner = self.stored(level, ci as u32, cj as u32);
+                let (a, b) = (across(i, cj), across(ci, j));
+                core::array::from_fn(|c| (corner[c] + a[c] + b[c]) / 3.0)
+            }
+        }
+    }
+}
+
+/// [`sample_lod`] on a cube (its first cube): the face and face coordinates
+/// of `direction` ([`cube_coords`]), then the filter on that face, seamless.
+///
+/// ```
+/// use mipfilter::{reference, CubeTexture, R32F, Linear, Sampler};
+/// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
+/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// assert_eq!(reference::sample_cube_lod(&Sampler::NEAREST, &cube, [0.0, 0.0, -2.0], 0.0)[0], 5.0);
+/// ```
+#[must_use]
+pub fn sample_cube_lod<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    cube: &CubeTexture<'_, T, L>,
+    direction: [f32; 3],
+    lod: f32,
+) -> [f32; 4] {
+    let coords = cube_coords(direction);
+    sample_lod(sampler, &CubeFaceSource::new(cube, coords.face), coords.s, coords.t, lod)
+}
+
+/// [`sample_cube_lod`] at LOD 0.
+#[must_use]
+pub fn sample_cube<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    cube: &CubeTexture<'_, T, L>,
+    direction: [f32; 3],
+) -> [f32; 4] {
+    sample_cube_lod(sampler, cube, direction, 0.0)
+}
+
+/// [`sample_grad`] on a cube: the direction's screen derivatives `ddx`,
+/// `ddy` transformed to the selected face ([`cube_derivative`]), then the
+/// 2D rule on the face (LOD, anisotropy, EWA), seamless.
+///
+/// ```
+/// use mipfilter::{reference, CubeTexture, R32F, Linear, Sampler};
+/// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
+/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// let c = reference::sample_cube_grad(&Sampler::TRILINEAR, &cube, [1.0, 0.0, 0.0], [0.0, 0.0, 0.1], [0.0, 0.1, 0.0]);
+/// assert_eq!(c[0], 0.0); // the middle of +X's only texel
+/// ```
+#[must_use]
+pub fn sample_cube_grad<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    cube: &CubeTexture<'_, T, L>,
+    direction: [f32; 3],
+    ddx: [f32; 3],
+    ddy: [f32; 3],
+) -> [f32; 4] {
+    let coords = cube_coords(direction);
+    let face_ddx = cube_derivative(direction, &coords, ddx);
+    let face_ddy = cube_derivative(direction, &coords, ddy);
+    sample_grad(sampler, &CubeFaceSource::new(cube, coords.face), coords.s, coords.t, face_ddx, face_ddy)
+}

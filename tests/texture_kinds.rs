@@ -1,0 +1,472 @@
+//! Texture arrays and cube maps (spec sections 14 and 15): the layer and face
+//! rules against independent statements of Vulkan's, seamless filtering, the
+//! kernels against the reference, layouts, and bad input.
+
+mod common;
+
+use common::{SplitMix, assert_close};
+use mipfilter::*;
+
+// ---------------------------------------------------------------- arrays
+
+/// `clamp(round_ties_even(l), 0, layers - 1)`, NaN to 0, written out here.
+fn expected_layer(l: f32, layers: u32) -> u32 {
+    if l.is_nan() {
+        return 0;
+    }
+    let floor = l.floor();
+    let frac = l - floor;
+    let rounded = if frac > 0.5 || (frac == 0.5 && floor % 2.0 != 0.0) { floor + 1.0 } else { floor };
+    rounded.clamp(0.0, (layers - 1) as f32) as u32
+}
+
+#[test]
+fn layer_coordinates_round_ties_to_even_and_clamp() {
+    let cases = [0.0, 0.49, 0.5, 1.5, 2.5, -0.5, -7.0, 3.51, 1e30, -1e30, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+    for layers in [1, 2, 3, 4, 2048] {
+        for &l in &cases {
+            assert_eq!(layer_index(l, layers), expected_layer(l, layers), "l = {l}, layers = {layers}");
+        }
+        let mut rng = SplitMix(layers as u64);
+        for _ in 0..10_000 {
+            let l = (rng.unit() * 2.0 - 0.5) * layers as f32 + if rng.below(2) == 0 { 0.5 } else { 0.0 };
+            assert_eq!(layer_index(l, layers), expected_layer(l, layers), "l = {l}");
+        }
+    }
+}
+
+/// Random stacked layer images.
+fn random_layers<T: Texel>(
+    width: u32,
+    height: u32,
+    layers: u32,
+    seed: u64,
+    texel: impl Fn(&mut SplitMix) -> T,
+) -> Vec<T> {
+    let mut rng = SplitMix(seed);
+    (0..width * height * layers).map(|_| texel(&mut rng)).collect()
+}
+
+fn rgba8(rng: &mut SplitMix) -> Rgba8 {
+    Rgba8([0; 4].map(|_| rng.below(256) as u8))
+}
+
+fn r32f(rng: &mut SplitMix) -> R32F {
+    R32F(rng.unit())
+}
+
+/// Every layer of an array is the 2D chain built from its image alone.
+fn layers_are_2d_chains<L: Layout>() {
+    for (width, height, layers) in [(5, 3, 3), (16, 16, 2), (1, 7, 4), (33, 17, 1)] {
+        let base = random_layers(width, height, layers, 7, rgba8);
+        let mut storage = vec![Rgba8::default(); TextureArray::<Rgba8, L>::required_len(width, height, layers)];
+        let array = TextureArray::<Rgba8, L>::build(
+            &base,
+            width,
+            height,
+            layers,
+            width as usize,
+            &mut storage,
+            BuildOptions::default(),
+        )
+        .unwrap();
+        assert_eq!(array.layers(), layers);
+        for k in 0..layers {
+            let image = &base[(k * width * height) as usize..][..(width * height) as usize];
+            let mut alone = vec![Rgba8::default(); Texture::<Rgba8, L>::required_len(width, height)];
+            let texture =
+                Texture::<Rgba8, L>::build(image, width, height, width as usize, &mut alone, BuildOptions::default())
+                    .unwrap();
+            assert_eq!(array.layer(k).unwrap().texels(), texture.texels(), "{width}x{height} layer {k}");
+        }
+        assert!(array.layer(layers).is_none());
+    }
+}
+
+#[test]
+fn array_layers_are_the_2d_chains_of_their_images() {
+    layers_are_2d_chains::<Tiled>();
+    layers_are_2d_chains::<Linear>();
+}
+
+/// The array batches equal the reference on the layer each sample selects.
+fn array_batches_match_reference<L: Layout>(sampler: Sampler) {
+    let (width, height, layers) = (13, 9, 5);
+    let base = random_layers(width, height, layers, 11, r32f);
+    let mut storage = vec![R32F(0.0); TextureArray::<R32F, L>::required_len(width, height, layers)];
+    let array = TextureArray::<R32F, L>::build(
+        &base,
+        width,
+        height,
+        layers,
+        width as usize,
+        &mut storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let mut rng = SplitMix(5);
+    let n = 301;
+    let uv: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]).collect();
+    // Runs of one layer, single samples, and out-of-range and NaN coordinates.
+    let coords: Vec<f32> = (0..n)
+        .map(|k| match k % 7 {
+            0 => f32::NAN,
+            1 => 99.0,
+            2 => -3.0,
+            _ => ((k / 20) as f32) * 0.75,
+        })
+        .collect();
+    let lod: Vec<f32> = (0..n).map(|_| rng.unit() * 5.0 - 1.0).collect();
+    let ddx: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.3, rng.unit() * 0.05]).collect();
+    let ddy: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.05, rng.unit() * 0.3]).collect();
+    let mut out = vec![[0.0; 4]; n];
+    sampler.sample_array_batch(&array, &uv, &coords, &mut out).unwrap();
+    for k in 0..n {
+        let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
+        assert_close(out[k], reference::sample(&sampler, &layer, uv[k][0], uv[k][1]), 1e-5, "array batch");
+    }
+    sampler.sample_array_lod_batch(&array, &uv, &coords, &lod, &mut out).unwrap();
+    for k in 0..n {
+        let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
+        assert_close(out[k], reference::sample_lod(&sampler, &layer, uv[k][0], uv[k][1], lod[k]), 1e-5, "array lod");
+    }
+    sampler.sample_array_grad_batch(&array, &uv, &coords, &ddx, &ddy, &mut out).unwrap();
+    for k in 0..n {
+        let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
+        let expected = reference::sample_grad(&sampler, &layer, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+        assert_close(out[k], expected, 1e-5, "array grad");
+    }
+}
+
+#[test]
+fn array_batches_equal_the_reference_on_the_selected_layer() {
+    for sampler in [Sampler::NEAREST, Sampler::BILINEAR, Sampler::TRILINEAR, Sampler::anisotropic(8.0)] {
+        array_batches_match_reference::<Tiled>(sampler);
+        array_batches_match_reference::<Linear>(sampler);
+    }
+}
+
+#[test]
+fn array_bad_input_is_a_typed_error() {
+    let mut storage = vec![R8(0); 4096];
+    let build = |layers, storage: &mut [R8], base: &[R8]| {
+        TextureArray::<R8, Linear>::build(base, 2, 2, layers, 2, storage, BuildOptions::default()).map(|a| a.layers())
+    };
+    assert_eq!(build(0, &mut storage, &[R8(0); 8]), Err(Error::LayerCount { layers: 0, max: 2048 }));
+    assert_eq!(build(2049, &mut storage, &[R8(0); 8]), Err(Error::LayerCount { layers: 2049, max: 2048 }));
+    assert_eq!(build(2, &mut storage[..9], &[R8(0); 8]), Err(Error::StorageTooShort { needed: 10, got: 9 }));
+    assert_eq!(build(2, &mut storage, &[R8(0); 7]), Err(Error::BaseTooShort { needed: 8, got: 7 }));
+    assert_eq!(build(2, &mut storage, &[R8(0); 8]), Ok(2));
+    assert_eq!(TextureArray::<R8, Linear>::required_len(2, 2, 0), 0);
+    assert_eq!(TextureArray::<R8, Linear>::required_len(2, 2, 2049), 0);
+    assert_eq!(
+        TextureArray::<R8, Linear>::from_levels(&storage[..9], 2, 2, 2).err(),
+        Some(Error::StorageTooShort { needed: 10, got: 9 })
+    );
+    // Batch lengths.
+    let array = TextureArray::<R8, Linear>::from_levels(&storage, 2, 2, 2).unwrap();
+    let mut out = [[0.0; 4]; 2];
+    let err = Sampler::BILINEAR.sample_array_batch(&array, &[[0.5; 2]; 2], &[0.0], &mut out);
+    assert_eq!(err, Err(Error::LengthMismatch { expected: 2, got: 1 }));
+    let err = Sampler::BILINEAR.sample_array_batch(&array, &[[0.5; 2]; 3], &[0.0; 3], &mut out);
+    assert_eq!(err, Err(Error::OutputTooShort { needed: 3, got: 2 }));
+}
+
+#[cfg(feature = "alloc")]
+#[test]
+fn owned_arrays_check_before_allocating_and_edit_in_place() {
+    let err = OwnedTextureArray::<R8>::new(&[R8(0); 7], 2, 2, 2, 2, BuildOptions::default()).err();
+    assert_eq!(err, Some(Error::BaseTooShort { needed: 8, got: 7 }));
+    let err = OwnedTextureArray::<R8>::new(&[], 2, 2, 2, 1, BuildOptions::default()).err();
+    assert_eq!(err, Some(Error::StrideTooSmall { stride: 1, width: 2 }));
+    let mut owned = OwnedTextureArray::<R8, Linear>::new(&[R8(10); 8], 2, 2, 2, 2, BuildOptions::default()).unwrap();
+    *owned.texel_mut(1, 1, 1).unwrap() = R8(50);
+    assert!(owned.texel_mut(2, 0, 0).is_none());
+    owned.regenerate();
+    assert_eq!(owned.array().layer(1).unwrap().texel(1, 0, 0), Some(R8(20)));
+    assert_eq!(owned.array().layer(0).unwrap().texel(1, 0, 0), Some(R8(10)));
+}
+
+// ---------------------------------------------------------------- cubes
+
+/// Vulkan's face-selection table, as the spec prints it: major axis, then
+/// `(sc, tc, ma)`.
+fn expected_face(d: [f32; 3]) -> (CubeFace, f32, f32) {
+    let [x, y, z] = d;
+    let (face, sc, tc, ma) = if x.abs() >= y.abs() && x.abs() >= z.abs() {
+        if x >= 0.0 { (CubeFace::PositiveX, -z, -y, x) } else { (CubeFace::NegativeX, z, -y, x) }
+    } else if y.abs() >= z.abs() {
+        if y >= 0.0 { (CubeFace::PositiveY, x, z, y) } else { (CubeFace::NegativeY, x, -z, y) }
+    } else if z >= 0.0 {
+        (CubeFace::PositiveZ, x, -y, z)
+    } else {
+        (CubeFace::NegativeZ, -x, -y, z)
+    };
+    (face, 0.5 * (sc / ma.abs() + 1.0), 0.5 * (tc / ma.abs() + 1.0))
+}
+
+fn random_direction(rng: &mut SplitMix) -> [f32; 3] {
+    [0; 3].map(|_| rng.unit() * 2.0 - 1.0)
+}
+
+#[test]
+fn face_selection_is_vulkans_table() {
+    let mut rng = SplitMix(3);
+    for _ in 0..100_000 {
+        let d = random_direction(&mut rng);
+        let c = cube_coords(d);
+        let (face, s, t) = expected_face(d);
+        assert_eq!((c.face, c.s, c.t), (face, s, t), "{d:?}");
+        assert!((0.0..=1.0).contains(&c.s) && (0.0..=1.0).contains(&c.t));
+    }
+    // Each face's centre and its s and t directions, by hand.
+    assert_eq!(cube_coords([0.0, 0.0, -1.0]).face, CubeFace::NegativeZ);
+    let c = cube_coords([0.5, 1.0, 0.5]); // +Y: s along +x, t along +z
+    assert_eq!((c.face, c.s, c.t), (CubeFace::PositiveY, 0.75, 0.75));
+    let c = cube_coords([-0.5, -0.5, -1.0]); // -Z: s along -x, t along -y
+    assert_eq!((c.face, c.s, c.t), (CubeFace::NegativeZ, 0.75, 0.75));
+}
+
+#[test]
+fn nan_zero_and_infinite_directions_have_defined_faces() {
+    assert_eq!(cube_coords([0.0; 3]), CubeCoords { face: CubeFace::PositiveX, s: 0.5, t: 0.5, major: 0.0 });
+    assert_eq!(cube_coords([f32::NAN; 3]).face, CubeFace::PositiveX);
+    let c = cube_coords([f32::NAN, -2.0, f32::NAN]);
+    assert_eq!((c.face, c.s, c.t), (CubeFace::NegativeY, 0.5, 0.5));
+    let c = cube_coords([1.0, f32::NEG_INFINITY, 1e30]);
+    assert_eq!((c.face, c.s, c.t), (CubeFace::NegativeY, 0.5, 0.5));
+    let c = cube_coords([f32::INFINITY, f32::INFINITY, 0.0]); // a tie: x first
+    assert_eq!((c.face, c.s, c.t), (CubeFace::PositiveX, 0.5, 0.0));
+}
+
+/// A cube of `size x size` faces of random texels.
+fn random_cube<L: Layout>(size: u32, seed: u64) -> (Vec<R32F>, u32) {
+    let base = random_layers(size, size, 6, seed, r32f);
+    let mut storage = vec![R32F(0.0); CubeTexture::<R32F, L>::required_len(size, 1)];
+    CubeTexture::<R32F, L>::build(&base, size, 1, size as usize, &mut storage, BuildOptions::default()).unwrap();
+    (storage, size)
+}
+
+#[test]
+fn a_corner_reads_the_average_of_its_three_texels() {
+    // 1x1 faces holding their index: at the +X/+Y/+Z corner, bilinear reads
+    // the face's texel (0), +Y across the top edge (2), +Z across the left
+    // edge (4) and the corner, (0 + 2 + 4) / 3, a quarter each.
+    let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
+    let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+    let c = Sampler::BILINEAR.sample_cube(&cube, [1.0, 1.0, 1.0]);
+    assert_eq!(c[0], 0.25 * (0.0 + 2.0 + 4.0 + 2.0));
+    // The opposite corner, -X/-Y/-Z: faces 1, 3 and 5, from -X's side.
+    let c = Sampler::BILINEAR.sample_cube(&cube, [-1.0, -1.0, -1.0]);
+    assert!((c[0] - 0.25 * (1.0 + 3.0 + 5.0 + 3.0)).abs() < 1e-6, "{c:?}");
+}
+
+/// A direction on the edge between two faces, read from each side: the face
+/// rule picks one, and the reference's seamless filter on the other face, at
+/// that face's coordinates of the same direction, reads the same footprint.
+#[test]
+fn a_footprint_on_an_edge_equals_the_one_from_the_adjacent_face() {
+    let (storage, size) = random_cube::<Tiled>(8, 21);
+    let cube = CubeTexture::<R32F, Tiled>::from_levels(&storage, size, 1).unwrap();
+    let mut rng = SplitMix(9);
+    for _ in 0..5000 {
+        // A random point on one of the twelve edges: two components ±1.
+        let mut d = random_direction(&mut rng);
+        let (a, b) = match rng.below(3) {
+            0 => (0, 1),
+            1 => (1, 2),
+            _ => (0, 2),
+        };
+        d[a] = if rng.below(2) == 0 { 1.0 } else { -1.0 };
+        d[b] = if rng.below(2) == 0 { 1.0 } else { -1.0 };
+        let lod = rng.unit() * 3.0;
+        let sampler = Sampler::TRILINEAR;
+        let picked = reference::sample_cube_lod(&sampler, &cube, d, lod);
+        // The other face: the one whose major axis is the other ±1 component.
+        let (chosen, _, _) = expected_face(d);
+        let other_axis = if chosen.index() / 2 == a { b } else { a };
+        let other = CubeFace::ALL[2 * other_axis + usize::from(d[other_axis] < 0.0)];
+        let mut nudged = d;
+        // The other face's coordinates of the same direction.
+        nudged[other_axis] *= 1.0 + 1e-7;
+        let (face, s, t) = expected_face(nudged);
+        assert_eq!(face, other);
+        let from_other = reference::sample_lod(&sampler, &reference::CubeFaceSource::new(&cube, other), s, t, lod);
+        assert_close(picked, from_other, 1e-5, "edge from both sides");
+        // The sampler's fast path agrees.
+        assert_close(sampler.sample_cube_lod(&cube, d, lod), picked, 1e-5, "edge, sampler");
+    }
+}
+
+#[test]
+fn a_constant_cube_reads_its_constant_everywhere() {
+    let texels = vec![Rgba8([10, 200, 30, 255]); CubeTexture::<Rgba8>::required_len(8, 2)];
+    let expected = Rgba8([10, 200, 30, 255]).to_linear();
+    let cube = CubeTexture::<Rgba8>::from_levels(&texels, 8, 2).unwrap();
+    let mut rng = SplitMix(4);
+    for sampler in [
+        Sampler::NEAREST,
+        Sampler::BILINEAR,
+        Sampler::TRILINEAR,
+        Sampler::anisotropic(16.0),
+        Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa),
+    ] {
+        for _ in 0..500 {
+            let d = random_direction(&mut rng);
+            let dd = [random_direction(&mut rng).map(|c| c * 0.3), random_direction(&mut rng).map(|c| c * 0.01)];
+            let one = cube.cube_at(rng.unit() * 2.0);
+            for value in [
+                sampler.sample_cube(&one, d),
+                sampler.sample_cube_lod(&one, d, rng.unit() * 5.0),
+                sampler.sample_cube_grad(&one, d, dd[0], dd[1]),
+            ] {
+                assert_close(value, expected, 1e-6, "constant cube");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_direction_scaled_by_a_positive_factor_samples_the_same_texel() {
+    let (storage, size) = random_cube::<Linear>(16, 5);
+    let cube = CubeTexture::<R32F, Linear>::from_levels(&storage, size, 1).unwrap();
+    let mut rng = SplitMix(6);
+    for _ in 0..20_000 {
+        let d = random_direction(&mut rng);
+        let base = Sampler::NEAREST.sample_cube(&cube, d);
+        // Powers of two scale exactly: the very same result, any filter.
+        for k in [-100i32, -3, 1, 7, 100] {
+            let f = 2f32.powi(k);
+            assert_eq!(Sampler::NEAREST.sample_cube(&cube, d.map(|c| c * f)), base);
+            let scaled = d.map(|c| c * f);
+            assert_eq!(
+                Sampler::TRILINEAR.sample_cube_lod(&cube, scaled, 0.7),
+                Sampler::TRILINEAR.sample_cube_lod(&cube, d, 0.7)
+            );
+        }
+        // Any other factor: the same texel unless the point is within
+        // rounding of a texel boundary.
+        let f = 0.01 + rng.unit() * 100.0;
+        let c = cube_coords(d);
+        let (x, y) = (c.s * size as f32, c.t * size as f32);
+        let near_boundary = |v: f32| (v - v.round()).abs() < 1e-3;
+        if !near_boundary(x) && !near_boundary(y) {
+            assert_eq!(Sampler::NEAREST.sample_cube(&cube, d.map(|c| c * f)), base, "{d:?} x {f}");
+        }
+        assert_close(
+            Sampler::BILINEAR.sample_cube(&cube, d.map(|c| c * f)),
+            Sampler::BILINEAR.sample_cube(&cube, d),
+            1e-4,
+            "bilinear, scaled",
+        );
+    }
+}
+
+/// Every cube entry point and batch against the reference.
+fn cube_kernels_match_reference<L: Layout>(sampler: Sampler) {
+    let (storage, size) = random_cube::<L>(16, 8);
+    let cube = CubeTexture::<R32F, L>::from_levels(&storage, size, 1).unwrap();
+    let mut rng = SplitMix(12);
+    let n = 400;
+    let dirs: Vec<[f32; 3]> = (0..n)
+        .map(|k| {
+            let mut d = random_direction(&mut rng);
+            // Runs on one face, edges and corners, and bad directions.
+            match k % 11 {
+                0 => d = [f32::NAN, 0.0, 1.0],
+                1 => d[rng.below(3) as usize] = 1.0,
+                2 => d = [1.0, 1.0, -1.0],
+                3 => d = [0.0; 3],
+                4 => d = [f32::INFINITY, 1.0, 0.0],
+                _ if k % 40 < 20 => d[2] = 2.0,
+                _ => {}
+            }
+            d
+        })
+        .collect();
+    let lods: Vec<f32> = (0..n).map(|_| rng.unit() * 6.0 - 1.0).collect();
+    let ddx: Vec<[f32; 3]> = (0..n).map(|_| random_direction(&mut rng).map(|c| c * 0.2)).collect();
+    let ddy: Vec<[f32; 3]> = (0..n).map(|_| random_direction(&mut rng).map(|c| c * 0.02)).collect();
+    let mut out = vec![[0.0; 4]; n];
+    sampler.sample_cube_batch(&cube, &dirs, &mut out).unwrap();
+    for k in 0..n {
+        let expected = reference::sample_cube(&sampler, &cube, dirs[k]);
+        assert_close(out[k], expected, 1e-5, "cube batch");
+        assert_close(sampler.sample_cube(&cube, dirs[k]), expected, 1e-5, "sample_cube");
+    }
+    sampler.sample_cube_lod_batch(&cube, &dirs, &lods, &mut out).unwrap();
+    for k in 0..n {
+        let expected = reference::sample_cube_lod(&sampler, &cube, dirs[k], lods[k]);
+        assert_close(out[k], expected, 1e-5, "cube lod batch");
+        assert_close(sampler.sample_cube_lod(&cube, dirs[k], lods[k]), expected, 1e-5, "sample_cube_lod");
+    }
+    sampler.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+    for k in 0..n {
+        let expected = reference::sample_cube_grad(&sampler, &cube, dirs[k], ddx[k], ddy[k]);
+        assert_close(out[k], expected, 1e-5, "cube grad batch");
+        assert_close(sampler.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), expected, 1e-5, "sample_cube_grad");
+        assert!(out[k].iter().all(|c| c.is_finite()));
+    }
+}
+
+#[test]
+fn cube_kernels_equal_the_reference() {
+    for sampler in [Sampler::NEAREST, Sampler::BILINEAR, Sampler::TRILINEAR, Sampler::anisotropic(8.0)] {
+        cube_kernels_match_reference::<Tiled>(sampler);
+        cube_kernels_match_reference::<Linear>(sampler);
+    }
+}
+
+#[test]
+fn cube_layouts_give_identical_results() {
+    let (tiled, size) = random_cube::<Tiled>(12, 30);
+    let (linear, _) = random_cube::<Linear>(12, 30);
+    let tiled = CubeTexture::<R32F, Tiled>::from_levels(&tiled, size, 1).unwrap();
+    let linear = CubeTexture::<R32F, Linear>::from_levels(&linear, size, 1).unwrap();
+    let mut rng = SplitMix(2);
+    let dirs: Vec<[f32; 3]> = (0..500).map(|_| random_direction(&mut rng)).collect();
+    let ddx: Vec<[f32; 3]> = (0..500).map(|_| random_direction(&mut rng).map(|c| c * 0.1)).collect();
+    let (mut a, mut b) = (vec![[0.0; 4]; 500], vec![[0.0; 4]; 500]);
+    for sampler in [Sampler::BILINEAR, Sampler::anisotropic(4.0)] {
+        sampler
+            .sample_cube_grad_batch(
+                &tiled,
+                &dirs,
+                &ddx,
+                &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>(),
+                &mut a,
+            )
+            .unwrap();
+        sampler
+            .sample_cube_grad_batch(
+                &linear,
+                &dirs,
+                &ddx,
+                &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>(),
+                &mut b,
+            )
+            .unwrap();
+        assert_eq!(a, b);
+    }
+}
+
+#[test]
+fn cube_bad_input_is_a_typed_error() {
+    let mut storage = vec![R8(0); 10_000];
+    let base = [R8(0); 6 * 8];
+    let err = CubeTexture::<R8, Linear>::build_faces(&base, 4, 2, 1, 4, &mut storage, BuildOptions::default()).err();
+    assert_eq!(err, Some(Error::NotSquare { width: 4, height: 2 }));
+    let err = CubeTexture::<R8, Linear>::build(&base, 0, 1, 4, &mut storage, BuildOptions::default()).err();
+    assert_eq!(err, Some(Error::ZeroDimension { width: 0, height: 0 }));
+    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, 342).err();
+    assert_eq!(err, Some(Error::LayerCount { layers: 2052, max: 2048 }));
+    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, 0).err();
+    assert_eq!(err, Some(Error::LayerCount { layers: 0, max: 2048 }));
+    let err = CubeTexture::<R8, Linear>::from_levels(&storage[..29], 2, 1).err();
+    assert_eq!(err, Some(Error::StorageTooShort { needed: 30, got: 29 }));
+    let err = CubeTexture::<R8, Linear>::build(&base[..23], 2, 1, 2, &mut storage, BuildOptions::default()).err();
+    assert_eq!(err, Some(Error::BaseTooShort { needed: 24, got: 23 }));
+    assert_eq!(CubeTexture::<R8, Linear>::required_len(2, u32::MAX), 0);
+    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, u32::MAX).err();
+    assert!(matches!(err, Some(Error::LayerCount { .. })));
+}
