@@ -107,3 +107,83 @@ pub(crate) fn area_average_codes(
     };
     [colour(0), colour(1), colour(2), round(alpha_sum, denominator)]
 }
+
+/// The weights of the used taps of a 3D area average, `(z, y, x, weight)`.
+fn volume_taps<'w>(
+    wx: &'w AxisWeights,
+    wy: &'w AxisWeights,
+    wz: &'w AxisWeights,
+) -> impl Iterator<Item = (usize, usize, usize, u128)> + 'w {
+    // `len` is at most 3 for weights the crate makes; `min` keeps hand-made
+    // ones in the arrays' bounds.
+    (0..wz.len.min(3)).flat_map(move |z| {
+        (0..wy.len.min(3)).flat_map(move |y| {
+            (0..wx.len.min(3)).map(move |x| {
+                let weight = u128::from(wx.weights[x]) * u128::from(wy.weights[y]) * u128::from(wz.weights[z]);
+                (z, y, x, weight)
+            })
+        })
+    })
+}
+
+/// `numerator / denominator` rounded to nearest, ties to even, in `u128`
+/// (3D sums outgrow `u64`); a zero `denominator` gives 0.
+fn div_round_ties_even_u128(numerator: u128, denominator: u128) -> u128 {
+    if denominator == 0 {
+        return 0;
+    }
+    let (q, r) = (numerator / denominator, numerator % denominator);
+    let twice = r * 2; // r < denominator < 2^100 here: no overflow
+    if twice > denominator || (twice == denominator && q % 2 == 1) { q + 1 } else { q }
+}
+
+/// The exact 3D area average of integer RGBA codes (spec section 16), as
+/// [`area_average_codes`] does in 2D: rounded once, ties to even, colour
+/// weighted by the alpha code under straight alpha.
+pub(crate) fn volume_average_codes(
+    planes: &[AreaTaps<[u32; 4]>; 3],
+    wx: &AxisWeights,
+    wy: &AxisWeights,
+    wz: &AxisWeights,
+    alpha: AlphaMode,
+) -> [u32; 4] {
+    let denominator = u128::from(wx.total) * u128::from(wy.total) * u128::from(wz.total);
+    let sum = |value: &dyn Fn([u32; 4]) -> u128| {
+        volume_taps(wx, wy, wz).map(|(z, y, x, w)| w * value(planes[z][y][x])).sum::<u128>()
+    };
+    let alpha_sum = sum(&|t| u128::from(t[3]));
+    // A mean of codes is at most the largest code: it fits the channel.
+    let colour = |c: usize| match alpha {
+        AlphaMode::Straight if alpha_sum > 0 => {
+            div_round_ties_even_u128(sum(&|t| u128::from(t[c]) * u128::from(t[3])), alpha_sum) as u32
+        }
+        _ => div_round_ties_even_u128(sum(&|t| u128::from(t[c])), denominator) as u32,
+    };
+    [colour(0), colour(1), colour(2), div_round_ties_even_u128(alpha_sum, denominator) as u32]
+}
+
+/// The 3D area average of linear RGBA taps in `f32`, in a fixed order (z,
+/// then y, then x, one division), honouring the alpha mode.
+pub(crate) fn volume_average_linear(
+    planes: &[AreaTaps<[f32; 4]>; 3],
+    wx: &AxisWeights,
+    wy: &AxisWeights,
+    wz: &AxisWeights,
+    alpha: AlphaMode,
+) -> [f32; 4] {
+    let total = wx.total as f32 * wy.total as f32 * wz.total as f32;
+    let mean = |value: &dyn Fn([f32; 4]) -> f32| {
+        let mut taps = volume_taps(wx, wy, wz);
+        // Start from the first term, so a -0.0 stays -0.0 (as in 2D).
+        let first = taps.next().map_or(0.0, |(z, y, x, w)| w as f32 * value(planes[z][y][x]));
+        taps.fold(first, |sum, (z, y, x, w)| sum + w as f32 * value(planes[z][y][x])) / total
+    };
+    let alpha_mean = mean(&|t| t[3]);
+    match alpha {
+        AlphaMode::Straight if alpha_mean > 0.0 => {
+            let weighted = |c: usize| mean(&|t| t[c] * t[3]) / alpha_mean;
+            [weighted(0), weighted(1), weighted(2), alpha_mean]
+        }
+        _ => [mean(&|t| t[0]), mean(&|t| t[1]), mean(&|t| t[2]), alpha_mean],
+    }
+}

@@ -94,6 +94,7 @@ macro_rules! packed_unorm {
         impl Texel for $name {
             const CHANNELS: usize = $channels;
             const UNIT_RANGE: bool = true;
+            const RAW_IS_CODES: bool = true;
             const RAW_DIVISOR: [f32; 4] = {
                 let mut divisor = [1.0; 4];
                 let mut c = 0;

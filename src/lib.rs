@@ -117,10 +117,12 @@ pub mod reference;
 mod sample;
 mod sample_array;
 mod sample_cube;
+mod sample_volume;
 mod sampler;
 pub mod srgb;
 mod texel;
 mod texture;
+mod volume;
 pub mod wrap;
 
 pub use array::{MAX_LAYERS, TextureArray, layer_index};
@@ -140,6 +142,7 @@ pub use sampler::{
 };
 pub use texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use texture::{AsTexture, Chain, Texture};
+pub use volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
 pub use wrap::Wrap;
 
 /// The README's example is compiled and run as a doctest.

@@ -96,6 +96,7 @@ pub struct Sampler {
     mip_mode: MipMode,
     wrap_u: Wrap,
     wrap_v: Wrap,
+    wrap_w: Wrap,
     border: [f32; 4],
     max_anisotropy: f32,
     anisotropy: Anisotropy,
@@ -103,7 +104,7 @@ pub struct Sampler {
     min_lod: f32,
     max_lod: f32,
     precision: Precision,
-    offset: [i8; 2],
+    offset: [i8; 3],
     compare: CompareOp,
 }
 
@@ -331,6 +332,7 @@ impl Sampler {
             mip_mode,
             wrap_u: Wrap::Repeat,
             wrap_v: Wrap::Repeat,
+            wrap_w: Wrap::Repeat,
             border: [0.0; 4],
             max_anisotropy: 1.0,
             anisotropy: Anisotropy::Footprint,
@@ -338,7 +340,7 @@ impl Sampler {
             min_lod: 0.0,
             max_lod: MAX_LOD,
             precision: Precision::F32,
-            offset: [0, 0],
+            offset: [0, 0, 0],
             compare: CompareOp::LessOrEqual,
         }
     }
@@ -475,8 +477,48 @@ impl Sampler {
     /// ```
     #[must_use]
     pub const fn with_offset(mut self, offset: [i32; 2]) -> Self {
-        self.offset = [clamp_offset(offset[0]), clamp_offset(offset[1])];
+        self.offset = [clamp_offset(offset[0]), clamp_offset(offset[1]), self.offset[2]];
         self
+    }
+
+    /// The constant texel offset along `w` for 3D textures (`with_offset`
+    /// sets `u` and `v`), clamped to -8..=7 like them.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Sampler::NEAREST.with_offset_w(-20).offset_w(), -8);
+    /// ```
+    #[must_use]
+    pub const fn with_offset_w(mut self, offset: i32) -> Self {
+        self.offset[2] = clamp_offset(offset);
+        self
+    }
+
+    /// The constant texel offset along `w`, 0 unless set.
+    #[inline]
+    #[must_use]
+    pub const fn offset_w(&self) -> i32 {
+        self.offset[2] as i32
+    }
+
+    /// Set the wrap mode of the third axis (`w`, Vulkan's `r`) of 3D
+    /// textures; [`Sampler::with_wrap`] sets `u` and `v`.
+    ///
+    /// ```
+    /// use mipfilter::{Sampler, Wrap};
+    /// assert_eq!(Sampler::TRILINEAR.with_wrap_w(Wrap::ClampToEdge).wrap_w(), Wrap::ClampToEdge);
+    /// assert_eq!(Sampler::TRILINEAR.wrap_w(), Wrap::Repeat);
+    /// ```
+    #[must_use]
+    pub const fn with_wrap_w(mut self, wrap_w: Wrap) -> Self {
+        self.wrap_w = wrap_w;
+        self
+    }
+
+    /// The wrap mode of the third axis of 3D textures.
+    #[inline]
+    #[must_use]
+    pub const fn wrap_w(&self) -> Wrap {
+        self.wrap_w
     }
 
     /// The constant texel offset, `[0, 0]` unless set.

@@ -5,7 +5,10 @@
 //! `[r, 0, 0, 1]`.
 
 use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
-use crate::average::{AlphaMode, area_average_codes, average_linear, weighted_mean_f32, weighted_sum_u64};
+use crate::average::{
+    AlphaMode, area_average_codes, average_linear, volume_average_codes, volume_average_linear, weighted_mean_f32,
+    weighted_sum_u64,
+};
 use crate::box_filter;
 use crate::srgb;
 use bytemuck::{Pod, Zeroable};
@@ -124,6 +127,35 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
         box_2x2_by_area_average(src, dst, alpha);
     }
 
+    /// Whether [`Texel::to_raw`] gives each channel's integer code (the
+    /// unorm formats), which 3D mip generation then averages exactly.
+    #[doc(hidden)]
+    const RAW_IS_CODES: bool = false;
+
+    /// The area average of 3D mip generation (spec section 16): taps
+    /// `planes[z][y][x]`, weights `wx[x] wy[y] wz[z]`, rounded once. Formats
+    /// whose raw units are integer codes average the codes exactly (ties
+    /// to even, as [`Texel::area_average`] does for them); the others
+    /// average in linear `f32`, in a fixed order, and encode the mean.
+    #[doc(hidden)]
+    fn volume_average(
+        planes: &[AreaTaps<Self>; 3],
+        wx: &AxisWeights,
+        wy: &AxisWeights,
+        wz: &AxisWeights,
+        alpha: AlphaMode,
+    ) -> Self {
+        if Self::RAW_IS_CODES {
+            // Codes are below 2^24: exact in f32 and back.
+            let codes = planes.map(|plane| plane.map(|row| row.map(|t| t.to_raw().map(|c| c as u32))));
+            let mean = volume_average_codes(&codes, wx, wy, wz, alpha);
+            Self::from_linear(core::array::from_fn(|c| unorm_to_f32(mean[c], Self::RAW_DIVISOR[c] as u32)))
+        } else {
+            let linear = planes.map(|plane| plane.map(|row| row.map(Texel::to_linear)));
+            Self::from_linear(volume_average_linear(&linear, wx, wy, wz, alpha))
+        }
+    }
+
     /// The area-weighted average of `taps` (spec section 4): weight
     /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
     /// `wx.total * wy.total`.
@@ -214,6 +246,7 @@ impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
     const RAW_SCALE: [f32; 4] = [INV_255; 4];
     const RAW_DIVISOR: [f32; 4] = [255.0; 4];
+    const RAW_IS_CODES: bool = true;
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
     #[inline]
@@ -323,6 +356,7 @@ impl Texel for R8 {
     const CHANNELS: usize = 1;
     const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
     const RAW_DIVISOR: [f32; 4] = [255.0, 1.0, 1.0, 1.0];
+    const RAW_IS_CODES: bool = true;
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
     #[inline]
@@ -436,6 +470,7 @@ macro_rules! bgra_as_rgba {
             // Raw texels are in RGBA order (`to_raw` swaps first).
             const RAW_SCALE: [f32; 4] = $rgba::RAW_SCALE;
             const RAW_DIVISOR: [f32; 4] = $rgba::RAW_DIVISOR;
+            const RAW_IS_CODES: bool = $rgba::RAW_IS_CODES;
             const UNIT_RANGE: bool = true;
             const GPU8_MAX: Option<[u32; 4]> = $rgba::GPU8_MAX;
             #[inline]

@@ -470,3 +470,222 @@ fn cube_bad_input_is_a_typed_error() {
     let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, u32::MAX).err();
     assert!(matches!(err, Some(Error::LayerCount { .. })));
 }
+
+// ---------------------------------------------------------------- volumes
+
+/// The area weights of destination texel `i` along an axis `src -> dst`,
+/// from the overlap of `[i src / dst, (i + 1) src / dst)` with each source
+/// texel, scaled by `dst` to integers (spec section 4's rule, derived here
+/// independently of `AxisWeights`).
+fn overlap_weights(src: u32, i: u32) -> Vec<(u32, u64)> {
+    let dst = (src / 2).max(1);
+    let (lo, hi) = (u64::from(i) * u64::from(src), u64::from(i + 1) * u64::from(src)); // in units of 1/dst
+    (0..src)
+        .filter_map(|t| {
+            let (a, b) = (u64::from(t) * u64::from(dst), u64::from(t + 1) * u64::from(dst));
+            let overlap = hi.min(b).saturating_sub(lo.max(a));
+            (overlap > 0).then_some((t, overlap))
+        })
+        .collect()
+}
+
+fn round_ties_even(n: u128, d: u128) -> u128 {
+    let (q, r) = (n / d, n % d);
+    if 2 * r > d || (2 * r == d && q % 2 == 1) { q + 1 } else { q }
+}
+
+#[test]
+fn volume_levels_are_exact_area_averages() {
+    for (w, h, d) in [(5, 3, 7), (4, 4, 4), (1, 2, 9), (7, 1, 1), (6, 5, 3)] {
+        let base = random_layers(w, h, d, 17, |rng| R8(rng.below(256) as u8));
+        for layout in 0..2 {
+            let texels = if layout == 0 {
+                let mut s = vec![R8(0); Volume::<R8, Tiled>::required_len(w, h, d)];
+                let v =
+                    Volume::<R8, Tiled>::build(&base, w, h, d, w as usize, &mut s, BuildOptions::default()).unwrap();
+                (0..v.level_count())
+                    .map(|k| level_of(|x, y, z| v.texel(k, x, y, z), v.geometry().level(k).unwrap()))
+                    .collect::<Vec<_>>()
+            } else {
+                let mut s = vec![R8(0); Volume::<R8, Linear>::required_len(w, h, d)];
+                let v =
+                    Volume::<R8, Linear>::build(&base, w, h, d, w as usize, &mut s, BuildOptions::default()).unwrap();
+                (0..v.level_count())
+                    .map(|k| level_of(|x, y, z| v.texel(k, x, y, z), v.geometry().level(k).unwrap()))
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(texels[0], base.iter().map(|t| t.0).collect::<Vec<_>>());
+            for k in 1..texels.len() {
+                let (sw, sh, sd) = (w >> (k - 1), h >> (k - 1), d >> (k - 1));
+                let (sw, sh, sd) = (sw.max(1), sh.max(1), sd.max(1));
+                let (dw, dh, dd) = ((sw / 2).max(1), (sh / 2).max(1), (sd / 2).max(1));
+                let src = &texels[k - 1];
+                let mut expected = Vec::new();
+                for z in 0..dd {
+                    for y in 0..dh {
+                        for x in 0..dw {
+                            let (mut sum, mut total) = (0u128, 0u128);
+                            let axis = |n: u32, i: u32| if n == 1 { vec![(0, 1)] } else { overlap_weights(n, i) };
+                            for &(tz, wz) in &axis(sd, z) {
+                                for &(ty, wy) in &axis(sh, y) {
+                                    for &(tx, wx) in &axis(sw, x) {
+                                        let weight = u128::from(wx) * u128::from(wy) * u128::from(wz);
+                                        sum += weight * u128::from(src[((tz * sh + ty) * sw + tx) as usize]);
+                                        total += weight;
+                                    }
+                                }
+                            }
+                            expected.push(round_ties_even(sum, total) as u8);
+                        }
+                    }
+                }
+                assert_eq!(texels[k], expected, "{w}x{h}x{d} level {k}");
+            }
+        }
+    }
+}
+
+/// A volume level as row-major bytes.
+fn level_of(texel: impl Fn(u32, u32, u32) -> Option<R8>, level: &VolumeLevel) -> Vec<u8> {
+    let mut out = Vec::new();
+    for z in 0..level.depth {
+        for y in 0..level.height {
+            for x in 0..level.width {
+                out.push(texel(x, y, z).unwrap().0);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_volume_chain_keeps_the_base_mean() {
+    let (w, h, d) = (16, 8, 32);
+    let base = random_layers(w, h, d, 23, r32f);
+    let mut storage = vec![R32F(0.0); Volume::<R32F>::required_len(w, h, d)];
+    let v = Volume::<R32F>::build(&base, w, h, d, w as usize, &mut storage, BuildOptions::default()).unwrap();
+    let mean = base.iter().map(|t| f64::from(t.0)).sum::<f64>() / base.len() as f64;
+    for (k, level) in v.geometry().levels().iter().enumerate() {
+        let mut sum = 0.0f64;
+        for z in 0..level.depth {
+            for y in 0..level.height {
+                for x in 0..level.width {
+                    sum += f64::from(v.texel(k, x, y, z).unwrap().0);
+                }
+            }
+        }
+        let level_mean = sum / f64::from(level.width * level.height * level.depth);
+        assert!((level_mean - mean).abs() < 1e-5 * mean.abs().max(1.0), "level {k}: {level_mean} vs {mean}");
+    }
+    assert_eq!(v.level_count(), 6);
+}
+
+fn random_volume<T: Texel, L: Layout>(size: [u32; 3], seed: u64, texel: impl Fn(&mut SplitMix) -> T) -> Vec<T> {
+    let base = random_layers(size[0], size[1], size[2], seed, texel);
+    let mut storage = vec![T::zeroed(); Volume::<T, L>::required_len(size[0], size[1], size[2])];
+    Volume::<T, L>::build(&base, size[0], size[1], size[2], size[0] as usize, &mut storage, BuildOptions::default())
+        .unwrap();
+    storage
+}
+
+/// The volume entry points against the reference, and both layouts alike.
+fn volume_kernels_match_reference<T: Texel>(sampler: Sampler, texel: impl Fn(&mut SplitMix) -> T + Copy) {
+    let size = [9, 6, 5];
+    let tiled = random_volume::<T, Tiled>(size, 31, texel);
+    let linear = random_volume::<T, Linear>(size, 31, texel);
+    let tiled = Volume::<T, Tiled>::from_levels(&tiled, size[0], size[1], size[2]).unwrap();
+    let linear = Volume::<T, Linear>::from_levels(&linear, size[0], size[1], size[2]).unwrap();
+    let mut rng = SplitMix(41);
+    let n = 203;
+    let uvw: Vec<[f32; 3]> = (0..n)
+        .map(|k| match k % 13 {
+            0 => [f32::NAN, 0.5, f32::INFINITY],
+            1 => [0.5, -1e30, f32::NAN],
+            _ => [0; 3].map(|_| rng.unit() * 3.0 - 1.0),
+        })
+        .collect();
+    let lod: Vec<f32> = (0..n).map(|k| if k % 17 == 0 { f32::NAN } else { rng.unit() * 5.0 - 1.0 }).collect();
+    let ddx: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 0.3)).collect();
+    let ddy: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 0.05)).collect();
+    let (mut a, mut b) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
+    sampler.sample_volume_batch(&tiled, &uvw, &mut a).unwrap();
+    sampler.sample_volume_batch(&linear, &uvw, &mut b).unwrap();
+    assert_eq!(a, b, "Tiled == Linear");
+    for k in 0..n {
+        let expected = reference::sample_volume(&sampler, &linear, uvw[k]);
+        assert_close(a[k], expected, 1e-5, "volume batch");
+        assert_close(sampler.sample_volume(&tiled, uvw[k]), expected, 1e-5, "sample_volume");
+    }
+    sampler.sample_volume_lod_batch(&tiled, &uvw, &lod, &mut a).unwrap();
+    sampler.sample_volume_lod_batch(&linear, &uvw, &lod, &mut b).unwrap();
+    assert_eq!(a, b, "Tiled == Linear, lod");
+    for k in 0..n {
+        assert_close(a[k], reference::sample_volume_lod(&sampler, &linear, uvw[k], lod[k]), 1e-5, "volume lod");
+    }
+    sampler.sample_volume_grad_batch(&tiled, &uvw, &ddx, &ddy, &mut a).unwrap();
+    for k in 0..n {
+        let expected = reference::sample_volume_grad(&sampler, &linear, uvw[k], ddx[k], ddy[k]);
+        assert_close(a[k], expected, 1e-5, "volume grad");
+        assert_close(sampler.sample_volume_grad(&linear, uvw[k], ddx[k], ddy[k]), expected, 1e-5, "sample_volume_grad");
+    }
+}
+
+#[test]
+fn volume_kernels_equal_the_reference() {
+    let border = [0.25, 2.0, -1.0, 0.5];
+    for (k, base) in [Sampler::NEAREST, Sampler::BILINEAR, Sampler::TRILINEAR].into_iter().enumerate() {
+        for (i, wrap) in common::WRAPS.into_iter().enumerate() {
+            let other = common::WRAPS[(i + k + 1) % 5];
+            let sampler = base.with_wrap(wrap, other).with_wrap_w(common::WRAPS[(i + 2) % 5]).with_border(border);
+            volume_kernels_match_reference(sampler, r32f);
+            volume_kernels_match_reference(sampler.with_offset([-2, 3]).with_offset_w(1), rgba8);
+        }
+    }
+}
+
+#[test]
+fn a_constant_volume_reads_its_constant() {
+    let texels = vec![Rgba8([9, 99, 199, 255]); Volume::<Rgba8>::required_len(7, 4, 3)];
+    let v = Volume::<Rgba8>::from_levels(&texels, 7, 4, 3).unwrap();
+    let expected = Rgba8([9, 99, 199, 255]).to_linear();
+    let mut rng = SplitMix(8);
+    for sampler in [Sampler::NEAREST, Sampler::TRILINEAR] {
+        for _ in 0..2000 {
+            let p = [0; 3].map(|_| rng.unit() * 4.0 - 2.0);
+            assert_close(sampler.sample_volume_lod(&v, p, rng.unit() * 4.0), expected, 1e-6, "constant volume");
+        }
+    }
+}
+
+#[test]
+fn volume_bad_input_is_a_typed_error() {
+    let mut storage = vec![R8(0); 100];
+    let build = |size: [u32; 3], base: &[R8], stride: usize, storage: &mut [R8]| {
+        Volume::<R8, Linear>::build(base, size[0], size[1], size[2], stride, storage, BuildOptions::default())
+            .map(|v| v.depth())
+    };
+    let too_big = Error::VolumeSize { width: 2049, height: 1, depth: 1, max: 2048 };
+    assert_eq!(build([2049, 1, 1], &[], 2049, &mut storage), Err(too_big));
+    assert_eq!(
+        build([1, 1, 0], &[], 1, &mut storage).err(),
+        Some(Error::VolumeSize { width: 1, height: 1, depth: 0, max: 2048 })
+    );
+    assert_eq!(build([2, 2, 2], &[R8(0); 8], 2, &mut storage[..8]), Err(Error::StorageTooShort { needed: 9, got: 8 }));
+    assert_eq!(build([2, 2, 2], &[R8(0); 7], 2, &mut storage), Err(Error::BaseTooShort { needed: 8, got: 7 }));
+    assert_eq!(build([2, 2, 2], &[R8(0); 8], 1, &mut storage), Err(Error::StrideTooSmall { stride: 1, width: 2 }));
+    assert_eq!(build([2, 2, 2], &[R8(0); 8], 2, &mut storage), Ok(2));
+    assert_eq!(Volume::<R8, Linear>::required_len(0, 1, 1), 0);
+    // Sampling never fails and stays finite.
+    let v = Volume::<R8, Linear>::from_levels(&storage, 2, 2, 2).unwrap();
+    for p in [[f32::NAN; 3], [f32::INFINITY, f32::NEG_INFINITY, 1e38], [-1e-45, 0.0, 1.0]] {
+        for s in [Sampler::NEAREST, Sampler::TRILINEAR] {
+            assert!(s.sample_volume_lod(&v, p, f32::NAN).iter().all(|c| c.is_finite()));
+            assert!(s.sample_volume_grad(&v, p, [f32::NAN; 3], [f32::INFINITY; 3]).iter().all(|c| c.is_finite()));
+        }
+    }
+    let mut out = [[0.0; 4]; 1];
+    assert_eq!(
+        Sampler::NEAREST.sample_volume_batch(&v, &[[0.0; 3]; 2], &mut out),
+        Err(Error::OutputTooShort { needed: 2, got: 1 })
+    );
+}

@@ -89,7 +89,7 @@ impl Axis4 {
     }
 
     #[inline(always)]
-    fn new(sizes: [u32; 4]) -> Self {
+    pub(crate) fn new(sizes: [u32; 4]) -> Self {
         // Level sizes are at most 2^16: exact as i32 and f32.
         let size_f = f32x4::from(sizes.map(|n| n as f32));
         Axis4 {

@@ -45,6 +45,7 @@ mod lanes;
 mod plan;
 mod single;
 mod taps;
+mod volume;
 
 pub(crate) use direct::{Gathered, compare_batch, fetch_batch, gather_batch};
 
@@ -61,6 +62,7 @@ use single::filter_level1;
 use taps::{
     Bounds, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane, with_source,
 };
+pub(crate) use volume::sample_volume_batch;
 use wide::f32x4;
 
 /// One sample at a level choice, raw units.

@@ -18,7 +18,7 @@ pub(crate) type Raw4 = [f32x4; 4];
 
 /// The border colour in raw units of `T`.
 #[inline(always)]
-fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
+pub(crate) fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
     f32x4::from(sampler.border()) / f32x4::from(T::RAW_SCALE)
 }
 
@@ -32,12 +32,18 @@ pub(crate) struct Bounds(Option<(f32x4, f32x4)>);
 impl Bounds {
     #[inline(always)]
     pub(crate) fn of<T: Texel>(sampler: &Sampler) -> Self {
+        let (wrap_u, wrap_v) = sampler.wrap();
+        Self::with_border::<T>(sampler, wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder)
+    }
+
+    /// The bounds when the border colour can (`reads_border`) or cannot be read.
+    #[inline(always)]
+    pub(crate) fn with_border<T: Texel>(sampler: &Sampler, reads_border: bool) -> Self {
         if !T::UNIT_RANGE {
             return Bounds(None);
         }
-        let (wrap_u, wrap_v) = sampler.wrap();
         let (low, high) = (f32x4::ZERO, f32x4::ONE);
-        if wrap_u == Wrap::ClampToBorder || wrap_v == Wrap::ClampToBorder {
+        if reads_border {
             let border = f32x4::from(sampler.border());
             return Bounds(Some((low.min(border), high.max(border))));
         }

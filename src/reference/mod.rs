@@ -17,9 +17,14 @@
 mod cube;
 mod direct;
 mod ewa;
+mod volume;
 
 pub use cube::{CubeFaceSource, sample_cube, sample_cube_grad, sample_cube_lod};
 pub use direct::{fetch, gather};
+pub use volume::{
+    sample_volume, sample_volume_at_lambda, sample_volume_grad, sample_volume_lod, volume_lambda, volume_linear,
+    volume_nearest, volume_texel,
+};
 
 pub(crate) use ewa::EwaAxes;
 
