@@ -155,8 +155,10 @@ macro_rules! for_new_format {
     };
 }
 
-/// Every entry point against the reference on both layouts, which agree
-/// bit for bit; a constant texture gives its constant everywhere.
+/// Every entry point against the reference; a constant texture gives its
+/// constant everywhere. (Both layouts agreeing bit for bit, spec section 8
+/// item 9, is `tests/properties.rs`'s, for every format: instantiating every
+/// entry point a second time here would double this binary's build.)
 fn format_samples_like_the_reference<T: TestTexel>(
     w: u32,
     h: u32,
@@ -165,11 +167,7 @@ fn format_samples_like_the_reference<T: TestTexel>(
     queries: &[Query],
 ) -> Result<(), TestCaseError> {
     let mut tiled = Owned::<T>::random::<Tiled>(w, h, seed);
-    let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
-    let tiled = every_entry_point_matches_reference(&tiled.build::<Tiled>(BuildOptions::default()), s, queries)?;
-    let linear = every_entry_point_matches_reference(&linear.build::<Linear>(BuildOptions::default()), s, queries)?;
-    let bits = |v: &[[f32; 4]]| v.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-    prop_assert_eq!(bits(&tiled), bits(&linear), "{}: Tiled and Linear differ", T::NAME);
+    every_entry_point_matches_reference(&tiled.build::<Tiled>(BuildOptions::default()), s, queries)?;
     let texel = T::from_unit([0.3, 0.6, 0.9, 0.5]);
     let expected = texel.to_linear();
     let s = s.with_border(expected);

@@ -1,5 +1,7 @@
 //! The fuzz targets' checks, run over the committed corpus on every
-//! `cargo test` (no libFuzzer needed): `fuzz/corpus/<target>/*`.
+//! `cargo test --features fuzz-corpus-replay` (no libFuzzer needed):
+//! `fuzz/corpus/<target>/*`. Not built by plain `cargo test` (its build is
+//! the suite's longest); CI replays the corpus through `cargo fuzz` instead.
 
 #[path = "../fuzz/checks/mod.rs"]
 mod checks;
