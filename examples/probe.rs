@@ -39,6 +39,20 @@
 //! columns (with `--gather`: the four comparisons).
 //! `--mips-from DIR` reads every level from `DIR/level0.png`, `level1.png`, ...
 //! instead of generating them; `--dump-mips DIR` writes the levels used there.
+//!
+//! Other kinds of texture, instead of `--texture` (formats rgba8, rgba8-srgb,
+//! r8, r32f, rgba32f):
+//! `--array DIR`: layers `DIR/layer0.png`, `layer1.png`, ... (one size);
+//! queries `u v layer [lod | dudx dvdx dudy dvdy]`.
+//! `--cube DIR`: faces `DIR/px.png nx.png py.png ny.png pz.png nz.png`
+//! (square, one size); row 0 of a face is `t = 0`, column 0 `s = 0`, in
+//! Vulkan's face coordinates; queries `x y z [lod | dxdx dydx dzdx dxdy dydy
+//! dzdy]`; filtering is seamless (wrap modes and offsets do not apply).
+//! `--volume DIR`: slices `DIR/slice0.png`, `slice1.png`, ... (slice k at
+//! `w = (k + 0.5) / D`); queries `u v w [lod | dudx dvdx dwdx dudy dvdy
+//! dwdy]`; `--wrap-r MODE` is the wrap on `w` when it differs from `--wrap`,
+//! `--offset DX DY DZ` its offset. Their mip chains for `--mips-from` /
+//! `--dump-mips`: `DIR/level<k>/`, each level in the input's layout.
 
 use mipfilter::{
     Bgra8, Bgra8Srgb, BuildOptions, CompareOp, D16, D32F, Filter, Geometry, Layout, MipMode, Precision, R8, R16, R32F,
@@ -47,6 +61,9 @@ use mipfilter::{
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+#[path = "probe_kinds/mod.rs"]
+mod kinds;
 
 struct Options {
     texture: PathBuf,
@@ -61,6 +78,12 @@ struct Options {
     dump_mips: Option<PathBuf>,
     format: String,
     offset: [i32; 2],
+    /// `--offset`'s third component (3D textures).
+    offset_w: i32,
+    /// The wrap on `w` (`r`) when it differs from `--wrap`.
+    wrap_r: Option<Wrap>,
+    /// An array, cube map or volume instead of `--texture`.
+    kind: Option<kinds::Kind>,
     queries: Queries,
     compare: Option<CompareOp>,
     depth_format: String,
@@ -97,7 +120,8 @@ const FORMATS: [&str; 14] = [
 
 const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|trilinear|aniso] \
 [--wrap repeat|clamp|mirror|border|mirror-clamp] [--wrap-t MODE] [--max-aniso N] [--srgb] [--format NAME] [--precision f32|gpu8] \
-[--offset DX DY] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]\n\
+[--offset DX DY [DZ]] [--fetch | --gather C] [--mips-from DIR] [--dump-mips DIR]\n\
+       probe --array DIR | --cube DIR | --volume DIR [the options above] [--wrap-r MODE]\n\
   queries on stdin: u v | u v lod | u v dudx dvdx dudy dvdy; prints r g b a (linear)\n\
   --wrap-t MODE: the wrap on v (t) when it differs from --wrap (which then sets u only).\n\
   --precision gpu8: GPU precision (8-bit bilinear weights, integer blends, sRGB via a 12-bit table);\n\
@@ -110,7 +134,14 @@ const USAGE: &str = "usage: probe --texture FILE.png [--filter nearest|bilinear|
   --gather C: queries u v; prints component C of the four footprint texels on level 0, order i0j1 i1j1 i1j0 i0j0.\n\
   --compare never|less|lequal|equal|greater|notequal|gequal|always [--depth-format d32f|d16]: a depth map\n\
   (red / 255; 16-bit grey / 65535); queries u v dref [lod | dudx dvdx dudy dvdy]; the comparison dref OP depth\n\
-  per texel, then the filter; printed in all four columns (with --gather: the four comparisons).";
+  per texel, then the filter; printed in all four columns (with --gather: the four comparisons).\n\
+  --array DIR: layers DIR/layer0.png, layer1.png, ...; queries u v layer [lod | dudx dvdx dudy dvdy].\n\
+  --cube DIR: faces DIR/px.png nx.png py.png ny.png pz.png nz.png (square; row 0 is t = 0, column 0 is s = 0,\n\
+  Vulkan's face coordinates); queries x y z [lod | dxdx dydx dzdx dxdy dydy dzdy]; seamless.\n\
+  --volume DIR: slices DIR/slice0.png, slice1.png, ... (slice k at w = (k + 0.5) / D);\n\
+  queries u v w [lod | dudx dvdx dwdx dudy dvdy dwdy]; --wrap-r MODE: the wrap on w; --offset DX DY DZ.\n\
+  --mips-from / --dump-mips with these: DIR/level<k>/ in the input directory's layout.\n\
+  formats with these: rgba8 (default), rgba8-srgb, r8, r32f, rgba32f.";
 
 /// A `--wrap` / `--wrap-t` name.
 fn wrap_mode(name: &str) -> Result<Wrap, String> {
@@ -125,7 +156,7 @@ fn wrap_mode(name: &str) -> Result<Wrap, String> {
 }
 
 fn parse_options() -> Result<Options, String> {
-    let mut args = std::env::args().skip(1);
+    let mut args = std::env::args().skip(1).peekable();
     let mut options = Options {
         texture: PathBuf::new(),
         filter: "trilinear".into(),
@@ -138,6 +169,9 @@ fn parse_options() -> Result<Options, String> {
         dump_mips: None,
         format: "rgba8".into(),
         offset: [0, 0],
+        offset_w: 0,
+        wrap_r: None,
+        kind: None,
         queries: Queries::Sample,
         compare: None,
         depth_format: "d32f".into(),
@@ -172,7 +206,16 @@ fn parse_options() -> Result<Options, String> {
                     text.parse().map_err(|_| format!("--offset: not an integer: {text:?}"))
                 };
                 options.offset = [component()?, component()?];
+                // An optional third component: the offset along w (3D).
+                if let Some(dz) = args.peek().and_then(|text| text.parse::<i32>().ok()) {
+                    options.offset_w = dz;
+                    args.next();
+                }
             }
+            "--wrap-r" => options.wrap_r = Some(wrap_mode(&value()?)?),
+            "--array" => options.kind = Some(kinds::Kind::Array(PathBuf::from(value()?))),
+            "--cube" => options.kind = Some(kinds::Kind::Cube(PathBuf::from(value()?))),
+            "--volume" => options.kind = Some(kinds::Kind::Volume(PathBuf::from(value()?))),
             "--compare" => {
                 options.compare = Some(match value()?.as_str() {
                     "never" => CompareOp::Never,
@@ -212,7 +255,10 @@ fn parse_options() -> Result<Options, String> {
             other => return Err(format!("unknown argument {other:?}\n{USAGE}")),
         }
     }
-    options.texture = texture.ok_or_else(|| format!("--texture is required\n{USAGE}"))?;
+    if options.kind.is_none() {
+        options.texture =
+            texture.ok_or_else(|| format!("--texture (or --array, --cube, --volume) is required\n{USAGE}"))?;
+    }
     Ok(options)
 }
 
@@ -224,7 +270,12 @@ fn sampler(options: &Options) -> Sampler {
         _ => Sampler::TRILINEAR,
     };
     let wrap_t = options.wrap_t.unwrap_or(options.wrap);
-    sampler.with_wrap(options.wrap, wrap_t).with_precision(options.precision).with_offset(options.offset)
+    sampler
+        .with_wrap(options.wrap, wrap_t)
+        .with_wrap_w(options.wrap_r.unwrap_or(options.wrap))
+        .with_precision(options.precision)
+        .with_offset(options.offset)
+        .with_offset_w(options.offset_w)
 }
 
 fn load_rgba(path: &Path) -> Result<image::RgbaImage, String> {
@@ -451,6 +502,15 @@ fn run_depth<T: DepthTexel>(options: &Options, op: CompareOp) -> Result<bool, St
 
 /// Run the probe on the PNG converted to `format` (a `--format` name).
 fn run_format(options: &Options, format: &str) -> Result<bool, String> {
+    if let Some(kind) = &options.kind {
+        return match format {
+            "rgba8-srgb" => kinds::run::<Rgba8Srgb>(options, kind),
+            "r32f" => kinds::run::<R32F>(options, kind),
+            "rgba32f" => kinds::run::<Rgba32F>(options, kind),
+            "r8" => kinds::run::<R8>(options, kind),
+            _ => kinds::run::<Rgba8>(options, kind),
+        };
+    }
     match format {
         "rgba8-srgb" => run::<Rgba8Srgb>(options),
         "bgra8" => run::<Bgra8>(options),

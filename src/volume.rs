@@ -164,6 +164,23 @@ impl VolumeGeometry {
         &self.levels[k.min(self.count.saturating_sub(1)).min(MAX_VOLUME_LEVELS - 1)]
     }
 
+    /// Where texel `(x, y, z)` of level `level` lives in a buffer of this
+    /// geometry, made for layout `L` (the layout passed to
+    /// [`VolumeGeometry::new`]); `None` outside the level.
+    ///
+    /// ```
+    /// use mipfilter::{VolumeGeometry, Linear};
+    /// let g = VolumeGeometry::new::<Linear>(2, 2, 2).unwrap();
+    /// assert_eq!(g.texel_index::<Linear>(0, 1, 0, 1), Some(5));
+    /// assert_eq!(g.texel_index::<Linear>(1, 0, 0, 0), Some(8));
+    /// assert_eq!(g.texel_index::<Linear>(1, 1, 0, 0), None);
+    /// ```
+    #[must_use]
+    pub fn texel_index<L: Layout>(&self, level: usize, x: u32, y: u32, z: u32) -> Option<usize> {
+        let info = self.level(level)?;
+        (x < info.width && y < info.height && z < info.depth).then(|| info.index::<L>(x, y, z))
+    }
+
     /// Every level, finest first.
     #[inline]
     #[must_use]
