@@ -7,11 +7,15 @@
 //! minified; 400 is the magnified half) with derivatives (trilinear-grad:
 //! `sample_grad_batch`; trilinear-lod: `sample_lod_batch` at the LODs the derivatives
 //! give; trilinear-quad-batch, trilinear-quad-single: the same pixels as 2x2 quads,
-//! per pixel). Running it for two
+//! per pixel); array-trilinear, cube-trilinear, volume-bilinear: the same
+//! rotated pattern on a 4-layer array of the texture (the layer changing
+//! every 64 samples, LOD 1.5), on a cube of six 418x418 faces (directions
+//! through a turned 90-degree frustum, LOD 1.5), and trilinear within level
+//! 0 of a 128x128x64 volume on a slanted slice. Running it for two
 //! N and dividing the difference by the difference of N gives instructions per
 //! sample without the set-up (`scripts/instruction-counts` does exactly that).
 
-use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled, Wrap};
+use mipfilter::{BuildOptions, CubeTexture, Rgba8, Sampler, Texture, TextureArray, Tiled, Volume, Wrap};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -37,9 +41,13 @@ fn main() {
     let clamp = Wrap::ClampToEdge;
     let sampler = match filter.as_str() {
         "nearest" | "fetch" => Sampler::NEAREST,
-        "trilinear" | "trilinear-grad" | "trilinear-lod" | "trilinear-quad-batch" | "trilinear-quad-single" => {
-            Sampler::TRILINEAR
-        }
+        "trilinear"
+        | "trilinear-grad"
+        | "trilinear-lod"
+        | "trilinear-quad-batch"
+        | "trilinear-quad-single"
+        | "array-trilinear"
+        | "cube-trilinear" => Sampler::TRILINEAR,
         "aniso16" => Sampler::anisotropic(16.0),
         "gpu8-bilinear" => Sampler::BILINEAR.with_precision(mipfilter::Precision::Gpu8),
         _ => Sampler::BILINEAR,
@@ -100,6 +108,73 @@ fn main() {
                 sampler.sample_quad_batch(&texture, &quads[r.clone()], &mut quad_out[r.clone()]).unwrap();
             }
             checksum += quad_out[r].iter().map(|q| q[0][0]).sum::<f32>();
+        }
+        println!("{filter} {n} samples, checksum {checksum}");
+        return;
+    }
+    if let Some(kind) = filter
+        .strip_suffix("-trilinear")
+        .or(filter.strip_suffix("-bilinear"))
+        .filter(|k| ["array", "cube", "volume"].contains(k))
+    {
+        let sampler = sampler.with_wrap_w(clamp);
+        let mut kind_storage = vec![Rgba8::default(); TextureArray::<Rgba8>::required_len(SIZE, SIZE, 4)];
+        let layers: Vec<f32> = (0..POOL).map(|k| ((k / 64) % 4) as f32).collect();
+        let (sin, cos) = 35f32.to_radians().sin_cos();
+        let dirs: Vec<[f32; 3]> = (0..POOL)
+            .map(|k| {
+                let (x, y) = ((k % 1024) as f32 / 512.0 - 1.0, (k / 1024) as f32 / 512.0 - 1.0);
+                [cos - x * sin, 0.4 - y, sin + x * cos]
+            })
+            .collect();
+        let uvw: Vec<[f32; 3]> = uv.iter().map(|&[u, v]| [u, v, 0.2 + 0.3 * u + 0.2 * v]).collect();
+        let four = [base.as_slice(); 4].concat();
+        let array = TextureArray::<Rgba8>::build(
+            &four,
+            SIZE,
+            SIZE,
+            4,
+            SIZE as usize,
+            &mut kind_storage,
+            BuildOptions::default(),
+        )
+        .unwrap();
+        let mut cube_storage = vec![Rgba8::default(); CubeTexture::<Rgba8>::required_len(418, 1)];
+        let cube = CubeTexture::<Rgba8>::build(
+            &base[..418 * 418 * 6],
+            418,
+            1,
+            418,
+            &mut cube_storage,
+            BuildOptions::default(),
+        )
+        .unwrap();
+        let mut volume_storage = vec![Rgba8::default(); Volume::<Rgba8>::required_len(128, 128, 64)];
+        let volume = Volume::<Rgba8>::build(
+            &base[..128 * 128 * 64],
+            128,
+            128,
+            64,
+            128,
+            &mut volume_storage,
+            BuildOptions::default(),
+        )
+        .unwrap();
+        for start in (0..n).step_by(1024) {
+            let r = start..(start + 1024).min(n);
+            match kind {
+                "array" => sampler.sample_array_lod_batch(
+                    &array,
+                    &uv[r.clone()],
+                    &layers[r.clone()],
+                    &lod[r.clone()],
+                    &mut out[r.clone()],
+                ),
+                "cube" => sampler.sample_cube_lod_batch(&cube, &dirs[r.clone()], &lod[r.clone()], &mut out[r.clone()]),
+                _ => sampler.sample_volume_batch(&volume, &uvw[r.clone()], &mut out[r.clone()]),
+            }
+            .unwrap();
+            checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
         }
         println!("{filter} {n} samples, checksum {checksum}");
         return;

@@ -6,8 +6,10 @@ use crate::array::{ArrayShape, TextureArray, layer_index};
 use crate::build::BuildOptions;
 use crate::error::Error;
 use crate::layout::{Geometry, Layout, Tiled};
+use crate::lod_math::LodFloat;
 use crate::texel::Texel;
 use crate::texture::{Texture, summary};
+use wide::f32x4;
 
 /// A cube-map face, in Vulkan's layer order.
 ///
@@ -98,19 +100,39 @@ pub struct CubeCoords {
     pub major: f32,
 }
 
-/// The direction as the face rule reads it: NaN components as 0; where any
-/// component is infinite, the infinite ones as ±1 and the others as 0.
-#[inline]
-fn sanitised(direction: [f32; 3]) -> [f32; 3] {
-    let d = direction.map(|c| if c.is_nan() { 0.0 } else { c });
-    if d.iter().any(|c| c.is_infinite()) { d.map(|c| if c.is_infinite() { c.signum() } else { 0.0 }) } else { d }
+/// Face selection on any float type (one sample, or four lanes): the face
+/// index (0 to 5, as a float), `s`, `t` and `|ma|`, by [`cube_coords`]'s rule.
+#[inline(always)]
+pub(crate) fn face_coords<F: LodFloat>(direction: [F; 3]) -> [F; 4] {
+    let (zero, one) = (F::splat(0.0), F::splat(1.0));
+    let [x, y, z] = sanitise(direction);
+    let abs = |c: F| F::select(c.lt(zero), zero - c, c);
+    let (ax, ay, az) = (abs(x), abs(y), abs(z));
+    // Ties to x before y before z.
+    let x_major = ay.le(ax) & az.le(ax);
+    let y_major = !x_major & az.le(ay);
+    let major_value = F::select(x_major, x, F::select(y_major, y, z));
+    let negative = major_value.lt(zero);
+    let axis = F::select(x_major, zero, F::select(y_major, one, F::splat(2.0)));
+    let face = axis + axis + F::select(negative, one, zero);
+    let ma = abs(major_value);
+    // Vulkan's table: (sc, tc) per face.
+    let neg = |c: F| zero - c;
+    let sc = F::select(x_major, F::select(negative, z, neg(z)), F::select(y_major, x, F::select(negative, neg(x), x)));
+    let tc = F::select(x_major, neg(y), F::select(y_major, F::select(negative, neg(z), z), neg(y)));
+    let degenerate = ma.eq(zero);
+    let safe_ma = F::select(degenerate, one, ma);
+    let half = F::splat(0.5);
+    let s = F::select(degenerate, half, half * (sc / safe_ma + one));
+    let t = F::select(degenerate, half, half * (tc / safe_ma + one));
+    [face, s, t, ma]
 }
 
 /// Face selection (spec section 15, Vulkan's "Cube Map Face Selection"): the
 /// component of largest magnitude picks the face, ties to x before y before
-/// z, a zero component's sign (+0 or -0) counting as its sign. NaN
-/// components read as 0, infinite ones as described at [`sanitised`]; the
-/// zero direction reads the centre of +X (`s = t = 0.5`).
+/// z. NaN components read as 0; where any component is infinite, the
+/// infinite ones read as ±1 and the finite ones as 0; the zero direction
+/// reads the centre of +X (`s = t = 0.5`).
 ///
 /// ```
 /// use mipfilter::{cube_coords, CubeFace};
@@ -123,24 +145,33 @@ fn sanitised(direction: [f32; 3]) -> [f32; 3] {
 /// ```
 #[must_use]
 pub fn cube_coords(direction: [f32; 3]) -> CubeCoords {
-    let [x, y, z] = sanitised(direction);
-    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
-    let (axis, value) = if ax >= ay && ax >= az {
-        (0, x)
-    } else if ay >= az {
-        (1, y)
-    } else {
-        (2, z)
-    };
-    let face = CubeFace::of_axis(axis, value.is_sign_positive());
-    let major = value.abs();
-    if major == 0.0 {
-        return CubeCoords { face, s: 0.5, t: 0.5, major };
-    }
-    let axes = face.axes();
-    let r = [x, y, z];
-    let coordinate = |(axis, sign): (usize, f32)| 0.5 * (sign * r[axis] / major + 1.0);
-    CubeCoords { face, s: coordinate(axes.s), t: coordinate(axes.t), major }
+    let [face, s, t, major] = face_coords(direction);
+    // The face index is 0.0 to 5.0: exact.
+    CubeCoords { face: CubeFace::ALL[(face as usize).min(5)], s, t, major }
+}
+
+/// [`cube_coords`] of four directions at once (the batches' face selection).
+#[inline(always)]
+pub(crate) fn cube_coords4(directions: [[f32; 3]; 4]) -> [CubeCoords; 4] {
+    let lanes = [0, 1, 2].map(|c| f32x4::from(directions.map(|d| d[c])));
+    let [face, s, t, major] = face_coords(lanes).map(|lane| lane.to_array());
+    core::array::from_fn(|k| CubeCoords {
+        face: CubeFace::ALL[(face[k] as usize).min(5)],
+        s: s[k],
+        t: t[k],
+        major: major[k],
+    })
+}
+
+/// The direction as the face rule reads it: NaN components as 0; where any
+/// component is infinite, the infinite ones as ±1 and the finite ones as 0.
+#[inline(always)]
+fn sanitise<F: LodFloat>(direction: [F; 3]) -> [F; 3] {
+    let (zero, one) = (F::splat(0.0), F::splat(1.0));
+    let d = direction.map(|c| F::select(c.is_nan(), zero, c));
+    let any_infinite = !(d[0].is_finite() & d[1].is_finite() & d[2].is_finite());
+    let sign = |c: F| F::select(c.lt(zero), F::splat(-1.0), one);
+    d.map(|c| F::select(any_infinite, F::select(c.is_finite(), zero, sign(c)), c))
 }
 
 /// A direction derivative (`d(x, y, z)` along one screen axis) as the
@@ -157,7 +188,7 @@ pub fn cube_coords(direction: [f32; 3]) -> CubeCoords {
 /// ```
 #[must_use]
 pub fn cube_derivative(direction: [f32; 3], coords: &CubeCoords, derivative: [f32; 3]) -> [f32; 2] {
-    let r = sanitised(direction);
+    let r = sanitise(direction);
     let axes = coords.face.axes();
     let ma = coords.major;
     if ma == 0.0 {
@@ -332,7 +363,8 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
         Ok(CubeTexture { array: shape.view(storage) })
     }
 
-    /// The faces as a texture array (layer `6 c + f`).
+    /// The faces as a texture array (layer `6 c + f`), for the owning form.
+    #[cfg(feature = "alloc")]
     pub(crate) fn from_array(array: TextureArray<'a, T, L>) -> Self {
         CubeTexture { array }
     }

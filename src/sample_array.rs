@@ -23,8 +23,13 @@ fn for_each_layer_run<'a, T: Texel, L: Layout>(
     let mut start = 0;
     while start < layers.len() {
         let layer = layer_index(layers[start], count);
-        let end =
-            layers[start..].iter().position(|&l| layer_index(l, count) != layer).map_or(layers.len(), |n| start + n);
+        // The same coordinate (the common case) selects the same layer
+        // without rounding it again.
+        let first = layers[start].to_bits();
+        let end = layers[start..]
+            .iter()
+            .position(|&l| l.to_bits() != first && layer_index(l, count) != layer)
+            .map_or(layers.len(), |n| start + n);
         run(&array.layer_unchecked(layer), start..end)?;
         start = end;
     }

@@ -6,7 +6,7 @@
 //! relatives). Batches send each run of consecutive samples on one face
 //! through the 2D batch kernels.
 
-use crate::cube::{CubeCoords, CubeTexture, cube_coords, cube_derivative};
+use crate::cube::{CubeCoords, CubeTexture, cube_coords, cube_coords4, cube_derivative};
 use crate::error::Error;
 use crate::layout::{Geometry, Layout};
 use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan};
@@ -19,22 +19,41 @@ use crate::wrap::Wrap;
 /// Samples a batch holds on its stack between kernel calls.
 const RUN: usize = 64;
 
-/// Whether every tap of a footprint centred at `(s, t)` and reaching
-/// `reach` either side stays inside its face, on every level the
-/// filter may read at `lambda` (the next coarser one included, so that the
-/// kernels' rounding of lambda cannot step past the check).
+/// Where a footprint centre may lie on a face, per axis: `[low, high)`,
+/// for every tap to stay inside the face on every level the filter may read
+/// at `lambda` (the next coarser one included, so that the kernels'
+/// rounding of lambda cannot step past the check).
+#[derive(Clone, Copy)]
+struct Interior {
+    low: f32,
+    high: f32,
+}
+
+impl Interior {
+    fn new(sampler: &Sampler, geometry: &Geometry, lambda: f32) -> Self {
+        let choice = LevelChoice::new(sampler, lambda, geometry.level_count());
+        let coarsest = if lambda > 0.0 && sampler.uses_mips() { choice.level + 1 } else { choice.level };
+        let n = geometry.level_clamped(coarsest).width as f32;
+        // Nearest reads floor(s n) (inside for s in [0, 1)); bilinear
+        // floor(s n - 0.5) and the texel after it.
+        let margin = match choice.filter {
+            Filter::Nearest => 0.0,
+            Filter::Linear => 0.5 / n,
+        };
+        Interior { low: margin, high: 1.0 - margin }
+    }
+
+    /// Whether `(s, t)`, with taps up to `reach` either side, is inside.
+    #[inline]
+    fn holds(&self, s: f32, t: f32, reach: [f32; 2]) -> bool {
+        let within = |c: f32, reach: f32| c - reach >= self.low && c + reach < self.high;
+        within(s, reach[0]) && within(t, reach[1])
+    }
+}
+
+/// [`Interior`] at `lambda`, for one footprint.
 fn inside_face(sampler: &Sampler, geometry: &Geometry, s: f32, t: f32, reach: [f32; 2], lambda: f32) -> bool {
-    let choice = LevelChoice::new(sampler, lambda, geometry.level_count());
-    let coarsest = if lambda > 0.0 && sampler.uses_mips() { choice.level + 1 } else { choice.level };
-    let n = geometry.level_clamped(coarsest).width as f32;
-    // Nearest reads floor(s n) (inside for s in [0, 1)); bilinear
-    // floor(s n - 0.5) and the texel after it.
-    let margin = match choice.filter {
-        Filter::Nearest => 0.0,
-        Filter::Linear => 0.5 / n,
-    };
-    let within = |c: f32, reach: f32| c - reach >= margin && c + reach < 1.0 - margin;
-    within(s, reach[0]) && within(t, reach[1])
+    Interior::new(sampler, geometry, lambda).holds(s, t, reach)
 }
 
 impl Sampler {
@@ -223,44 +242,59 @@ impl Sampler {
     ) -> Result<(), Error> {
         let face_sampler = self.on_face();
         let mut run = FaceRun::default();
-        for (k, &direction) in directions.iter().enumerate() {
-            let coords = cube_coords(direction);
-            let (inside, lod, derivatives) = match lods {
-                CubeLods::Uniform(lod) => (
-                    inside_face(self, cube.geometry(), coords.s, coords.t, [0.0; 2], self.clamp_lambda(lod)),
-                    lod,
-                    None,
-                ),
-                CubeLods::PerSample(lod) => {
-                    let lod = lod[k];
-                    (
-                        inside_face(self, cube.geometry(), coords.s, coords.t, [0.0; 2], self.clamp_lambda(lod)),
-                        lod,
-                        None,
-                    )
-                }
-                CubeLods::Derivatives(ddx, ddy) => {
-                    let face_ddx = cube_derivative(direction, &coords, ddx[k]);
-                    let face_ddy = cube_derivative(direction, &coords, ddy[k]);
-                    (self.grad_inside_face(cube, &coords, face_ddx, face_ddy), 0.0, Some((face_ddx, face_ddy)))
-                }
-            };
-            if !inside {
-                out[k] = match lods {
-                    CubeLods::Derivatives(ddx, ddy) => {
-                        reference::sample_cube_grad(self, cube, direction, ddx[k], ddy[k])
+        // One LOD for the whole batch: one interior for it.
+        let uniform = match lods {
+            CubeLods::Uniform(lod) => Some(Interior::new(self, cube.geometry(), self.clamp_lambda(lod))),
+            _ => None,
+        };
+        let mut last_interior: Option<(u32, Interior)> = None;
+        for (chunk, group) in directions.chunks(4).enumerate() {
+            // Face selection four at a time (the last chunk padded).
+            let padded: [[f32; 3]; 4] = core::array::from_fn(|k| group[k.min(group.len() - 1)]);
+            let coords4 = cube_coords4(padded);
+            for (j, (&direction, &coords)) in group.iter().zip(&coords4).enumerate() {
+                let k = chunk * 4 + j;
+                let (inside, lod, derivatives) = match (lods, uniform) {
+                    (CubeLods::Uniform(lod), Some(interior)) => {
+                        (interior.holds(coords.s, coords.t, [0.0; 2]), lod, None)
                     }
-                    _ => reference::sample_cube_lod(self, cube, direction, lod),
+                    (CubeLods::PerSample(_), _) | (CubeLods::Uniform(_), None) => {
+                        let lod = match lods {
+                            CubeLods::PerSample(lod) => lod[k],
+                            _ => 0.0,
+                        };
+                        let lambda = self.clamp_lambda(lod);
+                        // One interior per distinct lambda (LODs repeat along a row).
+                        let interior = match last_interior {
+                            Some((bits, interior)) if bits == lambda.to_bits() => interior,
+                            _ => Interior::new(self, cube.geometry(), lambda),
+                        };
+                        last_interior = Some((lambda.to_bits(), interior));
+                        (interior.holds(coords.s, coords.t, [0.0; 2]), lod, None)
+                    }
+                    (CubeLods::Derivatives(ddx, ddy), _) => {
+                        let face_ddx = cube_derivative(direction, &coords, ddx[k]);
+                        let face_ddy = cube_derivative(direction, &coords, ddy[k]);
+                        (self.grad_inside_face(cube, &coords, face_ddx, face_ddy), 0.0, Some((face_ddx, face_ddy)))
+                    }
                 };
-                continue;
+                if !inside {
+                    out[k] = match lods {
+                        CubeLods::Derivatives(ddx, ddy) => {
+                            reference::sample_cube_grad(self, cube, direction, ddx[k], ddy[k])
+                        }
+                        _ => reference::sample_cube_lod(self, cube, direction, lod),
+                    };
+                    continue;
+                }
+                if run.len == RUN || (run.len > 0 && run.face != coords.face.index()) {
+                    run.flush(&face_sampler, cube, lods, out)?;
+                }
+                if run.len == 0 {
+                    run.face = coords.face.index();
+                }
+                run.push(k, coords, lod, derivatives);
             }
-            if run.len == RUN || (run.len > 0 && run.face != coords.face.index()) {
-                run.flush(&face_sampler, cube, lods, out)?;
-            }
-            if run.len == 0 {
-                run.face = coords.face.index();
-            }
-            run.push(k, coords, lod, derivatives);
         }
         run.flush(&face_sampler, cube, lods, out)
     }

@@ -1,5 +1,6 @@
 //! The checks behind the fuzz targets, shared with `tests/fuzz_corpus.rs`,
-//! which replays the committed corpus through them on every `cargo test`.
+//! which replays the committed corpus through them (`cargo test --features
+//! fuzz-corpus-replay`).
 //! Arbitrary bytes become structured input through `arbitrary`; each check
 //! asserts (a panic is a finding), it does not only run the code.
 #![allow(dead_code)]
@@ -445,9 +446,157 @@ fn sample_with<T: UnitTexel, L: Layout>(
     }
 }
 
+/// Finite, inside `[low, high]` widened by `tolerance`, and within
+/// `tolerance` of the reference, channel by channel.
+fn check_against(fast: [f32; 4], spec: [f32; 4], hull: ([f32; 4], [f32; 4]), tolerance: f32, what: &str) {
+    for k in 0..4 {
+        assert!(fast[k].is_finite(), "{what}: not finite {fast:?}");
+        assert!(fast[k] >= hull.0[k] - tolerance && fast[k] <= hull.1[k] + tolerance, "{what}: {fast:?} outside hull");
+        assert!((fast[k] - spec[k]).abs() <= tolerance, "{what}: fast {fast:?} vs reference {spec:?}");
+    }
+}
+
+/// The hull of a set of texels (and the border when it can be read).
+fn hull_of(texels: impl Iterator<Item = [f32; 4]>, border: Option<[f32; 4]>) -> ([f32; 4], [f32; 4]) {
+    let (mut low, mut high) = ([f32::INFINITY; 4], [f32::NEG_INFINITY; 4]);
+    for c in texels.chain(border) {
+        for k in 0..4 {
+            low[k] = low[k].min(c[k]);
+            high[k] = high[k].max(c[k]);
+        }
+    }
+    (low, high)
+}
+
+/// Arrays, cube maps and volumes (spec sections 14 to 16), from the same
+/// input: every entry point and batch against the reference and the hull.
+/// The queries' `lod` doubles as the layer coordinate (arrays), the third
+/// direction component (cubes) and `w` (volumes).
+fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
+    let (w, h) = (1 + u32::from(input.width % 12), 1 + u32::from(input.height % 12));
+    let bytes = &input.texel_bytes;
+    let texels = |n: u32| -> Vec<T> {
+        (0..n as usize)
+            .map(|k| {
+                T::from_bytes(core::array::from_fn(|c| {
+                    bytes.get((4 * k + c) % bytes.len().max(1)).copied().unwrap_or(0)
+                }))
+            })
+            .collect()
+    };
+    let filter = |nearest: bool| if nearest { Filter::Nearest } else { Filter::Linear };
+    let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][usize::from(input.mip % 3)];
+    let border = input.border.map(|b| b.clamp(-BOUNDED_BORDER, BOUNDED_BORDER));
+    let sampler = Sampler::new(filter(input.mag_nearest), filter(input.min_nearest), mip)
+        .with_wrap(WRAPS[usize::from(input.wrap_u % 5)], WRAPS[usize::from(input.wrap_v % 5)])
+        .with_wrap_w(WRAPS[usize::from(input.gather_component % 5)])
+        .with_border(border)
+        .with_max_anisotropy(input.max_anisotropy)
+        .with_lod_bias(input.lod_bias)
+        .with_lod_range(input.min_lod, input.max_lod)
+        .with_offset(input.offset.map(i32::from))
+        .with_offset_w(i32::from(input.offset[0] / 2));
+    let tolerance = 1e-5 * BOUNDED_BORDER;
+    let queries = &input.queries;
+    let n = queries.len();
+    let mut out = vec![[0.0; 4]; n];
+    match kind {
+        1 => {
+            let layers = 1 + u32::from(input.format / 64 % 4);
+            let base = texels(w * h * layers);
+            let mut storage = vec![T::zeroed(); TextureArray::<T, L>::required_len(w, h, layers)];
+            let array =
+                TextureArray::<T, L>::build(&base, w, h, layers, w as usize, &mut storage, BuildOptions::default())
+                    .expect("valid");
+            let hull = hull_of(array.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
+            let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
+            let coordinate: Vec<f32> = queries.iter().map(|q| q.lod).collect();
+            let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
+            let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+            sampler.sample_array_lod_batch(&array, &uv, &coordinate, &lods, &mut out).expect("lengths");
+            for k in 0..n {
+                let layer = array.layer_at(coordinate[k]);
+                check_against(
+                    out[k],
+                    reference::sample_lod(&sampler, &layer, uv[k][0], uv[k][1], lods[k]),
+                    hull,
+                    tolerance,
+                    "array lod",
+                );
+            }
+            sampler.sample_array_grad_batch(&array, &uv, &coordinate, &ddx, &ddy, &mut out).expect("lengths");
+            for k in 0..n {
+                let layer = array.layer_at(coordinate[k]);
+                let spec = reference::sample_grad(&sampler, &layer, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+                check_against(out[k], spec, hull, tolerance, "array grad");
+            }
+        }
+        2 => {
+            let base = texels(w * w * 6);
+            let mut storage = vec![T::zeroed(); CubeTexture::<T, L>::required_len(w, 1)];
+            let cube = CubeTexture::<T, L>::build(&base, w, 1, w as usize, &mut storage, BuildOptions::default())
+                .expect("valid");
+            // Seamless filtering reads no border: the hull is the texels'.
+            let hull = hull_of(cube.as_array().texels().iter().map(|t| t.to_linear()), None);
+            let dirs: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
+            let ddx: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddx[0], q.ddx[1], q.ddy[0]]).collect();
+            let ddy: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddy[1], q.ddx[0], q.ddy[0]]).collect();
+            let lods: Vec<f32> = queries.iter().map(|q| q.ddy[1]).collect();
+            sampler.sample_cube_lod_batch(&cube, &dirs, &lods, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_cube_lod(&sampler, &cube, dirs[k], lods[k]);
+                check_against(out[k], spec, hull, tolerance, "cube lod batch");
+                check_against(sampler.sample_cube_lod(&cube, dirs[k], lods[k]), spec, hull, tolerance, "cube lod");
+            }
+            sampler.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_cube_grad(&sampler, &cube, dirs[k], ddx[k], ddy[k]);
+                check_against(out[k], spec, hull, tolerance, "cube grad batch");
+            }
+        }
+        _ => {
+            let d = 1 + u32::from(input.format / 64 % 8);
+            let base = texels(w * h * d);
+            let mut storage = vec![T::zeroed(); Volume::<T, L>::required_len(w, h, d)];
+            let volume = Volume::<T, L>::build(&base, w, h, d, w as usize, &mut storage, BuildOptions::default())
+                .expect("valid");
+            let hull = hull_of(volume.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
+            let uvw: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
+            let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
+            sampler.sample_volume_lod_batch(&volume, &uvw, &lods, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_volume_lod(&sampler, &volume, uvw[k], lods[k]);
+                check_against(out[k], spec, hull, tolerance, "volume lod batch");
+                let q = &queries[k];
+                let (ddx, ddy) = ([q.ddx[0], q.ddx[1], q.ddy[0]], [q.ddy[1], q.ddy[0], q.ddx[1]]);
+                let spec = reference::sample_volume_grad(&sampler, &volume, uvw[k], ddx, ddy);
+                check_against(
+                    sampler.sample_volume_grad(&volume, uvw[k], ddx, ddy),
+                    spec,
+                    hull,
+                    tolerance,
+                    "volume grad",
+                );
+            }
+        }
+    }
+}
+
 /// Fuzz target `sampling`.
 pub fn check_sampling(data: &[u8]) {
     let Ok(input) = SamplingInput::arbitrary(&mut Unstructured::new(data)) else { return };
+    // Bits 4 and 5 of the format byte pick an array, a cube map or a
+    // volume instead of a 2D texture (two formats, both layouts).
+    let kind = input.format / 16 % 4;
+    if kind != 0 {
+        match (input.format % 2, input.tiled) {
+            (0, true) => sample_kinds::<Rgba8, Tiled>(&input, kind),
+            (0, false) => sample_kinds::<Rgba8, Linear>(&input, kind),
+            (_, true) => sample_kinds::<R32F, Tiled>(&input, kind),
+            (_, false) => sample_kinds::<R32F, Linear>(&input, kind),
+        }
+        return;
+    }
     // The first five formats on both layouts; the others, whose layout
     // addressing is the same code, on the default one (each instance of
     // `sample_all` is a large function to compile).

@@ -326,6 +326,177 @@ fn bench_depth(c: &mut criterion::Criterion) {
     g.finish();
 }
 
+/// Arrays, cube maps and volumes beside 2D textures of about the same
+/// texel count, on the rotated-minified walk (spec sections 14 to 16).
+fn bench_kinds(c: &mut criterion::Criterion) {
+    let clamp = Wrap::ClampToEdge;
+    let rotated = Pattern::rotated_minified(SIZE);
+    let uv = rotated.uv();
+    let n = uv.len();
+    let mut out = vec![[0.0f32; 4]; n];
+    let mut g = group(c, "kinds-rotated-minified", n);
+
+    // Arrays: 4 layers of 512x512 against one 512x512 texture; the layer
+    // changes every 64 samples (a sprite or terrain batch), or every sample.
+    let half = SIZE / 2;
+    let layers = 4;
+    let texels: Vec<Rgba8> = noise((half * half * layers) as usize, 5).iter().map(|b| Rgba8(*b)).collect();
+    let mut array_storage = vec![Rgba8::default(); TextureArray::<Rgba8>::required_len(half, half, layers)];
+    let array = TextureArray::<Rgba8>::build(
+        &texels,
+        half,
+        half,
+        layers,
+        half as usize,
+        &mut array_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let mut flat_storage = vec![Rgba8::default(); Tiled::required_len(half, half)];
+    let flat = Texture::<Rgba8>::build(
+        &texels[..(half * half) as usize],
+        half,
+        half,
+        half as usize,
+        &mut flat_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let trilinear = Sampler::TRILINEAR.with_wrap(clamp, clamp);
+    // LODs that change every 256 samples (a renderer's, coherent along a row).
+    let lods: Vec<f32> = (0..n).map(|k| 0.5 + ((k / 256) % 7) as f32 * 0.25).collect();
+    let coherent: Vec<f32> = (0..n).map(|k| ((k / 64) % layers as usize) as f32).collect();
+    let scattered: Vec<f32> = (0..n).map(|k| ((k * 7 + k / 3) % layers as usize) as f32).collect();
+    g.bench_function("2d-trilinear-lod-batch-512", |b| {
+        b.iter(|| rows(&uv, &mut out, |uv, r, o| trilinear.sample_lod_batch(&flat, uv, &lods[r], o).unwrap()))
+    });
+    g.bench_function("array-trilinear-lod-batch-runs-of-64", |b| {
+        b.iter(|| {
+            rows(&uv, &mut out, |uv, r, o| {
+                trilinear.sample_array_lod_batch(&array, uv, &coherent[r.clone()], &lods[r], o).unwrap()
+            })
+        })
+    });
+    g.bench_function("array-trilinear-lod-batch-scattered", |b| {
+        b.iter(|| {
+            rows(&uv, &mut out, |uv, r, o| {
+                trilinear.sample_array_lod_batch(&array, uv, &scattered[r.clone()], &lods[r], o).unwrap()
+            })
+        })
+    });
+
+    // Cube maps: six 418x418 faces (1,048,344 texels) against a 1024x1024
+    // texture, trilinear at the same LODs; the directions look through a
+    // 90-degree frustum turned so that three faces and their edges show.
+    let face = 418;
+    let texels: Vec<Rgba8> = noise((face * face * 6) as usize, 6).iter().map(|b| Rgba8(*b)).collect();
+    let mut cube_storage = vec![Rgba8::default(); CubeTexture::<Rgba8>::required_len(face, 1)];
+    let cube = CubeTexture::<Rgba8>::build(&texels, face, 1, face as usize, &mut cube_storage, BuildOptions::default())
+        .unwrap();
+    let big_texels: Vec<Rgba8> = noise((SIZE * SIZE) as usize, 1).iter().map(|b| Rgba8(*b)).collect();
+    let big_storage = build(&big_texels);
+    let big = Texture::<Rgba8>::from_levels(&big_storage, SIZE, SIZE).unwrap();
+    let (sin, cos) = 35f32.to_radians().sin_cos();
+    let directions: Vec<[f32; 3]> = uv
+        .iter()
+        .enumerate()
+        .map(|(k, _)| {
+            let (x, y) =
+                ((k % SCREEN) as f32 / SCREEN as f32 * 2.0 - 1.0, (k / SCREEN) as f32 / SCREEN as f32 * 2.0 - 1.0);
+            // Forward (cos, 0.4, sin) turned about y.
+            [cos + x * -sin, 0.4 - y, sin + x * cos]
+        })
+        .collect();
+    let cube_lods: Vec<f32> = (0..n).map(|k| 1.0 + ((k / 256) % 5) as f32 * 0.2).collect();
+    g.bench_function("2d-trilinear-lod-batch-1024", |b| {
+        b.iter(|| rows(&uv, &mut out, |uv, r, o| trilinear.sample_lod_batch(&big, uv, &cube_lods[r], o).unwrap()))
+    });
+    g.bench_function("cube-trilinear-lod-batch", |b| {
+        b.iter(|| {
+            for row in 0..SCREEN {
+                let r = row * SCREEN..(row + 1) * SCREEN;
+                trilinear
+                    .sample_cube_lod_batch(&cube, &directions[r.clone()], &cube_lods[r.clone()], &mut out[r])
+                    .unwrap();
+            }
+        })
+    });
+
+    // Volumes: 128x128x64 (1,048,576 texels) against the 1024x1024 texture,
+    // trilinear within level 0 against bilinear on level 0, on a slanted
+    // slice through the volume.
+    let (vw, vh, vd) = (128, 128, 64);
+    let texels: Vec<Rgba8> = noise((vw * vh * vd) as usize, 7).iter().map(|b| Rgba8(*b)).collect();
+    let mut volume_storage = vec![Rgba8::default(); Volume::<Rgba8>::required_len(vw, vh, vd)];
+    let volume =
+        Volume::<Rgba8>::build(&texels, vw, vh, vd, vw as usize, &mut volume_storage, BuildOptions::default()).unwrap();
+    let uvw: Vec<[f32; 3]> = uv.iter().map(|&[u, v]| [u, v, 0.2 + 0.3 * u + 0.2 * v]).collect();
+    let bilinear = Sampler::BILINEAR.with_wrap(clamp, clamp).with_wrap_w(clamp);
+    g.bench_function("2d-bilinear-batch-1024", |b| {
+        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&big, uv, o).unwrap()))
+    });
+    g.bench_function("volume-trilinear-level-batch", |b| {
+        b.iter(|| {
+            for row in 0..SCREEN {
+                let r = row * SCREEN..(row + 1) * SCREEN;
+                bilinear.sample_volume_batch(&volume, &uvw[r.clone()], &mut out[r]).unwrap();
+            }
+        })
+    });
+
+    // Volume layouts: 256x256x64 (16 MiB of RGBA8), Tiled (16x16 tiles per
+    // slice) against row-major slices, walking slices in raster order and
+    // at random points.
+    let (lw, lh, ld) = (256, 256, 64);
+    let texels: Vec<Rgba8> = noise((lw * lh * ld) as usize, 8).iter().map(|b| Rgba8(*b)).collect();
+    let mut tiled_storage = vec![Rgba8::default(); Volume::<Rgba8, Tiled>::required_len(lw, lh, ld)];
+    let tiled =
+        Volume::<Rgba8, Tiled>::build(&texels, lw, lh, ld, lw as usize, &mut tiled_storage, BuildOptions::default())
+            .unwrap();
+    let mut linear_storage = vec![Rgba8::default(); Volume::<Rgba8, Linear>::required_len(lw, lh, ld)];
+    let linear =
+        Volume::<Rgba8, Linear>::build(&texels, lw, lh, ld, lw as usize, &mut linear_storage, BuildOptions::default())
+            .unwrap();
+    // Each screen row walks one row of a slice, rows of a slice in turn, 16 slices.
+    let slice_walk: Vec<[f32; 3]> = (0..n)
+        .map(|k| {
+            let (x, y) = (k % SCREEN, k / SCREEN);
+            [
+                (x as f32 + 0.5) / SCREEN as f32,
+                ((y % 64) as f32 * 4.0 + 0.5) / 256.0,
+                ((y / 64) as f32 * 4.0 + 0.5) / 64.0,
+            ]
+        })
+        .collect();
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut unit = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let random_walk: Vec<[f32; 3]> = (0..n).map(|_| [unit(), unit(), unit()]).collect();
+    for (name, points) in [("slice-walk", &slice_walk), ("random-walk", &random_walk)] {
+        g.bench_function(format!("volume-tiled-{name}"), |b| {
+            b.iter(|| {
+                for row in 0..SCREEN {
+                    let r = row * SCREEN..(row + 1) * SCREEN;
+                    bilinear.sample_volume_batch(&tiled, &points[r.clone()], &mut out[r]).unwrap();
+                }
+            })
+        });
+        g.bench_function(format!("volume-linear-{name}"), |b| {
+            b.iter(|| {
+                for row in 0..SCREEN {
+                    let r = row * SCREEN..(row + 1) * SCREEN;
+                    bilinear.sample_volume_batch(&linear, &points[r.clone()], &mut out[r]).unwrap();
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
 fn quads_of(p: &Pattern) -> Vec<[[f32; 2]; 4]> {
     let at = |x: usize, y: usize| [p.u[y * SCREEN + x], p.v[y * SCREEN + x]];
     (0..SCREEN / 2)
@@ -384,5 +555,6 @@ fn main() {
     bench_r8(&mut c);
     bench_formats(&mut c);
     bench_depth(&mut c);
+    bench_kinds(&mut c);
     c.final_summary();
 }

@@ -413,7 +413,19 @@ pub(crate) fn bilinear4<T: Texel, L: Layout, const BORDER: bool>(
     nearest: f32x4,
     border: Option<f32x4>,
 ) -> Raw4 {
-    let Footprint4 { x: [x0, x1], y: [y0, y1], a, b } = footprint4::<L>(sampler, levels, u, v, nearest);
+    blend_footprint4::<T, BORDER>(source, &footprint4::<L>(sampler, levels, u, v, nearest), border)
+}
+
+/// The bilinear blend of four lanes' footprint read from `source`: the
+/// second half of [`bilinear4`], for callers that read one footprint from
+/// several sources (the two depth slices of a 3D texture).
+#[inline(always)]
+pub(crate) fn blend_footprint4<T: Texel, const BORDER: bool>(
+    source: &impl Source<T>,
+    footprint: &Footprint4,
+    border: Option<f32x4>,
+) -> Raw4 {
+    let Footprint4 { x: [x0, x1], y: [y0, y1], a, b } = *footprint;
     let t00 = fetch4::<T, BORDER>(source, &x0, &y0, border);
     let t10 = fetch4::<T, BORDER>(source, &x1, &y0, border);
     let t01 = fetch4::<T, BORDER>(source, &x0, &y1, border);

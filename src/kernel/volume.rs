@@ -5,7 +5,10 @@
 
 use super::lanes::{Axis4, LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use super::store4;
-use super::taps::{Bounds, LaneLevels, Raw4, bilinear4, border_of, finish4, nearest4, raw_border};
+use super::taps::{
+    Bounds, Footprint4, LaneLevels, OneLevel, Raw4, Source, blend_footprint4, border_of, finish4, footprint4, nearest4,
+    raw_border,
+};
 use crate::layout::Layout;
 use crate::lod::LevelChoice;
 use crate::sampler::{Filter, Sampler};
@@ -13,7 +16,7 @@ use crate::texel::Texel;
 use crate::volume::{Volume, VolumeLevel};
 use crate::wrap::Wrap;
 use bytemuck::cast;
-use wide::f32x4;
+use wide::{f32x4, i32x4};
 
 /// Sample `k` of `uvw` at lambda `lambda(k)` (biased and clamped) into `out[k]`;
 /// `out` is as long as `uvw`.
@@ -28,15 +31,32 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
     let border_w = (sampler.wrap_w() == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler));
     let bounds = Bounds::with_border::<T>(sampler, border_w.is_some() || border_of::<T>(sampler).is_some());
     let levels = volume.level_count();
+    // The lanes' level parameters, kept while the level choice repeats
+    // (always, for one LOD): the first levels and the next ones.
+    let (mut first_levels, mut next_levels) = (None::<LevelsOf4>, None::<LevelsOf4>);
+    let mut last_choice: Option<(u32, LevelChoice)> = None;
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         // The last chunk repeats its last sample in the unused lanes.
         let index = |k: usize| (chunk * 4 + k).min(last);
         let coords: [[f32; 3]; 4] = core::array::from_fn(|k| uvw[index(k)]);
-        let [u, v, w] = [0, 1, 2].map(|c| f32x4::from(coords.map(|p| p[c])));
-        let choices: [LevelChoice; 4] = core::array::from_fn(|k| LevelChoice::new(sampler, lambda(index(k)), levels));
-        let first = levels4(sampler, volume, choices.map(|c| c.level), &choices, [u, v, w], border_w);
+        let uvw4 = [0, 1, 2].map(|c| f32x4::from(coords.map(|p| p[c])));
+        // One choice per distinct lambda (a batch at one LOD makes one).
+        let choices: [LevelChoice; 4] = core::array::from_fn(|k| {
+            let lambda = lambda(index(k));
+            match last_choice {
+                Some((bits, choice)) if bits == lambda.to_bits() => choice,
+                _ => {
+                    let choice = LevelChoice::new(sampler, lambda, levels);
+                    last_choice = Some((lambda.to_bits(), choice));
+                    choice
+                }
+            }
+        });
+        let first = LevelsOf4::cached(&mut first_levels, volume, choices.map(|c| c.level));
+        let first = first.filter(sampler, volume, &choices, uvw4, border_w);
         let raw = if choices.iter().any(|c| c.next_weight > 0.0) {
-            let second = levels4(sampler, volume, choices.map(|c| c.level + 1), &choices, [u, v, w], border_w);
+            let second = LevelsOf4::cached(&mut next_levels, volume, choices.map(|c| c.level + 1));
+            let second = second.filter(sampler, volume, &choices, uvw4, border_w);
             let weights = f32x4::from(choices.map(|c| c.next_weight));
             // A lane that blends nothing does not read the next level (its
             // texels could be non-finite: spec section 8, item 11).
@@ -49,36 +69,67 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
     }
 }
 
-/// The four lanes filtered on their levels `levels[k]` with each lane's
-/// filter: nearest or trilinear within the level.
-fn levels4<T: Texel, L: Layout>(
-    sampler: &Sampler,
-    volume: &Volume<'_, T, L>,
+/// The levels four lanes read: their sizes and slice layouts.
+struct LevelsOf4 {
     levels: [usize; 4],
-    choices: &[LevelChoice; 4],
-    [u, v, w]: [f32x4; 3],
-    border_w: Option<f32x4>,
-) -> Raw4 {
-    let infos: [VolumeLevel; 4] = levels.map(|k| *volume.geometry().level_clamped(k));
-    let shared = levels[1..].iter().all(|&k| k == levels[0]);
-    let slices = LevelLanes::new([&infos[0].slice, &infos[1].slice, &infos[2].slice, &infos[3].slice], shared);
-    let depth = Axis4::new(infos.map(|i| i.depth));
-    let lanes = Lanes { sampler, texels: volume.texels(), infos: &infos, slices: &slices, u, v, border_w };
-    let nearest = choices.map(|c| c.filter == Filter::Nearest);
-    if nearest.iter().all(|&n| n) {
-        return lanes.nearest::<L>(wrap4(sampler.wrap_w(), slice_tap(sampler, w, &depth, 0.0).0, &depth));
+    infos: [VolumeLevel; 4],
+    slices: LevelLanes,
+    depth: Axis4,
+}
+
+impl LevelsOf4 {
+    /// The parameters of `levels`, from `cache` when it holds them.
+    #[inline(always)]
+    fn cached<'c, T: Texel, L: Layout>(
+        cache: &'c mut Option<LevelsOf4>,
+        volume: &Volume<'_, T, L>,
+        levels: [usize; 4],
+    ) -> &'c LevelsOf4 {
+        if cache.as_ref().is_some_and(|c| c.levels == levels) {
+            return cache.get_or_insert_with(|| Self::new(volume, levels));
+        }
+        cache.insert(Self::new(volume, levels))
     }
-    let (tap, fraction) = slice_tap(sampler, w, &depth, 0.5);
-    let [z0, z1] = wrap_pair4(sampler.wrap_w(), tap, &depth);
-    let (front, back) = (lanes.bilinear::<L>(z0), lanes.bilinear::<L>(z1));
-    let linear: Raw4 = core::array::from_fn(|c| fraction.mul_add(back[c] - front[c], front[c]));
-    if nearest.iter().all(|&n| !n) {
-        return linear;
+
+    fn new<T: Texel, L: Layout>(volume: &Volume<'_, T, L>, levels: [usize; 4]) -> Self {
+        let infos: [VolumeLevel; 4] = levels.map(|k| *volume.geometry().level_clamped(k));
+        let shared = levels[1..].iter().all(|&k| k == levels[0]);
+        let slices = LevelLanes::new([&infos[0].slice, &infos[1].slice, &infos[2].slice, &infos[3].slice], shared);
+        let depth = Axis4::new(infos.map(|i| i.depth));
+        LevelsOf4 { levels, infos, slices, depth }
     }
-    // Mixed filters (magnified and minified lanes): each lane its own.
-    let nearest_raw = lanes.nearest::<L>(wrap4(sampler.wrap_w(), slice_tap(sampler, w, &depth, 0.0).0, &depth));
-    let mask: f32x4 = cast(wide::i32x4::from(nearest.map(|n| -i32::from(n))));
-    core::array::from_fn(|c| mask.select(nearest_raw[c], linear[c]))
+
+    /// The four lanes filtered on these levels with each lane's filter:
+    /// nearest, or trilinear within the level.
+    fn filter<T: Texel, L: Layout>(
+        &self,
+        sampler: &Sampler,
+        volume: &Volume<'_, T, L>,
+        choices: &[LevelChoice; 4],
+        [u, v, w]: [f32x4; 3],
+        border_w: Option<f32x4>,
+    ) -> Raw4 {
+        let depth = &self.depth;
+        let lanes =
+            Lanes { sampler, texels: volume.texels(), infos: &self.infos, slices: &self.slices, u, v, border_w };
+        let nearest = choices.map(|c| c.filter == Filter::Nearest);
+        let nearest_taps = || wrap4(sampler.wrap_w(), slice_tap(sampler, w, depth, 0.0).0, depth);
+        if nearest.iter().all(|&n| n) {
+            return lanes.nearest::<L>(nearest_taps());
+        }
+        let (tap, fraction) = slice_tap(sampler, w, depth, 0.5);
+        let [z0, z1] = wrap_pair4(sampler.wrap_w(), tap, depth);
+        let footprint = footprint4::<L>(sampler, &self.slices, u, v, f32x4::ZERO);
+        let (front, back) = (lanes.bilinear(&footprint, z0), lanes.bilinear(&footprint, z1));
+        let linear: Raw4 = core::array::from_fn(|c| fraction.mul_add(back[c] - front[c], front[c]));
+        if nearest.iter().all(|&n| !n) {
+            return linear;
+        }
+        // Mixed filters (magnified and minified lanes): each lane its own.
+        let nearest_raw = lanes.nearest::<L>(nearest_taps());
+        let mask: f32x4 = cast(wide::i32x4::from(nearest.map(|n| -i32::from(n))));
+        core::array::from_fn(|c| mask.select(nearest_raw[c], linear[c]))
+    }
 }
 
 /// The first slice tap along `w` (texel space `w D - offset`, floored,
@@ -134,13 +185,25 @@ impl<T: Texel> Lanes<'_, T> {
         self.outside(raw, &z)
     }
 
-    fn bilinear<L: Layout>(&self, z: Wrapped) -> Raw4 {
-        let source = self.slice(&z);
-        let (s, u, v) = (self.sampler, self.u, self.v);
-        let raw = match border_of::<T>(s) {
-            Some(border) => bilinear4::<T, L, true>(s, &source, self.slices, u, v, f32x4::ZERO, Some(border)),
-            None => bilinear4::<T, L, false>(s, &source, self.slices, u, v, f32x4::ZERO, None),
+    /// The slices `z` of the lanes' levels, filtered bilinearly over
+    /// `footprint` (computed once for both slices).
+    fn bilinear(&self, footprint: &Footprint4, z: Wrapped) -> Raw4 {
+        let raw = if self.slices.shared && z.index.simd_eq(i32x4::splat(z.index.to_array()[0])).all() {
+            // Every lane on one slice of one level: one base offset, as a
+            // 2D level is read (the common case: w varies slowly).
+            let first = self.infos[0].slice.offset + z.index.to_array()[0] as usize * self.infos[0].slice_len;
+            self.blend(&OneLevel::new(self.texels, first), footprint)
+        } else {
+            self.blend(&self.slice(&z), footprint)
         };
         self.outside(raw, &z)
+    }
+
+    #[inline(always)]
+    fn blend(&self, source: &impl Source<T>, footprint: &Footprint4) -> Raw4 {
+        match border_of::<T>(self.sampler) {
+            Some(border) => blend_footprint4::<T, true>(source, footprint, Some(border)),
+            None => blend_footprint4::<T, false>(source, footprint, None),
+        }
     }
 }

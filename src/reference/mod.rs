@@ -107,7 +107,7 @@ pub trait Source: source::Sealed {
     fn border(&self, sampler: &Sampler) -> [f32; 4];
     /// Texel `(i, j)` of `level`, any integers: for a 2D chain the
     /// sampler's offset and wrap, then [`Source::stored`] (or the border);
-    /// a cube-map face reads across its edges instead ([`CubeFace`]).
+    /// a cube-map face reads across its edges instead ([`CubeFaceSource`]).
     #[inline]
     fn read(&self, sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
         offset_and_wrap(sampler, self, level, i, j)

@@ -8,8 +8,8 @@
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use mipfilter::{
-    Anisotropy, BuildOptions, Filter, Linear, MipMode, R8, R32F, Rgb565, Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Sampler,
-    Texel, Texture, Tiled, Wrap, reference,
+    Anisotropy, BuildOptions, CubeTexture, Filter, Linear, MipMode, R8, R32F, Rgb565, Rgba8, Rgba8Srgb, Rgba16F,
+    Rgba32F, Sampler, Texel, Texture, TextureArray, Tiled, Volume, Wrap, reference,
 };
 
 const W: u32 = 13;
@@ -104,8 +104,50 @@ pub extern "C" fn _start() -> ! {
     if let Ok(texture) = Texture::<R8, Linear>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()) {
         sum += Sampler::anisotropic(16.0).sample_grad(&texture, 0.5, 0.5, [1.0, 0.0], [0.0, 0.1])[0];
     }
+    sum += kinds(&mut out);
     black_box(sum);
     loop {}
+}
+
+/// Arrays, cube maps and volumes: every constructor and entry point.
+fn kinds(out: &mut [[f32; 4]; 4]) -> f32 {
+    let mut sum = 0.0;
+    let s = Sampler::anisotropic(8.0);
+    let uv = black_box([[0.1f32, 0.2], [0.7, 0.4], [f32::NAN, 0.5], [3.0, -1.0e30]]);
+    let third = black_box([0.0f32, 1.6, f32::NAN, 9.0]);
+    let ddx2 = black_box([[0.1f32, 0.0]; 4]);
+    let ddy2 = black_box([[0.0f32, 0.3]; 4]);
+    let base = black_box([Rgba8([1, 2, 3, 4]); 4 * 4 * 6]);
+    let mut storage = [Rgba8([0; 4]); TextureArray::<Rgba8>::required_len(4, 4, 6)];
+    if let Ok(array) = TextureArray::<Rgba8>::build(&base, 4, 4, 6, 4, &mut storage, BuildOptions::default()) {
+        sum += s.sample_grad(&array.layer_at(third[1]), 0.5, 0.5, [0.1, 0.0], [0.0, 0.1])[0];
+        let _ = s.sample_array_batch(&array, &uv, &third, out);
+        let _ = s.sample_array_lod_batch(&array, &uv, &third, &third, out);
+        let _ = s.sample_array_grad_batch(&array, &uv, &third, &ddx2, &ddy2, out);
+        sum += out[1][0];
+    }
+    let dirs = black_box([[1.0f32, 0.2, -0.3], [0.0, -1.0, 0.1], [f32::NAN, 1.0, 1.0], [0.0; 3]]);
+    let ddx3 = black_box([[0.01f32, 0.0, 0.0]; 4]);
+    let ddy3 = black_box([[0.0f32, 0.01, 0.0]; 4]);
+    if let Ok(cube) = CubeTexture::<Rgba8>::build(&base, 4, 1, 4, &mut storage, BuildOptions::default()) {
+        sum += s.sample_cube(&cube, dirs[0])[0] + s.sample_cube_lod(&cube, dirs[1], 1.5)[1];
+        sum += s.sample_cube_grad(&cube.cube_at(0.0), dirs[2], ddx3[0], ddy3[0])[2];
+        let _ = s.sample_cube_batch(&cube, &dirs, out);
+        let _ = s.sample_cube_lod_batch(&cube, &dirs, &third, out);
+        let _ = s.sample_cube_grad_batch(&cube, &dirs, &ddx3, &ddy3, out);
+        sum += reference::sample_cube_grad(&s, &cube, dirs[3], ddx3[1], ddy3[1])[0] + out[2][0];
+    }
+    let mut volume_storage = [Rgba8([0; 4]); Volume::<Rgba8>::required_len(4, 4, 6)];
+    if let Ok(volume) = Volume::<Rgba8>::build(&base, 4, 4, 6, 4, &mut volume_storage, BuildOptions::default()) {
+        let t = Sampler::TRILINEAR.with_wrap_w(Wrap::ClampToBorder);
+        sum += t.sample_volume(&volume, dirs[0])[0] + t.sample_volume_lod(&volume, dirs[1], 0.5)[0];
+        sum += t.sample_volume_grad(&volume, dirs[2], ddx3[0], ddy3[0])[0];
+        let _ = t.sample_volume_batch(&volume, &dirs, out);
+        let _ = t.sample_volume_lod_batch(&volume, &dirs, &third, out);
+        let _ = t.sample_volume_grad_batch(&volume, &dirs, &ddx3, &ddy3, out);
+        sum += reference::sample_volume_lod(&t, &volume, dirs[3], 1.0)[0] + out[3][0];
+    }
+    sum
 }
 
 #[panic_handler]
