@@ -153,14 +153,18 @@ pub fn cube_coords(direction: [f32; 3]) -> CubeCoords {
 /// [`cube_coords`] of four directions at once (the batches' face selection).
 #[inline(always)]
 pub(crate) fn cube_coords4(directions: [[f32; 3]; 4]) -> [CubeCoords; 4] {
-    let lanes = [0, 1, 2].map(|c| f32x4::from(directions.map(|d| d[c])));
-    let [face, s, t, major] = face_coords(lanes).map(|lane| lane.to_array());
-    core::array::from_fn(|k| CubeCoords {
-        face: CubeFace::ALL[(face[k] as usize).min(5)],
-        s: s[k],
-        t: t[k],
-        major: major[k],
-    })
+    // Written out: array maps of closures here cost a call per element.
+    let [d0, d1, d2, d3] = directions;
+    let lanes = [
+        f32x4::from([d0[0], d1[0], d2[0], d3[0]]),
+        f32x4::from([d0[1], d1[1], d2[1], d3[1]]),
+        f32x4::from([d0[2], d1[2], d2[2], d3[2]]),
+    ];
+    let [face, s, t, major] = face_coords(lanes);
+    let (face, s, t, major) = (face.to_array(), s.to_array(), t.to_array(), major.to_array());
+    let lane =
+        |k: usize| CubeCoords { face: CubeFace::ALL[(face[k] as usize).min(5)], s: s[k], t: t[k], major: major[k] };
+    [lane(0), lane(1), lane(2), lane(3)]
 }
 
 /// The direction as the face rule reads it: NaN components as 0; where any
@@ -168,10 +172,12 @@ pub(crate) fn cube_coords4(directions: [[f32; 3]; 4]) -> [CubeCoords; 4] {
 #[inline(always)]
 fn sanitise<F: LodFloat>(direction: [F; 3]) -> [F; 3] {
     let (zero, one) = (F::splat(0.0), F::splat(1.0));
-    let d = direction.map(|c| F::select(c.is_nan(), zero, c));
-    let any_infinite = !(d[0].is_finite() & d[1].is_finite() & d[2].is_finite());
+    let [x, y, z] = direction;
+    let (x, y, z) = (F::select(x.is_nan(), zero, x), F::select(y.is_nan(), zero, y), F::select(z.is_nan(), zero, z));
+    let any_infinite = !(x.is_finite() & y.is_finite() & z.is_finite());
     let sign = |c: F| F::select(c.lt(zero), F::splat(-1.0), one);
-    d.map(|c| F::select(any_infinite, F::select(c.is_finite(), zero, sign(c)), c))
+    let unit = |c: F| F::select(any_infinite, F::select(c.is_finite(), zero, sign(c)), c);
+    [unit(x), unit(y), unit(z)]
 }
 
 /// A direction derivative (`d(x, y, z)` along one screen axis) as the

@@ -250,7 +250,8 @@ impl Sampler {
         let mut last_interior: Option<(u32, Interior)> = None;
         for (chunk, group) in directions.chunks(4).enumerate() {
             // Face selection four at a time (the last chunk padded).
-            let padded: [[f32; 3]; 4] = core::array::from_fn(|k| group[k.min(group.len() - 1)]);
+            let last = group.len() - 1;
+            let padded = [group[0], group[1.min(last)], group[2.min(last)], group[3.min(last)]];
             let coords4 = cube_coords4(padded);
             for (j, (&direction, &coords)) in group.iter().zip(&coords4).enumerate() {
                 let k = chunk * 4 + j;

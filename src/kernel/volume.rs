@@ -38,8 +38,12 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         // The last chunk repeats its last sample in the unused lanes.
         let index = |k: usize| (chunk * 4 + k).min(last);
-        let coords: [[f32; 3]; 4] = core::array::from_fn(|k| uvw[index(k)]);
-        let uvw4 = [0, 1, 2].map(|c| f32x4::from(coords.map(|p| p[c])));
+        let [p0, p1, p2, p3] = [uvw[index(0)], uvw[index(1)], uvw[index(2)], uvw[index(3)]];
+        let uvw4 = [
+            f32x4::from([p0[0], p1[0], p2[0], p3[0]]),
+            f32x4::from([p0[1], p1[1], p2[1], p3[1]]),
+            f32x4::from([p0[2], p1[2], p2[2], p3[2]]),
+        ];
         // One choice per distinct lambda (a batch at one LOD makes one).
         let choices: [LevelChoice; 4] = core::array::from_fn(|k| {
             let lambda = lambda(index(k));
