@@ -336,8 +336,10 @@ fn bench_kinds(c: &mut criterion::Criterion) {
     let mut out = vec![[0.0f32; 4]; n];
     let mut g = group(c, "kinds-rotated-minified", n);
 
-    // Arrays: 4 layers of 512x512 against one 512x512 texture; the layer
-    // changes every 64 samples (a sprite or terrain batch), or every sample.
+    // Arrays: 4 layers of 512x512 against one 512x512 texture (layer 0's
+    // texels): every sample on layer 0 (the array path's own cost, on the
+    // same memory), the layer changing every 64 samples (a sprite or terrain
+    // batch; four times the memory), or every sample.
     let half = SIZE / 2;
     let layers = 4;
     let texels: Vec<Rgba8> = noise((half * half * layers) as usize, 5).iter().map(|b| Rgba8(*b)).collect();
@@ -369,6 +371,14 @@ fn bench_kinds(c: &mut criterion::Criterion) {
     let scattered: Vec<f32> = (0..n).map(|k| ((k * 7 + k / 3) % layers as usize) as f32).collect();
     g.bench_function("2d-trilinear-lod-batch-512", |b| {
         b.iter(|| rows(&uv, &mut out, |uv, r, o| trilinear.sample_lod_batch(&flat, uv, &lods[r], o).unwrap()))
+    });
+    let one_layer = vec![0.0f32; n];
+    g.bench_function("array-trilinear-lod-batch-one-layer", |b| {
+        b.iter(|| {
+            rows(&uv, &mut out, |uv, r, o| {
+                trilinear.sample_array_lod_batch(&array, uv, &one_layer[r.clone()], &lods[r], o).unwrap()
+            })
+        })
     });
     g.bench_function("array-trilinear-lod-batch-runs-of-64", |b| {
         b.iter(|| {
