@@ -295,8 +295,9 @@ pub(crate) fn cube_shape<T: Texel, L: Layout>(width: u32, height: u32, cubes: u3
     if width != height {
         return Err(Error::NotSquare { width, height });
     }
-    let layers = cubes.checked_mul(6).ok_or(Error::LayerCount { layers: u32::MAX, max: crate::array::MAX_LAYERS })?;
-    ArrayShape::new(width, height, layers)
+    // The size is checked before the count (ArrayShape::new's order); a
+    // count past u32 saturates, which the layer check rejects.
+    ArrayShape::new(width, height, cubes.saturating_mul(6))
 }
 
 impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {

@@ -37,6 +37,10 @@
 //! * [`Sampler`] describes filtering and is the entry point for sampling,
 //!   and for the reads that do not filter (texel fetch, gather), with
 //!   constant texel offsets and depth comparison ([`CompareOp`]).
+//! * [`TextureArray`] (layers of one size), [`CubeTexture`] (six faces a
+//!   cube, cube arrays, seamless filtering by direction) and [`Volume`] (3D
+//!   textures) hold the other kinds of texture in one buffer each, with
+//!   owning forms [`OwnedTextureArray`] and [`OwnedCubeTexture`].
 //! * [`reference`](mod@reference) is the executable spec every fast path is tested against.
 //!
 //! The behaviour contract, section by section (the docs cite it as "spec
@@ -46,7 +50,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`, the depth rows in `tests/depth_compare.rs`).
+//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`, the depth rows in `tests/depth_compare.rs`, the array, cube-map and 3D rows in `tests/texture_kinds.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|
@@ -85,6 +89,13 @@
 //! | a NaN reference depth (`*_compare`) | IEEE comparisons: passes only `NotEqual` and `Always`; results stay in `[0, 1]` |
 //! | a reference depth outside `[0, 1]` on a unorm depth format (`D16`) | clamped to `[0, 1]` first (Vulkan); float depth (`D32F`) compares it as given |
 //! | any of the sampling rows above with `Precision::Gpu8` | the same rule; results in `[0, 1]` and within 1/255 of the `f32` ones (the border clamped to `[0, 1]`) |
+//! | an array with 0 or more than `MAX_LAYERS` (2048) layers, a cube array of 0 or more than 341 cubes | `Error::LayerCount { layers, max }` (six layers a cube) |
+//! | cube-map faces that are not square | `Error::NotSquare { width, height }` |
+//! | a 3D texture with an axis of 0 or more than `MAX_VOLUME_DIMENSION` (2048) | `Error::VolumeSize { width, height, depth, max }`; `required_len` returns 0 |
+//! | an array's, cube map's or volume's storage or base too short | `Error::StorageTooShort` / `Error::BaseTooShort`, as for 2D |
+//! | a NaN or infinite layer coordinate | NaN: layer 0; `+inf` the last layer, `-inf` the first |
+//! | a NaN, infinite or zero cube direction | NaN components read as 0; infinite components as ±1 and the finite ones as 0; the zero direction reads the centre of +X (with derivatives: the coarsest level) |
+//! | NaN or infinite 3D coordinates | as in 2D, per axis: NaN reads as 0, infinities clamp to ±2^24 texels, then wrap |
 //!
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.

@@ -239,6 +239,23 @@ fn nan_zero_and_infinite_directions_have_defined_faces() {
     assert_eq!((c.face, c.s, c.t), (CubeFace::PositiveX, 0.5, 0.0));
 }
 
+#[test]
+fn the_zero_direction_reads_the_centre_of_positive_x_at_the_coarsest_level() {
+    let (storage, size) = random_cube::<Linear>(8, 13);
+    let cube = CubeTexture::<R32F, Linear>::from_levels(&storage, size, 1).unwrap();
+    for sampler in [Sampler::TRILINEAR, Sampler::anisotropic(8.0)] {
+        let coarsest = reference::sample_cube_lod(&sampler, &cube, [1.0, 0.0, 0.0], 1000.0);
+        for (ddx, ddy) in [([0.0; 3], [0.0; 3]), ([0.1, 0.0, 0.0], [0.0, 0.1, 0.0])] {
+            assert_eq!(sampler.sample_cube_grad(&cube, [0.0; 3], ddx, ddy), coarsest);
+            assert_eq!(reference::sample_cube_grad(&sampler, &cube, [0.0; 3], ddx, ddy), coarsest);
+        }
+        // Without derivatives: LOD 0 at +X's centre.
+        assert_eq!(sampler.sample_cube(&cube, [0.0; 3]), sampler.sample_cube(&cube, [1.0, 0.0, 0.0]));
+        let nan = sampler.sample_cube_grad(&cube, [f32::NAN; 3], [f32::NAN; 3], [f32::INFINITY; 3]);
+        assert!(nan.iter().all(|c| c.is_finite()));
+    }
+}
+
 /// A cube of `size x size` faces of random texels.
 fn random_cube<L: Layout>(size: u32, seed: u64) -> (Vec<R32F>, u32) {
     let base = random_layers(size, size, 6, seed, r32f);

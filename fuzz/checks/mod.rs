@@ -157,12 +157,110 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     }
 }
 
+/// Arrays, cube maps and volumes built from the same input: the layer
+/// count from `level`, the depth from `stride_delta`; every error is the one
+/// the rules give (computed here), and a built array's layers are the 2D
+/// chains of their images.
+fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
+    let (w, h) = if input.raw_sizes { (input.width, input.height) } else { (input.width % 40, input.height % 40) };
+    let size_ok = w > 0 && h > 0 && w <= MAX_DIMENSION && h <= MAX_DIMENSION;
+    let layers = if input.raw_sizes { u32::from(input.level) * 16 } else { u32::from(input.level % 5) };
+    let chain = size_ok.then(|| chain_len(w, h, tile));
+    let options = BuildOptions::default();
+    // Arrays.
+    let needed = chain.map(|c| c * layers as usize);
+    let storage_len = (needed.unwrap_or(16).min(STORAGE_CAP) as i64 + i64::from(input.storage_delta))
+        .clamp(0, STORAGE_CAP as i64) as usize;
+    let texels = (w as usize) * (h as usize) * (layers as usize);
+    let base_len = if size_ok && texels <= STORAGE_CAP {
+        (texels as i64 + i64::from(input.base_delta % 4)).max(0) as usize
+    } else {
+        0
+    };
+    let base: Vec<T> = texels_from(&input.texel_bytes, base_len);
+    let mut storage: Vec<T> = vec![T::zeroed(); storage_len];
+    let expected = if !size_ok {
+        expected_error(w, h, None, 0, None)
+    } else if layers == 0 || layers > MAX_LAYERS {
+        Some(Error::LayerCount { layers, max: MAX_LAYERS })
+    } else if storage_len < needed.unwrap_or(0) {
+        Some(Error::StorageTooShort { needed: needed.unwrap_or(0), got: storage_len })
+    } else if base_len < texels {
+        Some(Error::BaseTooShort { needed: texels, got: base_len })
+    } else {
+        None
+    };
+    let expected_len = if size_ok && (1..=MAX_LAYERS).contains(&layers) { needed.unwrap_or(0) } else { 0 };
+    assert_eq!(TextureArray::<T, L>::required_len(w, h, layers), expected_len, "array required_len");
+    match TextureArray::<T, L>::build(&base, w, h, layers, w as usize, &mut storage, options) {
+        Err(e) => assert_eq!(Some(e), expected, "array build"),
+        Ok(array) => {
+            assert_eq!(expected, None, "array build succeeded");
+            let per_layer = (w as usize) * (h as usize);
+            for k in 0..layers as usize {
+                let image = &base[k * per_layer..][..per_layer];
+                let mut alone = vec![T::zeroed(); chain.unwrap_or(0)];
+                let texture = Texture::<T, L>::build(image, w, h, w as usize, &mut alone, options).expect("valid");
+                let layer = array.layer(k as u32).expect("in range");
+                assert!(
+                    bytemuck::cast_slice::<T, u8>(layer.texels()) == bytemuck::cast_slice::<T, u8>(texture.texels())
+                );
+            }
+        }
+    }
+    // Cube maps of `layers` cubes of w x w faces: the size first, then the
+    // cube count, then the storage.
+    let cubes = layers;
+    let cube = CubeTexture::<T, L>::from_levels(&storage, w, cubes).map(|c| c.cubes());
+    let square_ok = w > 0 && w <= MAX_DIMENSION;
+    let wanted = if !square_ok {
+        expected_error(w, w, None, 0, None)
+    } else if cubes == 0 || cubes.saturating_mul(6) > MAX_LAYERS {
+        Some(Error::LayerCount { layers: cubes.saturating_mul(6), max: MAX_LAYERS })
+    } else {
+        let needed = chain_len(w, w, tile) * 6 * cubes as usize;
+        (storage_len < needed).then_some(Error::StorageTooShort { needed, got: storage_len })
+    };
+    assert_eq!(cube.err(), wanted, "cube from_levels");
+    let mut face_storage = vec![T::zeroed(); 64];
+    let faces = CubeTexture::<T, L>::build_faces(&base, w, h, 1, w as usize, &mut face_storage, options);
+    if w != h {
+        assert_eq!(faces.err(), Some(Error::NotSquare { width: w, height: h }), "non-square faces");
+    }
+    // Volumes: depth from stride_delta.
+    let d = if input.raw_sizes {
+        u32::from(input.stride_delta as u8) * 40
+    } else {
+        u32::from(input.stride_delta as u8 % 9)
+    };
+    let bad = |n: u32| n == 0 || n > MAX_VOLUME_DIMENSION;
+    let volume = Volume::<T, L>::from_levels(&storage, w, h, d).map(|v| v.depth());
+    if bad(w) || bad(h) || bad(d) {
+        assert_eq!(volume, Err(Error::VolumeSize { width: w, height: h, depth: d, max: MAX_VOLUME_DIMENSION }));
+        assert_eq!(Volume::<T, L>::required_len(w, h, d), 0);
+    } else {
+        let needed = Volume::<T, L>::required_len(w, h, d);
+        assert!(needed >= (w as usize) * (h as usize) * (d as usize), "a volume holds at least its base");
+        assert_eq!(volume.err(), (storage_len < needed).then_some(Error::StorageTooShort { needed, got: storage_len }));
+    }
+}
+
 /// Edge of the default layout's tiles.
 const TILE: u64 = 1 << <Tiled as Layout>::TILE_LOG2;
 
 /// Fuzz target `construction`.
 pub fn check_construction(data: &[u8]) {
     let Ok(input) = ConstructionInput::arbitrary(&mut Unstructured::new(data)) else { return };
+    // Format bit 3 picks the other kinds of texture (two formats, both layouts).
+    if input.format & 8 != 0 {
+        match (input.format & 1, input.tiled) {
+            (0, true) => construct_kinds::<Rgba8, Tiled>(&input, TILE),
+            (0, false) => construct_kinds::<Rgba8, Linear>(&input, 1),
+            (_, true) => construct_kinds::<R32F, Tiled>(&input, TILE),
+            (_, false) => construct_kinds::<R32F, Linear>(&input, 1),
+        }
+        return;
+    }
     match (input.format % 5, input.tiled) {
         (0, true) => construct::<Rgba8, Tiled>(&input, TILE),
         (1, true) => construct::<Rgba8Srgb, Tiled>(&input, TILE),
