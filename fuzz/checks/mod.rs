@@ -171,7 +171,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     let needed = chain.map(|c| c * layers as usize);
     let storage_len = (needed.unwrap_or(16).min(STORAGE_CAP) as i64 + i64::from(input.storage_delta))
         .clamp(0, STORAGE_CAP as i64) as usize;
-    let texels = (w as usize) * (h as usize) * (layers as usize);
+    let texels = (w as usize).saturating_mul(h as usize).saturating_mul(layers as usize);
     let base_len = if size_ok && texels <= STORAGE_CAP {
         (texels as i64 + i64::from(input.base_delta % 4)).max(0) as usize
     } else {
@@ -240,7 +240,10 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         assert_eq!(Volume::<T, L>::required_len(w, h, d), 0);
     } else {
         let needed = Volume::<T, L>::required_len(w, h, d);
-        assert!(needed >= (w as usize) * (h as usize) * (d as usize), "a volume holds at least its base");
+        assert!(
+            needed >= (w as usize).saturating_mul(h as usize).saturating_mul(d as usize),
+            "a volume holds its base"
+        );
         assert_eq!(volume.err(), (storage_len < needed).then_some(Error::StorageTooShort { needed, got: storage_len }));
     }
 }
