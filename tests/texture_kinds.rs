@@ -147,6 +147,37 @@ fn array_batches_equal_the_reference_on_the_selected_layer() {
 }
 
 #[test]
+fn a_constant_array_reads_its_constant_and_layouts_agree() {
+    let texel = Rgba8([30, 60, 90, 255]);
+    let expected = texel.to_linear();
+    let constant = vec![texel; TextureArray::<Rgba8>::required_len(6, 5, 3)];
+    let array = TextureArray::<Rgba8>::from_levels(&constant, 6, 5, 3).unwrap();
+    let base = random_layers(6, 5, 3, 19, rgba8);
+    let mut tiled_storage = vec![Rgba8::default(); TextureArray::<Rgba8, Tiled>::required_len(6, 5, 3)];
+    let mut linear_storage = vec![Rgba8::default(); TextureArray::<Rgba8, Linear>::required_len(6, 5, 3)];
+    let tiled =
+        TextureArray::<Rgba8, Tiled>::build(&base, 6, 5, 3, 6, &mut tiled_storage, BuildOptions::default()).unwrap();
+    let linear =
+        TextureArray::<Rgba8, Linear>::build(&base, 6, 5, 3, 6, &mut linear_storage, BuildOptions::default()).unwrap();
+    let mut rng = SplitMix(29);
+    let n = 257;
+    let uv: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]).collect();
+    let layers: Vec<f32> = (0..n).map(|k| if k % 9 == 0 { f32::NAN } else { rng.unit() * 4.0 - 0.5 }).collect();
+    let ddx: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.5, rng.unit() * 0.1]).collect();
+    let ddy: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.1, rng.unit() * 0.5]).collect();
+    let (mut a, mut b) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
+    for sampler in [Sampler::NEAREST, Sampler::TRILINEAR, Sampler::anisotropic(16.0)] {
+        sampler.sample_array_grad_batch(&array, &uv, &layers, &ddx, &ddy, &mut a).unwrap();
+        for value in &a {
+            assert_close(*value, expected, 1e-6, "constant array");
+        }
+        sampler.sample_array_grad_batch(&tiled, &uv, &layers, &ddx, &ddy, &mut a).unwrap();
+        sampler.sample_array_grad_batch(&linear, &uv, &layers, &ddx, &ddy, &mut b).unwrap();
+        assert_eq!(a, b, "array Tiled == Linear");
+    }
+}
+
+#[test]
 fn array_bad_input_is_a_typed_error() {
     let mut storage = vec![R8(0); 4096];
     let build = |layers, storage: &mut [R8], base: &[R8]| {
