@@ -8,7 +8,7 @@ use crate::build::BuildOptions;
 use crate::error::Error;
 use crate::layout::{Geometry, Layout, Tiled};
 use crate::texel::Texel;
-use crate::texture::{Chain, Texture, check_base, summary};
+use crate::texture::{Chain, Texture, check_stacked_base, summary};
 
 /// The most layers an array holds (Vulkan's `maxImageArrayLayers` minimum).
 pub const MAX_LAYERS: u32 = 2048;
@@ -114,26 +114,11 @@ impl<T: Texel, L: Layout> ArrayShape<T, L> {
         self.chain.required_len()
     }
 
-    /// The stacked base images (layer `k`'s rows at `k * stride * height`,
-    /// rows `stride` apart) checked: the stride, then the whole length.
-    /// Returns how far apart the layers' images are.
+    /// The stacked base images checked ([`check_stacked_base`]); returns
+    /// how far apart the layers' images are.
     pub(crate) fn check_base(&self, base: &[T], stride: usize) -> Result<usize, Error> {
-        let level0 = *self.chain.geometry().level_clamped(0);
-        let (width, height) = (level0.width, level0.height);
-        check_base(base, width, height, stride).or_else(|e| match e {
-            Error::BaseTooShort { .. } => Ok(()),
-            other => Err(other),
-        })?;
-        let layer_base = stride.checked_mul(height as usize).ok_or(Error::SizeOverflow { width, height })?;
-        // stride * (height - 1) + width <= layer_base: no overflow there.
-        let needed = layer_base
-            .checked_mul(self.layers as usize - 1)
-            .and_then(|first| first.checked_add(stride * (height as usize - 1) + width as usize))
-            .unwrap_or(usize::MAX);
-        if base.len() < needed {
-            return Err(Error::BaseTooShort { needed, got: base.len() });
-        }
-        Ok(layer_base)
+        let level0 = self.chain.geometry().level_clamped(0);
+        check_stacked_base(base, level0.width, level0.height, self.layers, stride)
     }
 
     /// Check the storage and the base, then build every layer.

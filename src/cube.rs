@@ -116,10 +116,19 @@ pub(crate) fn face_coords<F: LodFloat>(direction: [F; 3]) -> [F; 4] {
     let axis = F::select(x_major, zero, F::select(y_major, one, F::splat(2.0)));
     let face = axis + axis + F::select(negative, one, zero);
     let ma = abs(major_value);
-    // Vulkan's table: (sc, tc) per face.
-    let neg = |c: F| zero - c;
-    let sc = F::select(x_major, F::select(negative, z, neg(z)), F::select(y_major, x, F::select(negative, neg(x), x)));
-    let tc = F::select(x_major, neg(y), F::select(y_major, F::select(negative, neg(z), z), neg(y)));
+    // (sc, tc) by the face's row of Vulkan's table: one select per face.
+    let (r, minus_r) = ([x, y, z], [zero - x, zero - y, zero - z]);
+    let signed = |(axis, sign): (usize, f32)| if sign > 0.0 { r[axis] } else { minus_r[axis] };
+    // The +axis and -axis rows of each major axis, chosen by sign, then by
+    // axis (z's where neither x nor y is major).
+    let by_sign = |axis: usize, pick: fn(&FaceAxes) -> (usize, f32)| {
+        let (plus, minus) = (&FACE_AXES[2 * axis], &FACE_AXES[2 * axis + 1]);
+        F::select(negative, signed(pick(minus)), signed(pick(plus)))
+    };
+    let by_axis = |pick: fn(&FaceAxes) -> (usize, f32)| {
+        F::select(x_major, by_sign(0, pick), F::select(y_major, by_sign(1, pick), by_sign(2, pick)))
+    };
+    let (sc, tc) = (by_axis(|axes| axes.s), by_axis(|axes| axes.t));
     let degenerate = ma.eq(zero);
     let safe_ma = F::select(degenerate, one, ma);
     let half = F::splat(0.5);

@@ -242,11 +242,8 @@ impl Sampler {
     ) -> Result<(), Error> {
         let face_sampler = self.on_face();
         let mut run = FaceRun::default();
-        // One LOD for the whole batch: one interior for it.
-        let uniform = match lods {
-            CubeLods::Uniform(lod) => Some(Interior::new(self, cube.geometry(), self.clamp_lambda(lod))),
-            _ => None,
-        };
+        // One interior per distinct lambda (one for a batch at one LOD;
+        // LODs repeat along a row).
         let mut last_interior: Option<(u32, Interior)> = None;
         for (chunk, group) in directions.chunks(4).enumerate() {
             // Face selection four at a time (the last chunk padded).
@@ -255,28 +252,21 @@ impl Sampler {
             let coords4 = cube_coords4(padded);
             for (j, (&direction, &coords)) in group.iter().zip(&coords4).enumerate() {
                 let k = chunk * 4 + j;
-                let (inside, lod, derivatives) = match (lods, uniform) {
-                    (CubeLods::Uniform(lod), Some(interior)) => {
-                        (interior.holds(coords.s, coords.t, [0.0; 2]), lod, None)
+                let lod = lods.lod(k);
+                let (inside, derivatives) = match lods {
+                    CubeLods::Derivatives(ddx, ddy) => {
+                        let face_ddx = cube_derivative(direction, &coords, ddx[k]);
+                        let face_ddy = cube_derivative(direction, &coords, ddy[k]);
+                        (self.grad_inside_face(cube, &coords, face_ddx, face_ddy), Some((face_ddx, face_ddy)))
                     }
-                    (CubeLods::PerSample(_), _) | (CubeLods::Uniform(_), None) => {
-                        let lod = match lods {
-                            CubeLods::PerSample(lod) => lod[k],
-                            _ => 0.0,
-                        };
+                    _ => {
                         let lambda = self.clamp_lambda(lod);
-                        // One interior per distinct lambda (LODs repeat along a row).
                         let interior = match last_interior {
                             Some((bits, interior)) if bits == lambda.to_bits() => interior,
                             _ => Interior::new(self, cube.geometry(), lambda),
                         };
                         last_interior = Some((lambda.to_bits(), interior));
-                        (interior.holds(coords.s, coords.t, [0.0; 2]), lod, None)
-                    }
-                    (CubeLods::Derivatives(ddx, ddy), _) => {
-                        let face_ddx = cube_derivative(direction, &coords, ddx[k]);
-                        let face_ddy = cube_derivative(direction, &coords, ddy[k]);
-                        (self.grad_inside_face(cube, &coords, face_ddx, face_ddy), 0.0, Some((face_ddx, face_ddy)))
+                        (interior.holds(coords.s, coords.t, [0.0; 2]), None)
                     }
                 };
                 if !inside {
@@ -310,6 +300,18 @@ enum CubeLods<'a> {
     PerSample(&'a [f32]),
     /// Direction derivatives per sample.
     Derivatives(&'a [[f32; 3]], &'a [[f32; 3]]),
+}
+
+impl CubeLods<'_> {
+    /// Sample `k`'s explicit LOD (0 with derivatives, where it is unused).
+    #[inline]
+    fn lod(&self, k: usize) -> f32 {
+        match *self {
+            CubeLods::Uniform(lod) => lod,
+            CubeLods::PerSample(lods) => lods.get(k).copied().unwrap_or(0.0),
+            CubeLods::Derivatives(..) => 0.0,
+        }
+    }
 }
 
 /// Samples on one face waiting for the 2D batch kernels.

@@ -35,16 +35,40 @@ impl<T: Texel, L: Layout> Copy for Texture<'_, T, L> {}
 
 /// Check a row-major base image: stride, and that every row is there.
 pub(crate) fn check_base<T>(base: &[T], width: u32, height: u32, stride: usize) -> Result<(), Error> {
+    check_stacked_base(base, width, height, 1, stride).map(|_| ())
+}
+
+/// Check `count` row-major images stacked in `base` (image `k`'s rows at
+/// `k * stride * height`, rows `stride` texels apart; the layers of an
+/// array, the faces of a cube map, the slices of a volume): the stride,
+/// then that every row of every image is there. Returns the images'
+/// spacing, `stride * height` (`usize::MAX` for one image whose spacing
+/// would overflow: it is never used).
+pub(crate) fn check_stacked_base<T>(
+    base: &[T],
+    width: u32,
+    height: u32,
+    count: u32,
+    stride: usize,
+) -> Result<usize, Error> {
     let width_texels = width as usize;
     if stride < width_texels {
         return Err(Error::StrideTooSmall { stride, width });
     }
-    let needed =
-        stride.checked_mul(height as usize - 1).and_then(|rows| rows.checked_add(width_texels)).unwrap_or(usize::MAX);
+    let spacing = stride.checked_mul(height as usize);
+    let before_last = match count {
+        0 | 1 => Some(0),
+        _ => spacing.and_then(|spacing| spacing.checked_mul(count as usize - 1)),
+    };
+    let needed = stride
+        .checked_mul(height as usize - 1)
+        .and_then(|rows| rows.checked_add(width_texels))
+        .and_then(|last| last.checked_add(before_last?))
+        .unwrap_or(usize::MAX);
     if base.len() < needed {
         return Err(Error::BaseTooShort { needed, got: base.len() });
     }
-    Ok(())
+    Ok(spacing.unwrap_or(usize::MAX))
 }
 
 impl<T: Texel, L: Layout> core::fmt::Debug for Texture<'_, T, L> {

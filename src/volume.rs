@@ -9,6 +9,7 @@ use crate::build::BuildOptions;
 use crate::error::Error;
 use crate::layout::{Layout, Level, Tiled, level_storage};
 use crate::texel::Texel;
+use crate::texture::check_stacked_base;
 use core::marker::PhantomData;
 
 /// The largest width, height or depth of a 3D texture (Vulkan's
@@ -232,22 +233,6 @@ impl<T: Texel, L: Layout> core::fmt::Debug for Volume<'_, T, L> {
     }
 }
 
-/// The base of a volume checked: rows `stride` apart, slices `stride * height`.
-fn check_volume_base<T>(base: &[T], width: u32, height: u32, depth: u32, stride: usize) -> Result<(), Error> {
-    if stride < width as usize {
-        return Err(Error::StrideTooSmall { stride, width });
-    }
-    let needed = stride
-        .checked_mul(height as usize)
-        .and_then(|slice| slice.checked_mul(depth as usize - 1))
-        .and_then(|before| before.checked_add(stride * (height as usize - 1) + width as usize))
-        .unwrap_or(usize::MAX);
-    if base.len() < needed {
-        return Err(Error::BaseTooShort { needed, got: base.len() });
-    }
-    Ok(())
-}
-
 impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// Texels a `width x height x depth` volume chain needs (0 for a size
     /// the crate rejects).
@@ -293,9 +278,8 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
         options: BuildOptions,
     ) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, depth, storage.len())?;
-        check_volume_base(base, width, height, depth, stride)?;
+        let slice = check_stacked_base(base, width, height, depth, stride)?;
         let level0 = geometry.level_clamped(0);
-        let slice = stride * height as usize;
         for z in 0..depth {
             for y in 0..height {
                 for x in 0..width {

@@ -1,7 +1,9 @@
 //! 3D textures, four samples at a time (spec section 16): each lane's level
-//! choice, then per level the two depth slices around `w` filtered by the
-//! 2D lane kernels (one [`bilinear4`] or [`nearest4`] per slice, each lane
-//! on its own slice through [`LaneLevels`]) and blended along `w`.
+//! choice, then per level the two depth slices around `w` read by the 2D
+//! lane code (one bilinear footprint, [`footprint4`], blended on both
+//! slices by [`blend_footprint4`]; or [`nearest4`] on one), each lane on its
+//! own slice through [`LaneLevels`] unless all four share one, and blended
+//! along `w`.
 
 use super::lanes::{Axis4, LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use super::store4;
@@ -28,8 +30,12 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
 ) {
     let Some(last) = uvw.len().checked_sub(1) else { return };
-    let border_w = (sampler.wrap_w() == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler));
-    let bounds = Bounds::with_border::<T>(sampler, border_w.is_some() || border_of::<T>(sampler).is_some());
+    // Which axes can read the border colour, decided once for the batch.
+    let borders = Borders {
+        uv: border_of::<T>(sampler),
+        w: (sampler.wrap_w() == Wrap::ClampToBorder).then(|| raw_border::<T>(sampler)),
+    };
+    let bounds = Bounds::with_border::<T>(sampler, borders.uv.is_some() || borders.w.is_some());
     let levels = volume.level_count();
     // The lanes' level parameters, kept while the level choice repeats
     // (always, for one LOD): the first levels and the next ones.
@@ -57,10 +63,10 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
             }
         });
         let first = LevelsOf4::cached(&mut first_levels, volume, choices.map(|c| c.level));
-        let first = first.filter(sampler, volume, &choices, uvw4, border_w);
+        let first = first.filter(sampler, volume, &choices, uvw4, borders);
         let raw = if choices.iter().any(|c| c.next_weight > 0.0) {
             let second = LevelsOf4::cached(&mut next_levels, volume, choices.map(|c| c.level + 1));
-            let second = second.filter(sampler, volume, &choices, uvw4, border_w);
+            let second = second.filter(sampler, volume, &choices, uvw4, borders);
             let weights = f32x4::from(choices.map(|c| c.next_weight));
             // A lane that blends nothing does not read the next level (its
             // texels could be non-finite: spec section 8, item 11).
@@ -71,6 +77,14 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
         };
         store4(results, cast(finish4::<T>(raw, bounds)));
     }
+}
+
+/// The border colour in raw units where the `u`/`v` wraps, or the `w`
+/// wrap, can read it.
+#[derive(Clone, Copy)]
+struct Borders {
+    uv: Option<f32x4>,
+    w: Option<f32x4>,
 }
 
 /// The levels four lanes read: their sizes and slice layouts.
@@ -111,11 +125,10 @@ impl LevelsOf4 {
         volume: &Volume<'_, T, L>,
         choices: &[LevelChoice; 4],
         [u, v, w]: [f32x4; 3],
-        border_w: Option<f32x4>,
+        borders: Borders,
     ) -> Raw4 {
         let depth = &self.depth;
-        let lanes =
-            Lanes { sampler, texels: volume.texels(), infos: &self.infos, slices: &self.slices, u, v, border_w };
+        let lanes = Lanes { sampler, texels: volume.texels(), infos: &self.infos, slices: &self.slices, u, v, borders };
         let nearest = choices.map(|c| c.filter == Filter::Nearest);
         let nearest_taps = || wrap4(sampler.wrap_w(), slice_tap(sampler, w, depth, 0.0).0, depth);
         if nearest.iter().all(|&n| n) {
@@ -153,7 +166,7 @@ struct Lanes<'s, T> {
     slices: &'s LevelLanes,
     u: f32x4,
     v: f32x4,
-    border_w: Option<f32x4>,
+    borders: Borders,
 }
 
 impl<T: Texel> Lanes<'_, T> {
@@ -170,7 +183,7 @@ impl<T: Texel> Lanes<'_, T> {
     /// The border colour in the lanes whose slice is outside the volume.
     #[inline(always)]
     fn outside(&self, raw: Raw4, z: &Wrapped) -> Raw4 {
-        match self.border_w {
+        match self.borders.w {
             Some(border) => {
                 let outside: f32x4 = cast(z.outside);
                 let colour = border.to_array();
@@ -182,7 +195,7 @@ impl<T: Texel> Lanes<'_, T> {
 
     fn nearest<L: Layout>(&self, z: Wrapped) -> Raw4 {
         let source = self.slice(&z);
-        let raw = match border_of::<T>(self.sampler) {
+        let raw = match self.borders.uv {
             Some(border) => nearest4::<T, L, true>(self.sampler, &source, self.slices, self.u, self.v, Some(border)),
             None => nearest4::<T, L, false>(self.sampler, &source, self.slices, self.u, self.v, None),
         };
@@ -205,7 +218,7 @@ impl<T: Texel> Lanes<'_, T> {
 
     #[inline(always)]
     fn blend(&self, source: &impl Source<T>, footprint: &Footprint4) -> Raw4 {
-        match border_of::<T>(self.sampler) {
+        match self.borders.uv {
             Some(border) => blend_footprint4::<T, true>(source, footprint, Some(border)),
             None => blend_footprint4::<T, false>(source, footprint, None),
         }
