@@ -102,7 +102,7 @@ pub(crate) struct ArrayShape<T: Texel, L: Layout> {
 
 impl<T: Texel, L: Layout> ArrayShape<T, L> {
     pub(crate) fn new(width: u32, height: u32, layers: u32) -> Result<Self, Error> {
-        let chain = Chain::<T, L>::new(width, height)?;
+        let chain = Chain::<T, L>::new_with_layout(width, height)?;
         check_layers(layers)?;
         let len = array_len(chain.required_len(), layers, width, height)?;
         Ok(ArrayShape { chain, layers, len })
@@ -158,6 +158,62 @@ impl<T: Texel, L: Layout> ArrayShape<T, L> {
     }
 }
 
+impl<'a, T: Texel> TextureArray<'a, T> {
+    /// [`TextureArray::build_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, TextureArray, Tiled};
+    /// let layers = [R8(10), R8(10), R8(10), R8(10), R8(90), R8(90), R8(90), R8(90)]; // two 2x2
+    /// let mut storage = vec![R8(0); 2 * Tiled::required_len(2, 2)]; // two layers' chains
+    /// let array = TextureArray::build(&layers, 2, 2, 2, 2, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(array.layer(1).unwrap().texel(1, 0, 0), Some(R8(90)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn build(
+        base: &[T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_with_layout(base, width, height, layers, stride, storage, options)
+    }
+
+    /// [`TextureArray::generate_in_place_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, TextureArray, Tiled};
+    /// let mut storage = vec![R8(50); 3 * Tiled::required_len(2, 2)];
+    /// let array = TextureArray::generate_in_place(&mut storage, 2, 2, 3, BuildOptions::default())?;
+    /// assert_eq!(array.layer(2).unwrap().texel(1, 0, 0), Some(R8(50)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn generate_in_place(
+        storage: &'a mut [T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::generate_in_place_with_layout(storage, width, height, layers, options)
+    }
+
+    /// [`TextureArray::from_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, TextureArray};
+    /// let texels = [R8(10), R8(20)]; // two 1x1 layers
+    /// let array = TextureArray::from_levels(&texels, 1, 1, 2)?;
+    /// assert_eq!(array.layer(1).unwrap().texel(0, 0, 0), Some(R8(20)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_levels(storage: &'a [T], width: u32, height: u32, layers: u32) -> Result<Self, Error> {
+        Self::from_levels_with_layout(storage, width, height, layers)
+    }
+}
+
 impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// Texels an array of `layers` `width x height` chains needs (0 for a
     /// size or layer count the crate rejects).
@@ -179,7 +235,8 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     }
 
     /// Lay `layers` row-major base images into `storage` and generate every
-    /// level of every layer. Layer `k`'s image starts at texel
+    /// level of every layer, in layout `L` ([`TextureArray::build`] in the
+    /// default layout). Layer `k`'s image starts at texel
     /// `k * stride * height` of `base` (the images stacked), rows `stride`
     /// texels apart.
     ///
@@ -189,7 +246,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// let none = TextureArray::<R8>::build(&[], 2, 2, 0, 2, &mut storage, BuildOptions::default());
     /// assert!(matches!(none, Err(Error::LayerCount { layers: 0, .. })));
     /// ```
-    pub fn build(
+    pub fn build_with_layout(
         base: &[T],
         width: u32,
         height: u32,
@@ -206,7 +263,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// Generate levels 1 and below of every layer from the level 0 the
     /// caller wrote into each layer's chain (layer `k` at texel
     /// `k * layer_len()`, indices as [`Chain::texel_index`] gives them).
-    pub fn generate_in_place(
+    pub fn generate_in_place_with_layout(
         storage: &'a mut [T],
         width: u32,
         height: u32,
@@ -223,11 +280,11 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// ```
     /// use mipfilter::{R8, TextureArray, Linear};
     /// let texels = [R8(10), R8(20)]; // two 1x1 layers
-    /// let array = TextureArray::<R8, Linear>::from_levels(&texels, 1, 1, 2)?;
+    /// let array = TextureArray::<R8, Linear>::from_levels_with_layout(&texels, 1, 1, 2)?;
     /// assert_eq!(array.layer(1).unwrap().texel(0, 0, 0), Some(R8(20)));
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
-    pub fn from_levels(storage: &'a [T], width: u32, height: u32, layers: u32) -> Result<Self, Error> {
+    pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32, layers: u32) -> Result<Self, Error> {
         let shape = ArrayShape::<T, L>::new(width, height, layers)?;
         shape.check_storage(storage.len())?;
         Ok(shape.view(storage))
@@ -286,7 +343,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     ///
     /// ```
     /// # use mipfilter::{R8, TextureArray, Linear};
-    /// # let array = TextureArray::<R8, Linear>::from_levels(&[R8(1), R8(2)], 1, 1, 2).unwrap();
+    /// # let array = TextureArray::<R8, Linear>::from_levels_with_layout(&[R8(1), R8(2)], 1, 1, 2).unwrap();
     /// assert!(array.layer(2).is_none());
     /// ```
     #[inline]
@@ -300,7 +357,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     ///
     /// ```
     /// # use mipfilter::{R8, TextureArray, Linear};
-    /// # let array = TextureArray::<R8, Linear>::from_levels(&[R8(1), R8(2)], 1, 1, 2).unwrap();
+    /// # let array = TextureArray::<R8, Linear>::from_levels_with_layout(&[R8(1), R8(2)], 1, 1, 2).unwrap();
     /// assert_eq!(array.layer_at(0.5).texel(0, 0, 0), Some(R8(1))); // 0.5 rounds to 0
     /// assert_eq!(array.layer_at(9.0).texel(0, 0, 0), Some(R8(2)));
     /// ```

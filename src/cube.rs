@@ -309,6 +309,62 @@ pub(crate) fn cube_shape<T: Texel, L: Layout>(width: u32, height: u32, cubes: u3
     ArrayShape::new(width, height, cubes.saturating_mul(6))
 }
 
+impl<'a, T: Texel> CubeTexture<'a, T> {
+    /// [`CubeTexture::build_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, CubeTexture, R8, Sampler, Tiled};
+    /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect(); // six 2x2 faces
+    /// let mut storage = vec![R8(0); 6 * Tiled::required_len(2, 2)]; // six faces' chains
+    /// let cube = CubeTexture::build(&faces, 2, 1, 2, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(Sampler::NEAREST.sample_cube(&cube, [0.0, -1.0, 0.0])[0], 120.0 / 255.0);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn build(
+        base: &[T],
+        size: u32,
+        cubes: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_with_layout(base, size, cubes, stride, storage, options)
+    }
+
+    /// [`CubeTexture::build_faces_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, CubeTexture, Error, R8};
+    /// let mut storage = vec![R8(0); 256];
+    /// let bad = CubeTexture::build_faces(&[R8(0); 48], 4, 2, 1, 4, &mut storage, BuildOptions::default());
+    /// assert!(matches!(bad, Err(Error::NotSquare { width: 4, height: 2 })));
+    /// ```
+    pub fn build_faces(
+        base: &[T],
+        width: u32,
+        height: u32,
+        cubes: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_faces_with_layout(base, width, height, cubes, stride, storage, options)
+    }
+
+    /// [`CubeTexture::from_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{CubeFace, CubeTexture, R8};
+    /// let texels: Vec<R8> = (0..6).map(R8).collect(); // one cube of 1x1 faces
+    /// let cube = CubeTexture::from_levels(&texels, 1, 1)?;
+    /// assert_eq!(cube.face(0, CubeFace::NegativeZ).unwrap().texel(0, 0, 0), Some(R8(5)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_levels(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
+        Self::from_levels_with_layout(storage, size, cubes)
+    }
+}
+
 impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// Texels `cubes` cubes of `size x size` faces need (0 for a size or
     /// count the crate rejects: more than `MAX_LAYERS / 6` cubes).
@@ -337,7 +393,7 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// let bad = CubeTexture::<R8>::build(&[R8(0); 24], 2, 1, 2, &mut short, BuildOptions::default());
     /// assert!(matches!(bad, Err(Error::StorageTooShort { got: 8, .. })));
     /// ```
-    pub fn build(
+    pub fn build_with_layout(
         base: &[T],
         size: u32,
         cubes: u32,
@@ -345,10 +401,10 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
         storage: &'a mut [T],
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        Self::build_faces(base, size, size, cubes, stride, storage, options)
+        Self::build_faces_with_layout(base, size, size, cubes, stride, storage, options)
     }
 
-    /// [`CubeTexture::build`] from faces of `width x height`: an
+    /// [`CubeTexture::build_with_layout`] from faces of `width x height`: an
     /// `Error::NotSquare` unless they are square (for callers holding
     /// images of unchecked sizes).
     ///
@@ -358,7 +414,7 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// let bad = CubeTexture::<R8>::build_faces(&[R8(0); 48], 4, 2, 1, 4, &mut storage, BuildOptions::default());
     /// assert!(matches!(bad, Err(Error::NotSquare { width: 4, height: 2 })));
     /// ```
-    pub fn build_faces(
+    pub fn build_faces_with_layout(
         base: &[T],
         width: u32,
         height: u32,
@@ -372,8 +428,8 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
         Ok(CubeTexture { array: shape.view(storage) })
     }
 
-    /// Wrap a buffer that already holds every level of every face.
-    pub fn from_levels(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
+    /// Wrap a buffer that already holds every level of every face, in layout `L`.
+    pub fn from_levels_with_layout(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
         let shape = cube_shape::<T, L>(size, size, cubes)?;
         shape.check_storage(storage.len())?;
         Ok(CubeTexture { array: shape.view(storage) })
@@ -425,7 +481,7 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// ```
     /// # use mipfilter::{CubeFace, CubeTexture, R8, Linear};
     /// let texels: Vec<R8> = (0..6).map(R8).collect(); // one cube of 1x1 faces
-    /// let cube = CubeTexture::<R8, Linear>::from_levels(&texels, 1, 1).unwrap();
+    /// let cube = CubeTexture::<R8, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
     /// assert_eq!(cube.face(0, CubeFace::PositiveZ).unwrap().texel(0, 0, 0), Some(R8(4)));
     /// ```
     #[inline]
@@ -440,7 +496,7 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// ```
     /// # use mipfilter::{CubeFace, CubeTexture, R8, Linear};
     /// let texels: Vec<R8> = (0..12).map(R8).collect(); // two cubes of 1x1 faces
-    /// let cubes = CubeTexture::<R8, Linear>::from_levels(&texels, 1, 2).unwrap();
+    /// let cubes = CubeTexture::<R8, Linear>::from_levels_with_layout(&texels, 1, 2).unwrap();
     /// assert_eq!(cubes.cube_at(0.9).face(0, CubeFace::PositiveX).unwrap().texel(0, 0, 0), Some(R8(6)));
     /// ```
     #[must_use]

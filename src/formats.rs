@@ -107,17 +107,6 @@ macro_rules! packed_unorm {
                 }
                 divisor
             };
-            const RAW_SCALE: [f32; 4] = {
-                let mut scale = [1.0; 4];
-                let mut c = 0;
-                while c < 4 {
-                    if let Some(field) = Self::FIELDS[c] {
-                        scale[c] = 1.0 / field.max() as f32;
-                    }
-                    c += 1;
-                }
-                scale
-            };
             #[inline]
             fn to_linear(self) -> [f32; 4] {
                 let word = self.word();

@@ -11,9 +11,9 @@ use crate::texel::{R8, Rgba8, Rgba8Srgb, Rgba32F};
 use image::{GrayImage, ImageBuffer, Rgba32FImage, RgbaImage};
 
 macro_rules! image_conversions {
-    ($texel:ty, $image:ty, $from:ident, $subpixel:ty, $what:literal) => {
-        impl<L: Layout> OwnedTexture<$texel, L> {
-            #[doc = concat!("Build from an `", stringify!($image), "`, its pixels read as ", $what, ".")]
+    ($texel:ty, $image:ty, $from:ident, $from_with_layout:ident, $subpixel:ty, $what:literal) => {
+        impl OwnedTexture<$texel> {
+            #[doc = concat!("Build from an `", stringify!($image), "`, its pixels read as ", $what, ", in the default layout ([`Tiled`](crate::Tiled)).")]
             ///
             /// ```
             /// # use mipfilter::*;
@@ -24,6 +24,20 @@ macro_rules! image_conversions {
             /// assert_eq!(level1.dimensions(), (2, 1));
             /// ```
             pub fn $from(image: &$image, options: BuildOptions) -> Result<Self, Error> {
+                Self::$from_with_layout(image, options)
+            }
+        }
+
+        impl<L: Layout> OwnedTexture<$texel, L> {
+            #[doc = concat!("Build from an `", stringify!($image), "`, its pixels read as ", $what, ", in layout `L`.")]
+            ///
+            /// ```
+            /// # use mipfilter::*;
+            #[doc = concat!("let image = image::", stringify!($image), "::new(4, 2);")]
+            #[doc = concat!("let texture = OwnedTexture::<", stringify!($texel), ", Linear>::", stringify!($from_with_layout), "(&image, BuildOptions::default()).unwrap();")]
+            /// assert_eq!(texture.level_count(), 3);
+            /// ```
+            pub fn $from_with_layout(image: &$image, options: BuildOptions) -> Result<Self, Error> {
                 let (width, height) = image.dimensions();
                 // The buffer may be longer than its pixels; take exactly those.
                 let needed = width as usize * height as usize;
@@ -32,7 +46,7 @@ macro_rules! image_conversions {
                 let pixels = raw.get(..needed * channels).unwrap_or(raw);
                 let base: &[$texel] = bytemuck::try_cast_slice(pixels)
                     .map_err(|_| Error::BaseTooShort { needed, got: pixels.len() / channels })?;
-                OwnedTexture::new(base, width, height, width as usize, options)
+                OwnedTexture::new_with_layout(base, width, height, width as usize, options)
             }
 
             /// Level `level` as an image buffer of the same kind.
@@ -66,7 +80,14 @@ impl ImageTexture for Rgba32FImage {
 
 use alloc::vec::Vec;
 
-image_conversions!(Rgba8, RgbaImage, from_rgba_image, u8, "linear 8-bit RGBA");
-image_conversions!(Rgba8Srgb, RgbaImage, from_rgba_image, u8, "sRGB-encoded colour with linear alpha");
-image_conversions!(R8, GrayImage, from_gray_image, u8, "linear 8-bit grey");
-image_conversions!(Rgba32F, Rgba32FImage, from_rgba32f_image, f32, "linear float RGBA");
+image_conversions!(Rgba8, RgbaImage, from_rgba_image, from_rgba_image_with_layout, u8, "linear 8-bit RGBA");
+image_conversions!(
+    Rgba8Srgb,
+    RgbaImage,
+    from_rgba_image,
+    from_rgba_image_with_layout,
+    u8,
+    "sRGB-encoded colour with linear alpha"
+);
+image_conversions!(R8, GrayImage, from_gray_image, from_gray_image_with_layout, u8, "linear 8-bit grey");
+image_conversions!(Rgba32F, Rgba32FImage, from_rgba32f_image, from_rgba32f_image_with_layout, f32, "linear float RGBA");

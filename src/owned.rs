@@ -57,10 +57,26 @@ impl<T: Texel, L: Layout> AsTexture for OwnedTexture<T, L> {
     }
 }
 
+impl<T: Texel> OwnedTexture<T> {
+    /// [`OwnedTexture::new_with_layout`] in the default layout, [`Tiled`]:
+    /// the texel type comes from `base`, so nothing needs annotating.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, OwnedTexture, Rgba8Srgb, Sampler};
+    /// let pixels = vec![Rgba8Srgb([255, 255, 255, 255]); 64 * 64];
+    /// let texture = OwnedTexture::new(&pixels, 64, 64, 64, BuildOptions::default())?;
+    /// assert_eq!(Sampler::TRILINEAR.sample(&texture, 0.5, 0.5), [1.0; 4]);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn new(base: &[T], width: u32, height: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
+        Self::new_with_layout(base, width, height, stride, options)
+    }
+}
+
 impl<T: Texel, L: Layout> OwnedTexture<T, L> {
     /// Build from a row-major `width x height` base (rows `stride` texels
-    /// apart): allocate the storage, lay level 0 out and generate every
-    /// level. Sizes are checked before anything is allocated, and an
+    /// apart) in layout `L`: allocate the storage, lay level 0 out and
+    /// generate every level. Sizes are checked before anything is allocated, and an
     /// allocation the allocator refuses is `Error::AllocationFailed`.
     ///
     /// ```
@@ -68,8 +84,14 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
     /// let too_wide = OwnedTexture::<R8>::new(&[], 70_000, 1, 70_000, BuildOptions::default());
     /// assert!(matches!(too_wide, Err(Error::TooLarge { .. })));
     /// ```
-    pub fn new(base: &[T], width: u32, height: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
-        let chain = Chain::<T, L>::new(width, height)?;
+    pub fn new_with_layout(
+        base: &[T],
+        width: u32,
+        height: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let chain = Chain::<T, L>::new_with_layout(width, height)?;
         check_base(base, width, height, stride)?;
         let mut texels = allocate::<T>(chain.required_len())?;
         build_chain::<T, L>(base, stride, &mut texels, chain.geometry(), options);
@@ -139,7 +161,7 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
     ///
     /// ```
     /// # use mipfilter::*;
-    /// let t = OwnedTexture::<R8, Linear>::new(&[R8(0), R8(4), R8(8), R8(12)], 2, 2, 2, BuildOptions::default()).unwrap();
+    /// let t = OwnedTexture::<R8, Linear>::new_with_layout(&[R8(0), R8(4), R8(8), R8(12)], 2, 2, 2, BuildOptions::default()).unwrap();
     /// assert_eq!(t.level_to_vec(1).unwrap(), [R8(6)]);
     /// ```
     pub fn level_to_vec(&self, level: usize) -> Result<Vec<T>, Error> {
@@ -223,17 +245,39 @@ impl<T: Texel, L: Layout> core::fmt::Debug for OwnedTextureArray<T, L> {
     }
 }
 
+impl<T: Texel> OwnedTextureArray<T> {
+    /// [`OwnedTextureArray::new_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, OwnedTextureArray, R8};
+    /// let layers = [R8(10), R8(10), R8(10), R8(10), R8(90), R8(90), R8(90), R8(90)]; // two 2x2
+    /// let array = OwnedTextureArray::new(&layers, 2, 2, 2, 2, BuildOptions::default())?;
+    /// assert_eq!(array.array().layer(1).unwrap().texel(1, 0, 0), Some(R8(90)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn new(
+        base: &[T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::new_with_layout(base, width, height, layers, stride, options)
+    }
+}
+
 impl<T: Texel, L: Layout> OwnedTextureArray<T, L> {
-    /// Build from `layers` stacked row-major images (as
-    /// [`TextureArray::build`]); sizes are checked before anything is
-    /// allocated.
+    /// Build from `layers` stacked row-major images in layout `L` (as
+    /// [`TextureArray::build_with_layout`]); sizes are checked before
+    /// anything is allocated.
     ///
     /// ```
     /// use mipfilter::{BuildOptions, Error, OwnedTextureArray, R8};
     /// let too_many = OwnedTextureArray::<R8>::new(&[], 1, 1, 5000, 1, BuildOptions::default());
     /// assert!(matches!(too_many, Err(Error::LayerCount { layers: 5000, max: 2048 })));
     /// ```
-    pub fn new(
+    pub fn new_with_layout(
         base: &[T],
         width: u32,
         height: u32,
@@ -309,16 +353,38 @@ impl<T: Texel, L: Layout> core::fmt::Debug for OwnedCubeTexture<T, L> {
     }
 }
 
+impl<T: Texel> OwnedCubeTexture<T> {
+    /// [`OwnedCubeTexture::new_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, OwnedCubeTexture, R8, Sampler};
+    /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect(); // six 2x2 faces
+    /// let sky = OwnedCubeTexture::new(&faces, 2, 1, 2, BuildOptions::default())?;
+    /// assert_eq!(Sampler::NEAREST.sample_cube(&sky.cube(), [0.0, 1.0, 0.0])[0], 80.0 / 255.0);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn new(base: &[T], size: u32, cubes: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
+        Self::new_with_layout(base, size, cubes, stride, options)
+    }
+}
+
 impl<T: Texel, L: Layout> OwnedCubeTexture<T, L> {
-    /// Build from stacked face images (as [`CubeTexture::build`]); sizes
-    /// are checked before anything is allocated.
+    /// Build from stacked face images in layout `L` (as
+    /// [`CubeTexture::build_with_layout`]); sizes are checked before
+    /// anything is allocated.
     ///
     /// ```
     /// use mipfilter::{BuildOptions, Error, OwnedCubeTexture, R8};
     /// let err = OwnedCubeTexture::<R8>::new(&[R8(0); 6], 1, 0, 1, BuildOptions::default()).err();
     /// assert_eq!(err, Some(Error::LayerCount { layers: 0, max: 2048 }));
     /// ```
-    pub fn new(base: &[T], size: u32, cubes: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
+    pub fn new_with_layout(
+        base: &[T],
+        size: u32,
+        cubes: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
         let shape = cube_shape::<T, L>(size, size, cubes)?;
         shape.check_base(base, stride)?;
         let mut texels = allocate::<T>(shape.len)?;

@@ -23,14 +23,23 @@ const RUN: usize = 64;
 /// for every tap to stay inside the face on every level the filter may read
 /// at `lambda` (the next coarser one included, so that the kernels'
 /// rounding of lambda cannot step past the check).
+///
+/// A sampler that filters nearest within every level (mag and min) reads no
+/// texel across an edge at all: Vulkan clamps nearest taps on cube maps to
+/// the face (`CLAMP_TO_EDGE`), which is what the 2D kernels on the face do,
+/// so every footprint counts as inside, however far its taps reach.
 #[derive(Clone, Copy)]
 struct Interior {
     low: f32,
     high: f32,
+    clamps_to_face: bool,
 }
 
 impl Interior {
     fn new(sampler: &Sampler, geometry: &Geometry, lambda: f32) -> Self {
+        if sampler.mag_filter() == Filter::Nearest && sampler.min_filter() == Filter::Nearest {
+            return Interior { low: 0.0, high: 1.0, clamps_to_face: true };
+        }
         let choice = LevelChoice::new(sampler, lambda, geometry.level_count());
         let coarsest = if lambda > 0.0 && sampler.uses_mips() { choice.level + 1 } else { choice.level };
         let n = geometry.level_clamped(coarsest).width as f32;
@@ -40,12 +49,15 @@ impl Interior {
             Filter::Nearest => 0.0,
             Filter::Linear => 0.5 / n,
         };
-        Interior { low: margin, high: 1.0 - margin }
+        Interior { low: margin, high: 1.0 - margin, clamps_to_face: false }
     }
 
     /// Whether `(s, t)`, with taps up to `reach` either side, is inside.
     #[inline]
     fn holds(&self, s: f32, t: f32, reach: [f32; 2]) -> bool {
+        if self.clamps_to_face {
+            return true;
+        }
         let within = |c: f32, reach: f32| c - reach >= self.low && c + reach < self.high;
         within(s, reach[0]) && within(t, reach[1])
     }

@@ -348,6 +348,11 @@ impl Sampler {
     /// Trilinear with anisotropic filtering up to `max_anisotropy` (1 to 16).
     /// Every builder is a `const fn`, so a configured sampler can be a `const`.
     ///
+    /// Bit-identical across entry points: `sample_grad`, `sample_grad_batch`,
+    /// `sample_quad` and `sample_quad_batch` sum one footprint's taps in the
+    /// same order (docs/spec.md section 7), so the same point and
+    /// derivatives give the same bits through each, in every build.
+    ///
     /// ```
     /// use mipfilter::{Sampler, Wrap};
     /// const TERRAIN: Sampler = Sampler::anisotropic(8.0).with_wrap(Wrap::Repeat, Wrap::ClampToEdge).with_lod_bias(-0.25);

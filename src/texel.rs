@@ -69,8 +69,8 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     fn from_linear(linear: [f32; 4]) -> Self;
 
     /// For the kernels: the texel in "raw" units, where linear light is
-    /// `raw * RAW_SCALE` channel by channel. Unorm formats keep the integer
-    /// code so the scale is applied once per sample, after blending. The
+    /// `raw / RAW_DIVISOR` channel by channel. Unorm formats keep the integer
+    /// code so the division is made once per sample, after blending. The
     /// default is [`Texel::to_linear`] (scale 1); only the built-in formats
     /// need more.
     #[doc(hidden)]
@@ -87,14 +87,11 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
         f32x4::transpose(texels.map(|t| f32x4::from(t.to_raw()))).map(|channel| channel.to_array())
     }
 
-    /// Per-channel factor from [`Texel::to_raw`] units to linear light.
-    #[doc(hidden)]
-    const RAW_SCALE: [f32; 4] = [1.0; 4];
-
-    /// The exact form of [`Texel::RAW_SCALE`]: [`Texel::to_linear`] is
-    /// `to_raw / RAW_DIVISOR` channel by channel, bit for bit (the unorm
-    /// maxima; 1 where raw units are linear already). The reads that do not
-    /// filter (fetch, gather) decode four texels at a time through it.
+    /// From [`Texel::to_raw`] units to linear light: [`Texel::to_linear`]
+    /// is `to_raw / RAW_DIVISOR` channel by channel, bit for bit (the unorm
+    /// maxima; 1 where raw units are linear already). Every kernel decodes
+    /// through it, once per sample after blending (spec section 4b: one
+    /// correctly rounded division, never a multiply by a rounded reciprocal).
     #[doc(hidden)]
     const RAW_DIVISOR: [f32; 4] = [1.0; 4];
 
@@ -231,8 +228,6 @@ pod_texel!(
     R32F(f32)
 );
 
-const INV_255: f32 = 1.0 / 255.0;
-
 /// Four bytes widened to four `f32` lanes: two unpacks with zero
 /// (`punpcklbw`), one conversion; what `Rgba8::to_raw` costs per texel.
 #[inline(always)]
@@ -244,7 +239,6 @@ fn bytes_to_lanes(bytes: [u8; 4]) -> f32x4 {
 
 impl Texel for Rgba8 {
     const CHANNELS: usize = 4;
-    const RAW_SCALE: [f32; 4] = [INV_255; 4];
     const RAW_DIVISOR: [f32; 4] = [255.0; 4];
     const RAW_IS_CODES: bool = true;
     const UNIT_RANGE: bool = true;
@@ -291,7 +285,6 @@ impl Texel for Rgba8 {
 
 impl Texel for Rgba8Srgb {
     const CHANNELS: usize = 4;
-    const RAW_SCALE: [f32; 4] = [1.0, 1.0, 1.0, INV_255];
     const RAW_DIVISOR: [f32; 4] = [1.0, 1.0, 1.0, 255.0];
     const UNIT_RANGE: bool = true;
     const GPU8_MAX: Option<[u32; 4]> = Some([4095, 4095, 4095, 255]);
@@ -354,7 +347,6 @@ impl Texel for Rgba8Srgb {
 
 impl Texel for R8 {
     const CHANNELS: usize = 1;
-    const RAW_SCALE: [f32; 4] = [INV_255, 1.0, 1.0, 1.0];
     const RAW_DIVISOR: [f32; 4] = [255.0, 1.0, 1.0, 1.0];
     const RAW_IS_CODES: bool = true;
     const UNIT_RANGE: bool = true;
@@ -468,7 +460,6 @@ macro_rules! bgra_as_rgba {
         impl Texel for $bgra {
             const CHANNELS: usize = 4;
             // Raw texels are in RGBA order (`to_raw` swaps first).
-            const RAW_SCALE: [f32; 4] = $rgba::RAW_SCALE;
             const RAW_DIVISOR: [f32; 4] = $rgba::RAW_DIVISOR;
             const RAW_IS_CODES: bool = $rgba::RAW_IS_CODES;
             const UNIT_RANGE: bool = true;

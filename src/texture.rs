@@ -82,11 +82,16 @@ impl<T: Texel, L: Layout> core::fmt::Debug for Texture<'_, T, L> {
 pub(crate) fn summary<T, L>(f: &mut core::fmt::Formatter<'_>, name: &str, geometry: &Geometry) -> core::fmt::Result {
     let level0 = geometry.level_clamped(0);
     let short = |full: &'static str| full.rsplit("::").next().unwrap_or(full);
+    // The name the user writes: `Tiled` is an alias of `TiledN<4>`.
+    let layout = match short(core::any::type_name::<L>()) {
+        "TiledN<4>" => "Tiled",
+        other => other,
+    };
     write!(
         f,
         "{name}<{}, {}> {{ {}x{}, {} levels, {} texels }}",
         short(core::any::type_name::<T>()),
-        short(core::any::type_name::<L>()),
+        layout,
         level0.width,
         level0.height,
         geometry.level_count(),
@@ -101,7 +106,7 @@ pub(crate) fn summary<T, L>(f: &mut core::fmt::Formatter<'_>, name: &str, geomet
 /// ```
 /// use mipfilter::{AsTexture, BuildOptions, R8, Texture, Linear};
 /// let mut storage = [R8(0); Linear::required_len(2, 1)];
-/// let texture = Texture::<R8, Linear>::build(&[R8(0), R8(255)], 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+/// let texture = Texture::<R8, Linear>::build_with_layout(&[R8(0), R8(255)], 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(texture.as_texture().level_count(), 2);
 /// ```
 pub trait AsTexture: sealed::Sealed {
@@ -175,14 +180,31 @@ impl<T: Texel, L: Layout> core::fmt::Debug for Chain<T, L> {
     }
 }
 
-impl<T: Texel, L: Layout> Chain<T, L> {
-    /// The chain of a `width x height` base; an `Error` for a size the crate
-    /// rejects.
+impl<T: Texel> Chain<T> {
+    /// [`Chain::new_with_layout`] in the default layout, [`Tiled`] (the texel
+    /// type from the storage it builds, or named).
     ///
     /// ```
-    /// assert_eq!(mipfilter::Chain::<mipfilter::R8, mipfilter::Linear>::new(2, 2).unwrap().required_len(), 5);
+    /// use mipfilter::{BuildOptions, Chain, R8, Tiled};
+    /// let chain = Chain::new(4, 4)?;
+    /// let mut storage = vec![R8(0); chain.required_len()];
+    /// chain.build(&[R8(9); 16], 4, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(chain.required_len(), Tiled::required_len(4, 4));
+    /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn new(width: u32, height: u32) -> Result<Self, Error> {
+        Self::new_with_layout(width, height)
+    }
+}
+
+impl<T: Texel, L: Layout> Chain<T, L> {
+    /// The chain of a `width x height` base in layout `L`; an `Error` for a
+    /// size the crate rejects.
+    ///
+    /// ```
+    /// assert_eq!(mipfilter::Chain::<mipfilter::R8, mipfilter::Linear>::new_with_layout(2, 2).unwrap().required_len(), 5);
+    /// ```
+    pub fn new_with_layout(width: u32, height: u32) -> Result<Self, Error> {
         Ok(Chain { geometry: Geometry::new::<L>(width, height)?, marker: PhantomData })
     }
 
@@ -222,7 +244,7 @@ impl<T: Texel, L: Layout> Chain<T, L> {
     ///
     /// ```
     /// use mipfilter::{BuildOptions, Chain, R32F, Linear};
-    /// let chain = Chain::<R32F, Linear>::new(2, 1)?;
+    /// let chain = Chain::<R32F, Linear>::new_with_layout(2, 1)?;
     /// let mut storage = vec![R32F(0.0); chain.required_len()];
     /// storage[chain.texel_index(1, 0).unwrap()] = R32F(4.0);
     /// chain.generate(&mut storage, BuildOptions::default())?;
@@ -253,6 +275,63 @@ impl<T: Texel, L: Layout> Chain<T, L> {
     }
 }
 
+impl<'a, T: Texel> Texture<'a, T> {
+    /// [`Texture::build_with_layout`] in the default layout, [`Tiled`]: the
+    /// texel type comes from the buffers, so nothing needs annotating.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled};
+    /// let base = vec![Rgba8([200, 100, 50, 255]); 8 * 8];
+    /// let mut storage = vec![Rgba8::default(); Tiled::required_len(8, 8)];
+    /// let texture = Texture::build(&base, 8, 8, 8, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.5, 0.5, 2.0)[0], 200.0 / 255.0);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn build(
+        base: &[T],
+        width: u32,
+        height: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_with_layout(base, width, height, stride, storage, options)
+    }
+
+    /// [`Texture::generate_in_place_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Geometry, Layout, R32F, Texture, Tiled};
+    /// let mut storage = vec![R32F(0.0); Tiled::required_len(2, 2)];
+    /// let level0 = *Geometry::new::<Tiled>(2, 2)?.level(0).unwrap();
+    /// storage[Tiled::texel_index(&level0, 1, 1)] = R32F(4.0);
+    /// let texture = Texture::generate_in_place(&mut storage, 2, 2, BuildOptions::default())?;
+    /// assert_eq!(texture.texel(1, 0, 0), Some(R32F(1.0)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn generate_in_place(
+        storage: &'a mut [T],
+        width: u32,
+        height: u32,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::generate_in_place_with_layout(storage, width, height, options)
+    }
+
+    /// [`Texture::from_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, Texture, Tiled};
+    /// let chain = vec![R8(7); Tiled::required_len(2, 2)];
+    /// let texture = Texture::from_levels(&chain, 2, 2)?;
+    /// assert_eq!(texture.texel(1, 0, 0), Some(R8(7)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_levels(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
+        Self::from_levels_with_layout(storage, width, height)
+    }
+}
+
 impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// Texels a `width x height` chain of this texture type needs (0 for a
     /// size the crate rejects): asked of the type that will use the storage,
@@ -278,7 +357,8 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     }
 
     /// Lay a row-major `width x height` base image (rows `stride` texels apart)
-    /// into `storage` and generate every mip level.
+    /// into `storage` and generate every mip level, in layout `L` (name it:
+    /// [`Texture::build`] is this in the default layout).
     ///
     /// `storage` needs [`Tiled::required_len`] (or the layout's) texels; any
     /// beyond are left alone.
@@ -287,10 +367,10 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// use mipfilter::{BuildOptions, R8, Texture, Linear};
     /// let base = [R8(0), R8(255), R8(255), R8(0)];
     /// let mut storage = [R8(0); Linear::required_len(2, 2)];
-    /// let texture = Texture::<R8, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// let texture = Texture::<R8, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!(texture.texel(1, 0, 0), Some(R8(128))); // 127.5 rounds to even
     /// ```
-    pub fn build(
+    pub fn build_with_layout(
         base: &[T],
         width: u32,
         height: u32,
@@ -318,7 +398,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// let texture = Texture::<R32F>::generate_in_place(&mut storage, 2, 2, BuildOptions::default()).unwrap();
     /// assert_eq!(texture.texel(1, 0, 0), Some(R32F(1.0)));
     /// ```
-    pub fn generate_in_place(
+    pub fn generate_in_place_with_layout(
         storage: &'a mut [T],
         width: u32,
         height: u32,
@@ -335,10 +415,10 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// ```
     /// use mipfilter::{R8, Texture, Linear};
     /// let chain = [R8(10), R8(20), R8(30), R8(40), R8(25)]; // 2x2, then 1x1
-    /// let texture = Texture::<R8, Linear>::from_levels(&chain, 2, 2).unwrap();
+    /// let texture = Texture::<R8, Linear>::from_levels_with_layout(&chain, 2, 2).unwrap();
     /// assert_eq!(texture.texel(1, 0, 0), Some(R8(25)));
     /// ```
-    pub fn from_levels(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
+    pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, storage.len())?;
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
     }
@@ -356,7 +436,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// # use mipfilter::*;
     /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
     /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!((t.width(), t.height()), (2, 2));
     /// ```
     #[inline]
@@ -371,7 +451,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// # use mipfilter::*;
     /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
     /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!(t.level_count(), 2);
     /// ```
     #[inline]
@@ -386,7 +466,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// # use mipfilter::*;
     /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
     /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!(t.geometry().len(), 5);
     /// ```
     #[inline]
@@ -401,7 +481,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// # use mipfilter::*;
     /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
     /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!(t.texels()[4], R32F(1.5)); // the 1x1 level
     /// ```
     #[inline]
@@ -416,7 +496,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// # use mipfilter::*;
     /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
     /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-    /// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     /// assert_eq!(t.texel(0, 1, 1), Some(R32F(3.0)));
     /// assert_eq!(t.texel(0, 2, 0), None);
     /// ```

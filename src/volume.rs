@@ -233,6 +233,42 @@ impl<T: Texel, L: Layout> core::fmt::Debug for Volume<'_, T, L> {
     }
 }
 
+impl<'a, T: Texel> Volume<'a, T> {
+    /// [`Volume::build_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, Volume};
+    /// let mut storage = vec![R8(0); 64]; // more than the chain needs: the rest is left alone
+    /// let volume = Volume::build(&[R8(60); 8], 2, 2, 2, 2, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(volume.texel(1, 0, 0, 0), Some(R8(60)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn build(
+        base: &[T],
+        width: u32,
+        height: u32,
+        depth: u32,
+        stride: usize,
+        storage: &'a mut [T],
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::build_with_layout(base, width, height, depth, stride, storage, options)
+    }
+
+    /// [`Volume::from_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, Volume};
+    /// let texels = vec![R8(3); 64];
+    /// let volume = Volume::from_levels(&texels, 2, 2, 1)?;
+    /// assert_eq!(volume.level_count(), 2);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_levels(storage: &'a [T], width: u32, height: u32, depth: u32) -> Result<Self, Error> {
+        Self::from_levels_with_layout(storage, width, height, depth)
+    }
+}
+
 impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// Texels a `width x height x depth` volume chain needs (0 for a size
     /// the crate rejects).
@@ -260,7 +296,8 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
 
     /// Lay a row-major volume (rows `stride` texels apart, slice `z` at
     /// `z * stride * height`) into `storage` and generate every level by the
-    /// exact area average of spec section 16.
+    /// exact area average of spec section 16, in layout `L`
+    /// ([`Volume::build`] in the default layout).
     ///
     /// ```
     /// use mipfilter::{BuildOptions, Error, R8, Volume};
@@ -268,7 +305,7 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// let bad = Volume::<R8>::build(&[R8(0); 8], 2, 2, 0, 2, &mut storage, BuildOptions::default());
     /// assert!(matches!(bad, Err(Error::VolumeSize { depth: 0, .. })));
     /// ```
-    pub fn build(
+    pub fn build_with_layout(
         base: &[T],
         width: u32,
         height: u32,
@@ -292,8 +329,8 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
         Ok(Volume { texels: storage, geometry, layout: PhantomData })
     }
 
-    /// Wrap a buffer that already holds every level.
-    pub fn from_levels(storage: &'a [T], width: u32, height: u32, depth: u32) -> Result<Self, Error> {
+    /// Wrap a buffer that already holds every level, in layout `L`.
+    pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32, depth: u32) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, depth, storage.len())?;
         Ok(Volume { texels: storage, geometry, layout: PhantomData })
     }

@@ -42,21 +42,24 @@ fn size_overflow_only_where_usize_is_narrow() {
 #[test]
 fn short_storage_is_an_error() {
     let mut storage = [R8(0); 20];
-    let e = Texture::<R8, Linear>::build(&[R8(0); 16], 4, 4, 4, &mut storage, BuildOptions::default()).err();
+    let e =
+        Texture::<R8, Linear>::build_with_layout(&[R8(0); 16], 4, 4, 4, &mut storage, BuildOptions::default()).err();
     assert_eq!(e, Some(Error::StorageTooShort { needed: 21, got: 20 }));
 }
 
 #[test]
 fn small_stride_is_an_error() {
     let mut storage = [R8(0); 21];
-    let e = Texture::<R8, Linear>::build(&[R8(0); 16], 4, 4, 2, &mut storage, BuildOptions::default()).err();
+    let e =
+        Texture::<R8, Linear>::build_with_layout(&[R8(0); 16], 4, 4, 2, &mut storage, BuildOptions::default()).err();
     assert_eq!(e, Some(Error::StrideTooSmall { stride: 2, width: 4 }));
 }
 
 #[test]
 fn short_base_is_an_error() {
     let mut storage = [R8(0); 21];
-    let e = Texture::<R8, Linear>::build(&[R8(0); 15], 4, 4, 4, &mut storage, BuildOptions::default()).err();
+    let e =
+        Texture::<R8, Linear>::build_with_layout(&[R8(0); 15], 4, 4, 4, &mut storage, BuildOptions::default()).err();
     assert_eq!(e, Some(Error::BaseTooShort { needed: 16, got: 15 }));
 }
 

@@ -77,7 +77,7 @@ fn compare_is_filtering_the_comparisons<T: DepthTexel, L: Layout>(
             }
         }
     }
-    let passes = Texture::<R32F, L>::from_levels(&storage, w, h).unwrap();
+    let passes = Texture::<R32F, L>::from_levels_with_layout(&storage, w, h).unwrap();
     let plain = s.with_border([pass(s.border()[0]), 0.0, 0.0, 1.0]);
     let mut results = vec![];
     for q in queries {
@@ -136,7 +136,8 @@ proptest! {
 fn bilinear_compare_is_percentage_closer_filtering() {
     let depths = [D32F(0.1), D32F(0.9), D32F(0.5), D32F(0.3)];
     let mut storage = [D32F(0.0); Linear::required_len(2, 2)];
-    let map = Texture::<D32F, Linear>::build(&depths, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+    let map =
+        Texture::<D32F, Linear>::build_with_layout(&depths, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     let s = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge).with_compare(CompareOp::Less);
     // At (0.5 + 0.25) texels: weights (0.75, 0.25) across, (0.5, 0.5) down.
     let (u, v) = (0.625, 0.5);

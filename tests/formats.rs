@@ -22,28 +22,100 @@ fn substitute(c: usize) -> f32 {
     if c == 3 { 1.0 } else { 0.0 }
 }
 
+/// The decode of `word` by the fields: each channel `code / max` (an f64
+/// quotient rounded to f32: the correctly rounded f32 quotient), the
+/// others substituted.
+fn formula(fields: Fields, word: u32) -> [f32; 4] {
+    core::array::from_fn(|c| match fields[c] {
+        Some((shift, bits)) => {
+            let max = (1u64 << bits) - 1;
+            (f64::from((word >> shift) & max as u32) / max as f64) as f32
+        }
+        None => substitute(c),
+    })
+}
+
 /// Decode and round trip of `make(word)` for each of `words`, against the
-/// fields: each channel `code / max` (an f64 quotient rounded to f32: the
-/// correctly rounded f32 quotient), the others substituted.
+/// fields ([`formula`]); then every one of those texels read through the
+/// filters at its centre, where one texel has weight 1.
 fn decodes_by_the_formula<T: Texel>(fields: Fields, make: impl Fn(u32) -> T, words: impl Iterator<Item = u32>) {
-    let mut checked = 0;
+    let mut texels = Vec::new();
+    let mut expected = Vec::new();
     for word in words {
         let texel = make(word);
         let got = texel.to_linear();
+        let want = formula(fields, word);
         for c in 0..4 {
-            let want = match fields[c] {
-                Some((shift, bits)) => {
-                    let max = (1u64 << bits) - 1;
-                    (f64::from((word >> shift) & max as u32) / max as f64) as f32
-                }
-                None => substitute(c),
-            };
-            assert_eq!(got[c], want, "{texel:?} channel {c}");
+            assert_eq!(got[c], want[c], "{texel:?} channel {c}");
         }
         assert_eq!(T::from_linear(got), texel, "round trip of {texel:?}");
-        checked += 1;
+        texels.push(texel);
+        expected.push(want);
     }
-    assert!(checked > 0);
+    assert!(!texels.is_empty());
+    filters_at_texel_centres_return_the_decode(&texels, &expected);
+}
+
+/// Issue: nearest, bilinear and trilinear decoded unorm codes as
+/// `code * f32(1/255)`, one ulp off the spec's `code / max` for 378 of 768
+/// 8-bit decodes. At a texel's centre nearest and bilinear weigh that one
+/// texel by 1, so every entry point, in the kernels and the reference, must
+/// return exactly the formula's value, for every texel given (laid out 256
+/// wide, rows padded to a power of two, so the centres are exact in f32).
+fn filters_at_texel_centres_return_the_decode<T: Texel>(texels: &[T], expected: &[[f32; 4]]) {
+    let width = 256usize.min(texels.len()).next_power_of_two();
+    let height = texels.len().div_ceil(width).next_power_of_two();
+    let mut base = texels.to_vec();
+    base.resize(width * height, texels[texels.len() - 1]);
+    let (w, h) = (width as u32, height as u32);
+    let mut storage = vec![texels[0]; Texture::<T, Linear>::required_len(w, h)];
+    let t = Texture::<T, Linear>::build_with_layout(&base, w, h, width, &mut storage, BuildOptions::default()).unwrap();
+    let clamp = |s: Sampler| s.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+    let uv: Vec<[f32; 2]> = (0..texels.len())
+        .map(|k| [((k % width) as f32 + 0.5) / w as f32, ((k / width) as f32 + 0.5) / h as f32])
+        .collect();
+    let bits = |c: [f32; 4]| c.map(f32::to_bits);
+    let mut out = vec![[0.0; 4]; uv.len()];
+    let zero = vec![[0.0; 2]; uv.len()];
+    for s in [clamp(Sampler::NEAREST), clamp(Sampler::BILINEAR), clamp(Sampler::TRILINEAR)] {
+        s.sample_batch(&t, &uv, &mut out).unwrap();
+        let batch = out.clone();
+        s.sample_batch_at_lod(&t, &uv, 0.0, &mut out).unwrap();
+        let at_lod = out.clone();
+        s.sample_grad_batch(&t, &uv, &zero, &zero, &mut out).unwrap();
+        for (k, want) in expected.iter().enumerate() {
+            let [u, v] = uv[k];
+            let what = format!("{:?} at texel {k} ({:?}), {:?}", texels[k], want, s.mag_filter());
+            assert_eq!(bits(s.sample(&t, u, v)), bits(*want), "sample: {what}");
+            assert_eq!(bits(reference::sample(&s, &t, u, v)), bits(*want), "reference: {what}");
+            assert_eq!(bits(batch[k]), bits(*want), "sample_batch: {what}");
+            assert_eq!(bits(at_lod[k]), bits(*want), "sample_batch_at_lod: {what}");
+            assert_eq!(bits(out[k]), bits(*want), "sample_grad_batch: {what}");
+        }
+    }
+}
+
+/// The 8-bit formats and `D16`, every code of every channel.
+#[test]
+fn eight_bit_and_depth_formats_decode_exactly_through_the_filters() {
+    let rgba8: Fields = [Some((0, 8)), Some((8, 8)), Some((16, 8)), Some((24, 8))];
+    // Byte k in every channel, the channels rotated so each sees every code.
+    let words = (0..256u32).map(|k| k | ((k + 85) & 255) << 8 | ((k + 170) & 255) << 16 | ((255 - k) << 24));
+    decodes_by_the_formula(rgba8, |w| Rgba8(w.to_le_bytes()), words);
+    let r8: Fields = [Some((0, 8)), None, None, None];
+    decodes_by_the_formula(r8, |w| R8(w as u8), 0..256);
+    let d16: Fields = [Some((0, 16)), None, None, None];
+    decodes_by_the_formula(d16, |w| D16(w as u16), 0..65_536);
+    // sRGB alpha is unorm: its decode goes through the same division.
+    let alphas: Vec<Rgba8Srgb> = (0..256u32).map(|a| Rgba8Srgb([a as u8, 0, 255, a as u8])).collect();
+    let expected: Vec<[f32; 4]> = alphas
+        .iter()
+        .map(|t| {
+            let linear = t.to_linear();
+            [linear[0], linear[1], linear[2], (f64::from(t.0[3]) / 255.0) as f32]
+        })
+        .collect();
+    filters_at_texel_centres_return_the_decode(&alphas, &expected);
 }
 
 /// Every 16-bit word (words with bits outside the fields are not texels).

@@ -134,7 +134,8 @@ fn ground_plane_under_each_filter() {
 fn wrap_modes_around_a_small_texture() {
     let base: Vec<Rgba8> = (0..16u8).map(|i| Rgba8([i * 16, 255 - i * 16, (i % 4) * 80, 255])).collect();
     let mut storage = vec![Rgba8::default(); Linear::required_len(4, 4)];
-    let texture = Texture::<Rgba8, Linear>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
+    let texture =
+        Texture::<Rgba8, Linear>::build_with_layout(&base, 4, 4, 4, &mut storage, BuildOptions::default()).unwrap();
     let modes = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder, Wrap::MirrorClampToEdge];
     // Five panels of u, v in [-1.25, 2.25], bilinear, one per mode.
     let panel = 40u32;

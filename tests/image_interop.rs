@@ -9,7 +9,7 @@ use mipfilter::*;
 fn rgba_images_become_linear_or_srgb_textures_and_come_back() {
     let image = image::RgbaImage::from_fn(6, 4, |x, y| image::Rgba([(x * 40) as u8, (y * 60) as u8, 200, 255]));
     let linear = OwnedTexture::<Rgba8>::from_rgba_image(&image, BuildOptions::default()).unwrap();
-    let srgb = OwnedTexture::<Rgba8Srgb, Linear>::from_rgba_image(&image, BuildOptions::default()).unwrap();
+    let srgb = OwnedTexture::<Rgba8Srgb, Linear>::from_rgba_image_with_layout(&image, BuildOptions::default()).unwrap();
     // Level 0 comes back byte for byte.
     assert_eq!(linear.level_image(0).unwrap(), image);
     assert_eq!(srgb.level_image(0).unwrap(), image);

@@ -275,3 +275,66 @@ fn a_long_quad_batch_over_a_plane_equals_the_reference() {
         }
     }
 }
+
+/// Issue: anisotropic batches disagreed with single samples in the last
+/// bits from five taps on (the single path summed taps lane-wise, the batch
+/// one by one). Every anisotropic entry point now sums the taps in tap
+/// order: one sample has the same bits through `sample_grad`,
+/// `sample_grad_batch`, `sample_quad` and `sample_quad_batch` (a quad's
+/// pixels with the quad's coarse derivatives), at every max anisotropy, in
+/// `f32` and GPU precision. Random footprints on a 256x256 texture.
+fn anisotropic_entry_points_agree<T: TestTexel>(precision: Precision) {
+    let mut owned = Owned::<T>::random::<Tiled>(256, 256, 77);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let mut rng = SplitMix(78);
+    let n = 4000;
+    for max_aniso in [1.0, 2.0, 4.0, 5.0, 8.0, 16.0] {
+        let s = Sampler::anisotropic(max_aniso).with_precision(precision);
+        // Quads whose coarse derivatives give footprints of 1 to 16+ taps
+        // along a random axis, at random LODs.
+        let quads: Vec<[[f32; 2]; 4]> = (0..n / 4)
+            .map(|_| {
+                let (u, v) = (rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0);
+                let angle = rng.unit() * std::f32::consts::TAU;
+                let (long, short) = (2f32.powf(rng.unit() * 8.0 - 9.0), 2f32.powf(rng.unit() * 4.0 - 4.0));
+                let ddx = [angle.cos() * long, angle.sin() * long];
+                let ddy = [-angle.sin() * long * short, angle.cos() * long * short];
+                [[u, v], [u + ddx[0], v + ddx[1]], [u + ddy[0], v + ddy[1]], [u + ddx[0] + ddy[0], v + ddx[1] + ddy[1]]]
+            })
+            .collect();
+        let mut quad_out = vec![[[0.0; 4]; 4]; quads.len()];
+        s.sample_quad_batch(&t, &quads, &mut quad_out).unwrap();
+        // Every pixel with its quad's derivatives, as one batch.
+        let mut uv = Vec::new();
+        let (mut ddx, mut ddy) = (Vec::new(), Vec::new());
+        for q in &quads {
+            let (dx, dy) = coarse_derivatives(q);
+            for p in q {
+                uv.push(*p);
+                ddx.push(dx);
+                ddy.push(dy);
+            }
+        }
+        let mut batch = vec![[0.0; 4]; uv.len()];
+        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut batch).unwrap();
+        let bits = |c: [f32; 4]| c.map(f32::to_bits);
+        for (k, q) in quads.iter().enumerate() {
+            let single_quad = s.sample_quad(&t, *q);
+            for p in 0..4 {
+                let i = 4 * k + p;
+                let single = s.sample_grad(&t, uv[i][0], uv[i][1], ddx[i], ddy[i]);
+                let what = format!("{max_aniso}x {precision:?} {:?} {:?} {:?}", uv[i], ddx[i], ddy[i]);
+                assert_eq!(bits(batch[i]), bits(single), "sample_grad_batch vs sample_grad, {what}");
+                assert_eq!(bits(quad_out[k][p]), bits(single), "sample_quad_batch vs sample_grad, {what}");
+                assert_eq!(bits(single_quad[p]), bits(single), "sample_quad vs sample_grad, {what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn anisotropic_entry_points_are_bit_identical() {
+    anisotropic_entry_points_agree::<Rgba8>(Precision::F32);
+    anisotropic_entry_points_agree::<Rgba32F>(Precision::F32);
+    anisotropic_entry_points_agree::<Rgba8>(Precision::Gpu8);
+}

@@ -154,7 +154,7 @@ proptest! {
         let levels = level_count(w, h);
         let mut storage = vec![R32F(0.0); Linear::required_len(w, h)];
         let base = vec![R32F(0.5); (w * h) as usize];
-        let t = Texture::<R32F, Linear>::build(&base, w, h, w as usize, &mut storage, BuildOptions::default()).unwrap();
+        let t = Texture::<R32F, Linear>::build_with_layout(&base, w, h, w as usize, &mut storage, BuildOptions::default()).unwrap();
         let oracle = Oracle::new(&t, &s);
         let want = oracle.plan(ddx, ddy, f64::from(s.max_anisotropy()));
         let got = lod::anisotropic_plan(&s, ddx, ddy, w, h, levels);
@@ -185,7 +185,7 @@ proptest! {
         let w = 1u32 << (levels - 1);
         let mut storage = vec![R8(0); Linear::required_len(w, 1)];
         let base = vec![R8(9); w as usize];
-        let t = Texture::<R8, Linear>::build(&base, w, 1, w as usize, &mut storage, BuildOptions::default()).unwrap();
+        let t = Texture::<R8, Linear>::build_with_layout(&base, w, 1, w as usize, &mut storage, BuildOptions::default()).unwrap();
         let oracle = Oracle::new(&t, &s);
         let clamped = s.clamp_lambda(lambda);
         let want = oracle.clamp_lambda(f64::from(lambda));
@@ -214,7 +214,7 @@ fn nearest_mip_tie_reads_the_finer_level() {
             chain[Linear::texel_index(level, x, 0)] = R32F(10.0 * k as f32);
         }
     }
-    let t = Texture::<R32F, Linear>::from_levels(&chain, 16, 1).unwrap();
+    let t = Texture::<R32F, Linear>::from_levels_with_layout(&chain, 16, 1).unwrap();
     for k in 0..4 {
         let tie = k as f32 + 0.5;
         let above = f32::from_bits(tie.to_bits() + 1);
@@ -310,7 +310,7 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
             }
         }
     }
-    let t = Texture::<R32F, Linear>::from_levels(&chain, 64, 64).unwrap();
+    let t = Texture::<R32F, Linear>::from_levels_with_layout(&chain, 64, 64).unwrap();
     let ewa =
         |mag, mip| Sampler::new(mag, Filter::Linear, mip).with_max_anisotropy(4.0).with_anisotropy(Anisotropy::Ewa);
     // A footprint of 4 texels by 2 (minor axis 2: lambda 1).
@@ -328,7 +328,8 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
     // returns one texel exactly, where EWA's Gaussian would blend.
     let base: Vec<R32F> = (0..64 * 64).map(|i| R32F(((i % 64 + i / 64) % 2) as f32)).collect();
     let mut storage = vec![R32F(0.0); Linear::required_len(64, 64)];
-    let checker = Texture::<R32F, Linear>::build(&base, 64, 64, 64, &mut storage, BuildOptions::default()).unwrap();
+    let checker =
+        Texture::<R32F, Linear>::build_with_layout(&base, 64, 64, 64, &mut storage, BuildOptions::default()).unwrap();
     let small = ([0.25 / 64.0, 0.0], [0.0, 0.25 / 64.0]);
     for (u, v) in [(10.5 / 64.0, 20.5 / 64.0), (11.2 / 64.0, 20.7 / 64.0)] {
         let want = reference::nearest(&Sampler::NEAREST, &checker, 0, u, v);

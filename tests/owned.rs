@@ -39,14 +39,16 @@ fn an_owned_texture_samples_like_the_borrowed_one() {
 fn editing_level_zero_and_regenerating_equals_a_fresh_build() {
     let (w, h) = (33, 16);
     let mut pixels = base(w, h, 2);
-    let mut owned = OwnedTexture::<Rgba8, Linear>::new(&pixels, w, h, w as usize, BuildOptions::default()).unwrap();
+    let mut owned =
+        OwnedTexture::<Rgba8, Linear>::new_with_layout(&pixels, w, h, w as usize, BuildOptions::default()).unwrap();
     for (x, y) in [(0, 0), (32, 15), (7, 9)] {
         *owned.texel_mut(x, y).unwrap() = Rgba8([255, 0, 255, 0]);
         pixels[(y * w + x) as usize] = Rgba8([255, 0, 255, 0]);
     }
     assert!(owned.texel_mut(33, 0).is_none() && owned.texel_mut(0, 16).is_none());
     owned.regenerate();
-    let fresh = OwnedTexture::<Rgba8, Linear>::new(&pixels, w, h, w as usize, BuildOptions::default()).unwrap();
+    let fresh =
+        OwnedTexture::<Rgba8, Linear>::new_with_layout(&pixels, w, h, w as usize, BuildOptions::default()).unwrap();
     assert_eq!(owned.texels(), fresh.texels());
     // Replacing level 0 wholesale.
     let other = base(w, h, 3);
@@ -127,13 +129,15 @@ fn debug_is_a_summary() {
     let pixels = vec![Rgba8::default(); 1024 * 1024];
     let owned = OwnedTexture::<Rgba8>::new(&pixels, 1024, 1024, 1024, BuildOptions::default()).unwrap();
     let text = format!("{owned:?}");
+    assert_eq!(text, format!("OwnedTexture<Rgba8, Tiled> {{ 1024x1024, 11 levels, {} texels }}", owned.texels().len()));
+    assert!(format!("{:?}", owned.texture()).starts_with("Texture<Rgba8, Tiled> { 1024x1024, 11 levels"));
     assert_eq!(
-        text,
-        format!("OwnedTexture<Rgba8, TiledN<4>> {{ 1024x1024, 11 levels, {} texels }}", owned.texels().len())
-    );
-    assert!(format!("{:?}", owned.texture()).starts_with("Texture<Rgba8, TiledN<4>> { 1024x1024, 11 levels"));
-    assert_eq!(
-        format!("{:?}", Chain::<R8, Linear>::new(5, 3).unwrap()),
+        format!("{:?}", Chain::<R8, Linear>::new_with_layout(5, 3).unwrap()),
         "Chain<R8, Linear> { 5x3, 3 levels, 18 texels }"
     );
+    // The name the user wrote: `Tiled` above, `TiledN<2>` here.
+    assert!(
+        format!("{:?}", Chain::<R8, TiledN<2>>::new_with_layout(4, 4).unwrap()).starts_with("Chain<R8, TiledN<2>>")
+    );
+    assert!(format!("{:?}", Chain::<R8>::new(4, 4).unwrap()).starts_with("Chain<R8, Tiled>"));
 }

@@ -60,7 +60,7 @@ fn layers_are_2d_chains<L: Layout>() {
     for (width, height, layers) in [(5, 3, 3), (16, 16, 2), (1, 7, 4), (33, 17, 1)] {
         let base = random_layers(width, height, layers, 7, rgba8);
         let mut storage = vec![Rgba8::default(); TextureArray::<Rgba8, L>::required_len(width, height, layers)];
-        let array = TextureArray::<Rgba8, L>::build(
+        let array = TextureArray::<Rgba8, L>::build_with_layout(
             &base,
             width,
             height,
@@ -74,9 +74,15 @@ fn layers_are_2d_chains<L: Layout>() {
         for k in 0..layers {
             let image = &base[(k * width * height) as usize..][..(width * height) as usize];
             let mut alone = vec![Rgba8::default(); Texture::<Rgba8, L>::required_len(width, height)];
-            let texture =
-                Texture::<Rgba8, L>::build(image, width, height, width as usize, &mut alone, BuildOptions::default())
-                    .unwrap();
+            let texture = Texture::<Rgba8, L>::build_with_layout(
+                image,
+                width,
+                height,
+                width as usize,
+                &mut alone,
+                BuildOptions::default(),
+            )
+            .unwrap();
             assert_eq!(array.layer(k).unwrap().texels(), texture.texels(), "{width}x{height} layer {k}");
         }
         assert!(array.layer(layers).is_none());
@@ -94,7 +100,7 @@ fn array_batches_match_reference<L: Layout>(sampler: Sampler) {
     let (width, height, layers) = (13, 9, 5);
     let base = random_layers(width, height, layers, 11, r32f);
     let mut storage = vec![R32F(0.0); TextureArray::<R32F, L>::required_len(width, height, layers)];
-    let array = TextureArray::<R32F, L>::build(
+    let array = TextureArray::<R32F, L>::build_with_layout(
         &base,
         width,
         height,
@@ -157,8 +163,16 @@ fn a_constant_array_reads_its_constant_and_layouts_agree() {
     let mut linear_storage = vec![Rgba8::default(); TextureArray::<Rgba8, Linear>::required_len(6, 5, 3)];
     let tiled =
         TextureArray::<Rgba8, Tiled>::build(&base, 6, 5, 3, 6, &mut tiled_storage, BuildOptions::default()).unwrap();
-    let linear =
-        TextureArray::<Rgba8, Linear>::build(&base, 6, 5, 3, 6, &mut linear_storage, BuildOptions::default()).unwrap();
+    let linear = TextureArray::<Rgba8, Linear>::build_with_layout(
+        &base,
+        6,
+        5,
+        3,
+        6,
+        &mut linear_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
     let mut rng = SplitMix(29);
     let n = 257;
     let uv: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]).collect();
@@ -181,7 +195,8 @@ fn a_constant_array_reads_its_constant_and_layouts_agree() {
 fn array_bad_input_is_a_typed_error() {
     let mut storage = vec![R8(0); 4096];
     let build = |layers, storage: &mut [R8], base: &[R8]| {
-        TextureArray::<R8, Linear>::build(base, 2, 2, layers, 2, storage, BuildOptions::default()).map(|a| a.layers())
+        TextureArray::<R8, Linear>::build_with_layout(base, 2, 2, layers, 2, storage, BuildOptions::default())
+            .map(|a| a.layers())
     };
     assert_eq!(build(0, &mut storage, &[R8(0); 8]), Err(Error::LayerCount { layers: 0, max: 2048 }));
     assert_eq!(build(2049, &mut storage, &[R8(0); 8]), Err(Error::LayerCount { layers: 2049, max: 2048 }));
@@ -191,11 +206,11 @@ fn array_bad_input_is_a_typed_error() {
     assert_eq!(TextureArray::<R8, Linear>::required_len(2, 2, 0), 0);
     assert_eq!(TextureArray::<R8, Linear>::required_len(2, 2, 2049), 0);
     assert_eq!(
-        TextureArray::<R8, Linear>::from_levels(&storage[..9], 2, 2, 2).err(),
+        TextureArray::<R8, Linear>::from_levels_with_layout(&storage[..9], 2, 2, 2).err(),
         Some(Error::StorageTooShort { needed: 10, got: 9 })
     );
     // Batch lengths.
-    let array = TextureArray::<R8, Linear>::from_levels(&storage, 2, 2, 2).unwrap();
+    let array = TextureArray::<R8, Linear>::from_levels_with_layout(&storage, 2, 2, 2).unwrap();
     let mut out = [[0.0; 4]; 2];
     let err = Sampler::BILINEAR.sample_array_batch(&array, &[[0.5; 2]; 2], &[0.0], &mut out);
     assert_eq!(err, Err(Error::LengthMismatch { expected: 2, got: 1 }));
@@ -210,7 +225,8 @@ fn owned_arrays_check_before_allocating_and_edit_in_place() {
     assert_eq!(err, Some(Error::BaseTooShort { needed: 8, got: 7 }));
     let err = OwnedTextureArray::<R8>::new(&[], 2, 2, 2, 1, BuildOptions::default()).err();
     assert_eq!(err, Some(Error::StrideTooSmall { stride: 1, width: 2 }));
-    let mut owned = OwnedTextureArray::<R8, Linear>::new(&[R8(10); 8], 2, 2, 2, 2, BuildOptions::default()).unwrap();
+    let mut owned =
+        OwnedTextureArray::<R8, Linear>::new_with_layout(&[R8(10); 8], 2, 2, 2, 2, BuildOptions::default()).unwrap();
     *owned.texel_mut(1, 1, 1).unwrap() = R8(50);
     assert!(owned.texel_mut(2, 0, 0).is_none());
     owned.regenerate();
@@ -273,7 +289,7 @@ fn nan_zero_and_infinite_directions_have_defined_faces() {
 #[test]
 fn the_zero_direction_reads_the_centre_of_positive_x_at_the_coarsest_level() {
     let (storage, size) = random_cube::<Linear>(8, 13);
-    let cube = CubeTexture::<R32F, Linear>::from_levels(&storage, size, 1).unwrap();
+    let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&storage, size, 1).unwrap();
     for sampler in [Sampler::TRILINEAR, Sampler::anisotropic(8.0)] {
         let coarsest = reference::sample_cube_lod(&sampler, &cube, [1.0, 0.0, 0.0], 1000.0);
         for (ddx, ddy) in [([0.0; 3], [0.0; 3]), ([0.1, 0.0, 0.0], [0.0, 0.1, 0.0])] {
@@ -291,7 +307,8 @@ fn the_zero_direction_reads_the_centre_of_positive_x_at_the_coarsest_level() {
 fn random_cube<L: Layout>(size: u32, seed: u64) -> (Vec<R32F>, u32) {
     let base = random_layers(size, size, 6, seed, r32f);
     let mut storage = vec![R32F(0.0); CubeTexture::<R32F, L>::required_len(size, 1)];
-    CubeTexture::<R32F, L>::build(&base, size, 1, size as usize, &mut storage, BuildOptions::default()).unwrap();
+    CubeTexture::<R32F, L>::build_with_layout(&base, size, 1, size as usize, &mut storage, BuildOptions::default())
+        .unwrap();
     (storage, size)
 }
 
@@ -301,7 +318,7 @@ fn a_corner_reads_the_average_of_its_three_texels() {
     // the face's texel (0), +Y across the top edge (2), +Z across the left
     // edge (4) and the corner, (0 + 2 + 4) / 3, a quarter each.
     let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
-    let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+    let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
     let c = Sampler::BILINEAR.sample_cube(&cube, [1.0, 1.0, 1.0]);
     assert_eq!(c[0], 0.25 * (0.0 + 2.0 + 4.0 + 2.0));
     // The opposite corner, -X/-Y/-Z: faces 1, 3 and 5, from -X's side.
@@ -377,7 +394,7 @@ fn a_constant_cube_reads_its_constant_everywhere() {
 #[test]
 fn a_direction_scaled_by_a_positive_factor_samples_the_same_texel() {
     let (storage, size) = random_cube::<Linear>(16, 5);
-    let cube = CubeTexture::<R32F, Linear>::from_levels(&storage, size, 1).unwrap();
+    let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&storage, size, 1).unwrap();
     let mut rng = SplitMix(6);
     for _ in 0..20_000 {
         let d = random_direction(&mut rng);
@@ -413,7 +430,7 @@ fn a_direction_scaled_by_a_positive_factor_samples_the_same_texel() {
 /// Every cube entry point and batch against the reference.
 fn cube_kernels_match_reference<L: Layout>(sampler: Sampler) {
     let (storage, size) = random_cube::<L>(16, 8);
-    let cube = CubeTexture::<R32F, L>::from_levels(&storage, size, 1).unwrap();
+    let cube = CubeTexture::<R32F, L>::from_levels_with_layout(&storage, size, 1).unwrap();
     let mut rng = SplitMix(12);
     let n = 400;
     let dirs: Vec<[f32; 3]> = (0..n)
@@ -470,7 +487,7 @@ fn cube_layouts_give_identical_results() {
     let (tiled, size) = random_cube::<Tiled>(12, 30);
     let (linear, _) = random_cube::<Linear>(12, 30);
     let tiled = CubeTexture::<R32F, Tiled>::from_levels(&tiled, size, 1).unwrap();
-    let linear = CubeTexture::<R32F, Linear>::from_levels(&linear, size, 1).unwrap();
+    let linear = CubeTexture::<R32F, Linear>::from_levels_with_layout(&linear, size, 1).unwrap();
     let mut rng = SplitMix(2);
     let dirs: Vec<[f32; 3]> = (0..500).map(|_| random_direction(&mut rng)).collect();
     let ddx: Vec<[f32; 3]> = (0..500).map(|_| random_direction(&mut rng).map(|c| c * 0.1)).collect();
@@ -502,20 +519,23 @@ fn cube_layouts_give_identical_results() {
 fn cube_bad_input_is_a_typed_error() {
     let mut storage = vec![R8(0); 10_000];
     let base = [R8(0); 6 * 8];
-    let err = CubeTexture::<R8, Linear>::build_faces(&base, 4, 2, 1, 4, &mut storage, BuildOptions::default()).err();
+    let err =
+        CubeTexture::<R8, Linear>::build_faces_with_layout(&base, 4, 2, 1, 4, &mut storage, BuildOptions::default())
+            .err();
     assert_eq!(err, Some(Error::NotSquare { width: 4, height: 2 }));
-    let err = CubeTexture::<R8, Linear>::build(&base, 0, 1, 4, &mut storage, BuildOptions::default()).err();
+    let err = CubeTexture::<R8, Linear>::build_with_layout(&base, 0, 1, 4, &mut storage, BuildOptions::default()).err();
     assert_eq!(err, Some(Error::ZeroDimension { width: 0, height: 0 }));
-    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, 342).err();
+    let err = CubeTexture::<R8, Linear>::from_levels_with_layout(&storage, 1, 342).err();
     assert_eq!(err, Some(Error::LayerCount { layers: 2052, max: 2048 }));
-    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, 0).err();
+    let err = CubeTexture::<R8, Linear>::from_levels_with_layout(&storage, 1, 0).err();
     assert_eq!(err, Some(Error::LayerCount { layers: 0, max: 2048 }));
-    let err = CubeTexture::<R8, Linear>::from_levels(&storage[..29], 2, 1).err();
+    let err = CubeTexture::<R8, Linear>::from_levels_with_layout(&storage[..29], 2, 1).err();
     assert_eq!(err, Some(Error::StorageTooShort { needed: 30, got: 29 }));
-    let err = CubeTexture::<R8, Linear>::build(&base[..23], 2, 1, 2, &mut storage, BuildOptions::default()).err();
+    let err =
+        CubeTexture::<R8, Linear>::build_with_layout(&base[..23], 2, 1, 2, &mut storage, BuildOptions::default()).err();
     assert_eq!(err, Some(Error::BaseTooShort { needed: 24, got: 23 }));
     assert_eq!(CubeTexture::<R8, Linear>::required_len(2, u32::MAX), 0);
-    let err = CubeTexture::<R8, Linear>::from_levels(&storage, 1, u32::MAX).err();
+    let err = CubeTexture::<R8, Linear>::from_levels_with_layout(&storage, 1, u32::MAX).err();
     assert!(matches!(err, Some(Error::LayerCount { .. })));
 }
 
@@ -556,8 +576,16 @@ fn volume_levels_are_exact_area_averages() {
                     .collect::<Vec<_>>()
             } else {
                 let mut s = vec![R8(0); Volume::<R8, Linear>::required_len(w, h, d)];
-                let v =
-                    Volume::<R8, Linear>::build(&base, w, h, d, w as usize, &mut s, BuildOptions::default()).unwrap();
+                let v = Volume::<R8, Linear>::build_with_layout(
+                    &base,
+                    w,
+                    h,
+                    d,
+                    w as usize,
+                    &mut s,
+                    BuildOptions::default(),
+                )
+                .unwrap();
                 (0..v.level_count())
                     .map(|k| level_of(|x, y, z| v.texel(k, x, y, z), v.geometry().level(k).unwrap()))
                     .collect::<Vec<_>>()
@@ -631,8 +659,16 @@ fn the_volume_chain_keeps_the_base_mean() {
 fn random_volume<T: Texel, L: Layout>(size: [u32; 3], seed: u64, texel: impl Fn(&mut SplitMix) -> T) -> Vec<T> {
     let base = random_layers(size[0], size[1], size[2], seed, texel);
     let mut storage = vec![T::zeroed(); Volume::<T, L>::required_len(size[0], size[1], size[2])];
-    Volume::<T, L>::build(&base, size[0], size[1], size[2], size[0] as usize, &mut storage, BuildOptions::default())
-        .unwrap();
+    Volume::<T, L>::build_with_layout(
+        &base,
+        size[0],
+        size[1],
+        size[2],
+        size[0] as usize,
+        &mut storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
     storage
 }
 
@@ -642,7 +678,7 @@ fn volume_kernels_match_reference<T: Texel>(sampler: Sampler, texel: impl Fn(&mu
     let tiled = random_volume::<T, Tiled>(size, 31, texel);
     let linear = random_volume::<T, Linear>(size, 31, texel);
     let tiled = Volume::<T, Tiled>::from_levels(&tiled, size[0], size[1], size[2]).unwrap();
-    let linear = Volume::<T, Linear>::from_levels(&linear, size[0], size[1], size[2]).unwrap();
+    let linear = Volume::<T, Linear>::from_levels_with_layout(&linear, size[0], size[1], size[2]).unwrap();
     let mut rng = SplitMix(41);
     let n = 203;
     let uvw: Vec<[f32; 3]> = (0..n)
@@ -709,8 +745,16 @@ fn a_constant_volume_reads_its_constant() {
 fn volume_bad_input_is_a_typed_error() {
     let mut storage = vec![R8(0); 100];
     let build = |size: [u32; 3], base: &[R8], stride: usize, storage: &mut [R8]| {
-        Volume::<R8, Linear>::build(base, size[0], size[1], size[2], stride, storage, BuildOptions::default())
-            .map(|v| v.depth())
+        Volume::<R8, Linear>::build_with_layout(
+            base,
+            size[0],
+            size[1],
+            size[2],
+            stride,
+            storage,
+            BuildOptions::default(),
+        )
+        .map(|v| v.depth())
     };
     let too_big = Error::VolumeSize { width: 2049, height: 1, depth: 1, max: 2048 };
     assert_eq!(build([2049, 1, 1], &[], 2049, &mut storage), Err(too_big));
@@ -724,7 +768,7 @@ fn volume_bad_input_is_a_typed_error() {
     assert_eq!(build([2, 2, 2], &[R8(0); 8], 2, &mut storage), Ok(2));
     assert_eq!(Volume::<R8, Linear>::required_len(0, 1, 1), 0);
     // Sampling never fails and stays finite.
-    let v = Volume::<R8, Linear>::from_levels(&storage, 2, 2, 2).unwrap();
+    let v = Volume::<R8, Linear>::from_levels_with_layout(&storage, 2, 2, 2).unwrap();
     for p in [[f32::NAN; 3], [f32::INFINITY, f32::NEG_INFINITY, 1e38], [-1e-45, 0.0, 1.0]] {
         for s in [Sampler::NEAREST, Sampler::TRILINEAR] {
             assert!(s.sample_volume_lod(&v, p, f32::NAN).iter().all(|c| c.is_finite()));
@@ -736,4 +780,239 @@ fn volume_bad_input_is_a_typed_error() {
         Sampler::NEAREST.sample_volume_batch(&v, &[[0.0; 3]; 2], &mut out),
         Err(Error::OutputTooShort { needed: 2, got: 1 })
     );
+}
+
+// ------------------------------------- cube edges, against a model here
+
+/// An axis (0 = x, 1 = y, 2 = z) and a sign.
+type SignedAxis = (usize, f64);
+
+/// Vulkan's face table, one row per face in layer order: the major axis and
+/// its sign, then `(axis, sign)` of `sc` and of `tc`.
+const FACE_TABLE: [(SignedAxis, SignedAxis, SignedAxis); 6] = [
+    ((0, 1.0), (2, -1.0), (1, -1.0)),
+    ((0, -1.0), (2, 1.0), (1, -1.0)),
+    ((1, 1.0), (0, 1.0), (2, 1.0)),
+    ((1, -1.0), (0, 1.0), (2, -1.0)),
+    ((2, 1.0), (0, 1.0), (1, -1.0)),
+    ((2, -1.0), (0, -1.0), (1, -1.0)),
+];
+
+/// The face a direction selects (ties x before y before z) and its `s, t`,
+/// in f64 (the model's own reads across edges).
+fn select_face64(r: [f64; 3]) -> (usize, f64, f64) {
+    let [ax, ay, az] = r.map(f64::abs);
+    let axis = if ax >= ay && ax >= az {
+        0
+    } else if ay >= az {
+        1
+    } else {
+        2
+    };
+    let face = 2 * axis + usize::from(r[axis] < 0.0);
+    let (_, (sa, ss), (ta, ts)) = FACE_TABLE[face];
+    let ma = r[axis].abs();
+    (face, 0.5 * (ss * r[sa] / ma + 1.0), 0.5 * (ts * r[ta] / ma + 1.0))
+}
+
+/// The seamless model of one cube (R32F faces) from docs/spec.md section 15
+/// and Vulkan's cube rules, independent of the crate's cube code: it reads
+/// only the stored texels.
+struct CubeModel<'c, 'a, L: Layout> {
+    cube: &'c CubeTexture<'a, R32F, L>,
+}
+
+impl<L: Layout> CubeModel<'_, '_, L> {
+    fn stored(&self, face: usize, level: usize, x: i64, y: i64) -> f64 {
+        let t = self.cube.face(0, CubeFace::ALL[face]).unwrap();
+        f64::from(t.texel(level, x as u32, y as u32).unwrap().0)
+    }
+
+    fn size(&self, level: usize) -> i64 {
+        i64::from(self.cube.geometry().level(level).unwrap().width)
+    }
+
+    /// Texel `(i, j)` of a face, any integers: inside, stored; outside on
+    /// one axis, the texel the direction through its centre meets; outside
+    /// on both (a corner), the mean of the corner texel and the two across.
+    fn seamless(&self, face: usize, level: usize, i: i64, j: i64) -> f64 {
+        let n = self.size(level);
+        let inside = |c: i64| (0..n).contains(&c);
+        let across = |i: i64, j: i64| {
+            let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face];
+            let mut r = [0.0; 3];
+            r[ma] = ms;
+            r[sa] = ss * (2 * i + 1 - n) as f64 / n as f64;
+            r[ta] = ts * (2 * j + 1 - n) as f64 / n as f64;
+            let (f, s, t) = select_face64(r);
+            let texel = |c: f64| ((c * n as f64).floor() as i64).clamp(0, n - 1);
+            self.stored(f, level, texel(s), texel(t))
+        };
+        match (inside(i), inside(j)) {
+            (true, true) => self.stored(face, level, i, j),
+            (false, false) => {
+                let (ci, cj) = (i.clamp(0, n - 1), j.clamp(0, n - 1));
+                (self.stored(face, level, ci, cj) + across(i, cj) + across(ci, j)) / 3.0
+            }
+            _ => across(i, j),
+        }
+    }
+
+    /// Nearest within a level: clamped to the face (Vulkan).
+    fn nearest(&self, face: usize, level: usize, s: f64, t: f64) -> f64 {
+        let n = self.size(level);
+        let texel = |c: f64| ((c * n as f64).floor() as i64).clamp(0, n - 1);
+        self.stored(face, level, texel(s), texel(t))
+    }
+
+    fn bilinear(&self, face: usize, level: usize, s: f64, t: f64) -> f64 {
+        let n = self.size(level) as f64;
+        let (x, y) = (s * n - 0.5, t * n - 0.5);
+        let (x0, y0) = (x.floor(), y.floor());
+        let (a, b) = (x - x0, y - y0);
+        let (i, j) = (x0 as i64, y0 as i64);
+        let tap = |di: i64, dj: i64| self.seamless(face, level, i + di, j + dj);
+        (1.0 - a) * (1.0 - b) * tap(0, 0) + a * (1.0 - b) * tap(1, 0) + (1.0 - a) * b * tap(0, 1) + a * b * tap(1, 1)
+    }
+
+    /// spec sections 5 and 6 at an explicit LOD (no bias, default range).
+    fn sample_lod(&self, sampler: &Sampler, direction: [f32; 3], lod: f32) -> f64 {
+        let (face, s, t) = expected_face(sanitised(direction));
+        let (s, t) = (f64::from(s), f64::from(t));
+        let levels = self.cube.level_count();
+        let filter = |filter: Filter, level: usize| match filter {
+            Filter::Nearest => self.nearest(face.index(), level, s, t),
+            Filter::Linear => self.bilinear(face.index(), level, s, t),
+        };
+        let last = (levels - 1) as f64;
+        let lambda = f64::from(lod).max(0.0);
+        if lambda <= 0.0 {
+            return filter(sampler.mag_filter(), 0);
+        }
+        let lambda = lambda.min(last);
+        let min = sampler.min_filter();
+        match sampler.mip_mode() {
+            MipMode::None => filter(min, 0),
+            MipMode::Nearest => filter(min, ((lambda + 0.5).ceil() as usize).saturating_sub(1).min(levels - 1)),
+            MipMode::Linear => {
+                let l0 = lambda.floor();
+                let f = lambda - l0;
+                let first = filter(min, l0 as usize);
+                if f == 0.0 { first } else { first + f * (filter(min, l0 as usize + 1) - first) }
+            }
+        }
+    }
+}
+
+/// A direction as face selection reads it (spec section 15): NaN
+/// components as 0; where any component is infinite, the infinite ones as
+/// ±1 and the others 0; the zero direction as +X.
+fn sanitised(d: [f32; 3]) -> [f32; 3] {
+    let d = d.map(|c| if c.is_nan() { 0.0 } else { c });
+    if d.iter().any(|c| c.is_infinite()) {
+        return d.map(|c| if c.is_infinite() { c.signum() } else { 0.0 });
+    }
+    if d == [0.0; 3] { [1.0, 0.0, 0.0] } else { d }
+}
+
+/// `1 - k` ulps below 1.
+fn below_one(k: u32) -> f32 {
+    f32::from_bits(1.0f32.to_bits() - k)
+}
+
+/// Directions 1 to 6 ulps inside every side of every face (the other face
+/// coordinate random, or itself near a corner), at three scales; exact
+/// two- and three-way ties; NaN and infinite components beside them.
+fn edge_directions(rng: &mut SplitMix) -> Vec<[f32; 3]> {
+    let mut dirs = Vec::new();
+    for &((ma, ms), (sa, ss), (ta, ts)) in &FACE_TABLE {
+        for k in 1..=6 {
+            for side in 0..4 {
+                for other in [rng.unit() * 2.0 - 1.0, below_one(k), -below_one(7 - k), 0.0] {
+                    let edge = if side % 2 == 0 { below_one(k) } else { -below_one(k) };
+                    let (sc, tc) = if side < 2 { (edge, other) } else { (other, edge) };
+                    for scale in [1.0f32, 0.37, 3.0] {
+                        let mut r = [0.0f32; 3];
+                        r[ma] = ms as f32 * scale;
+                        r[sa] = ss as f32 * sc * scale;
+                        r[ta] = ts as f32 * tc * scale;
+                        dirs.push(r);
+                    }
+                }
+            }
+        }
+    }
+    for signs in 0..8 {
+        let sign = |bit: u32| if signs & (1 << bit) == 0 { 1.0 } else { -1.0 };
+        dirs.push([sign(0), sign(1), sign(2)]);
+        dirs.push([sign(0), sign(1), 0.3]);
+        dirs.push([0.5 * sign(0), sign(1), sign(2)]);
+    }
+    let more: Vec<[f32; 3]> = dirs
+        .iter()
+        .step_by(7)
+        .flat_map(|&d| [[d[0], d[1], f32::NAN], [f32::INFINITY, d[1], d[2]], [d[0], f32::NEG_INFINITY, f32::NAN]])
+        .collect();
+    dirs.extend(more);
+    dirs
+}
+
+/// Issue: a direction one ulp inside a face's `s = 1` or `t = 1` edge,
+/// where `s` rounds to exactly 1, read another face under nearest
+/// filtering (or the mean of three at a corner, and at exact three-way
+/// ties). Nearest within a level now clamps to the selected face, as Vulkan
+/// says; bilinear and trilinear stay seamless. Every filter combination,
+/// single samples and batches, the reference too, against the model above.
+#[test]
+fn cube_edges_and_ties_match_the_model() {
+    let (storage, size) = random_cube::<Tiled>(4, 41);
+    let cube = CubeTexture::<R32F>::from_levels(&storage, size, 1).unwrap();
+    let model = CubeModel { cube: &cube };
+    let mut rng = SplitMix(42);
+    let dirs = edge_directions(&mut rng);
+    let n = dirs.len();
+    let lods: Vec<f32> = (0..n).map(|k| [-1.0, 0.0, 0.5, 1.0, 1.5, 1.75, 2.0, 9.0][k % 8]).collect();
+    let zero = vec![[0.0f32; 3]; n];
+    let samplers = [
+        Sampler::NEAREST,
+        Sampler::BILINEAR,
+        Sampler::TRILINEAR,
+        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Linear),
+        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Nearest),
+        Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Linear),
+        Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest),
+    ];
+    for s in samplers {
+        let nearest_only = s.mag_filter() == Filter::Nearest && s.min_filter() == Filter::Nearest;
+        // Nearest reads one stored texel (or blends two levels' texels):
+        // exact but for the blend's rounding; bilinear within 1e-5.
+        let tolerance = if nearest_only { 1e-6 } else { 1e-5 };
+        let check = |got: [f32; 4], want: f64, what: &str, d: [f32; 3]| {
+            assert!(
+                (f64::from(got[0]) - want).abs() <= tolerance,
+                "{what}: {got:?} vs model {want} at {d:?} ({:?}/{:?}/{:?})",
+                s.mag_filter(),
+                s.min_filter(),
+                s.mip_mode()
+            );
+        };
+        let mut lod_batch = vec![[0.0; 4]; n];
+        let mut base_batch = vec![[0.0; 4]; n];
+        let mut grad_batch = vec![[0.0; 4]; n];
+        s.sample_cube_lod_batch(&cube, &dirs, &lods, &mut lod_batch).unwrap();
+        s.sample_cube_batch(&cube, &dirs, &mut base_batch).unwrap();
+        s.sample_cube_grad_batch(&cube, &dirs, &zero, &zero, &mut grad_batch).unwrap();
+        for k in 0..n {
+            let d = dirs[k];
+            let at_lod = model.sample_lod(&s, d, lods[k]);
+            let magnified = model.sample_lod(&s, d, -1.0);
+            check(s.sample_cube_lod(&cube, d, lods[k]), at_lod, "sample_cube_lod", d);
+            check(reference::sample_cube_lod(&s, &cube, d, lods[k]), at_lod, "reference", d);
+            check(lod_batch[k], at_lod, "sample_cube_lod_batch", d);
+            check(s.sample_cube(&cube, d), magnified, "sample_cube", d);
+            check(base_batch[k], magnified, "sample_cube_batch", d);
+            check(s.sample_cube_grad(&cube, d, [0.0; 3], [0.0; 3]), magnified, "sample_cube_grad", d);
+            check(grad_batch[k], magnified, "sample_cube_grad_batch", d);
+        }
+    }
 }

@@ -239,7 +239,7 @@ fn construction_errors_carry_their_numbers() {
     let base = [R8(0); 16];
     let mut storage = [R8(0); 64];
     let build = |w, h, stride, base: &[R8], storage: &mut [R8]| {
-        Texture::<R8, Linear>::build(base, w, h, stride, storage, BuildOptions::default()).map(|_| ())
+        Texture::<R8, Linear>::build_with_layout(base, w, h, stride, storage, BuildOptions::default()).map(|_| ())
     };
     assert_eq!(build(0, 4, 4, &base, &mut storage), Err(Error::ZeroDimension { width: 0, height: 4 }));
     assert_eq!(build(4, 0, 4, &base, &mut storage), Err(Error::ZeroDimension { width: 4, height: 0 }));
@@ -251,10 +251,10 @@ fn construction_errors_carry_their_numbers() {
     assert_eq!(build(4, 4, 5, &base, &mut storage), Err(Error::BaseTooShort { needed: 19, got: 16 }));
     assert_eq!(build(8, 8, 8, &base, &mut storage), Err(Error::StorageTooShort { needed: 85, got: 64 }));
     assert_eq!(
-        Texture::<R8, Linear>::from_levels(&storage[..20], 4, 4).map(|_| ()),
+        Texture::<R8, Linear>::from_levels_with_layout(&storage[..20], 4, 4).map(|_| ()),
         Err(Error::StorageTooShort { needed: 21, got: 20 })
     );
-    let texture = Texture::<R8, Linear>::from_levels(&storage, 4, 4).unwrap();
+    let texture = Texture::<R8, Linear>::from_levels_with_layout(&storage, 4, 4).unwrap();
     let mut out = [R8(0); 4];
     assert_eq!(texture.read_level(3, &mut out), Err(Error::LevelOutOfRange { level: 3, levels: 3 }));
     assert_eq!(texture.read_level(0, &mut out), Err(Error::OutputTooShort { needed: 16, got: 4 }));

@@ -115,7 +115,8 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     // required_len agrees with the formula.
     let required = if L::TILE_LOG2 == 0 { Linear::required_len(w, h) } else { Tiled::required_len(w, h) };
     assert_eq!(required, needed.unwrap_or(0), "required_len");
-    let built = Texture::<T, L>::build(&base, w, h, stride, &mut storage, options).map(|t| t.texels().to_vec());
+    let built =
+        Texture::<T, L>::build_with_layout(&base, w, h, stride, &mut storage, options).map(|t| t.texels().to_vec());
     match (&built, expected) {
         (Err(e), Some(x)) => assert_eq!(*e, x, "build error"),
         (Ok(_), None) => {}
@@ -123,15 +124,16 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     }
     // Wrapping existing levels: only the size and the storage length matter.
     let wrap_expected = expected_error(w, h, needed, storage_len, None);
-    let wrapped = Texture::<T, L>::from_levels(&storage, w, h).map(|_| ());
+    let wrapped = Texture::<T, L>::from_levels_with_layout(&storage, w, h).map(|_| ());
     assert_eq!(wrapped.err(), wrap_expected, "from_levels");
     let mut again = storage.clone();
-    let in_place = Texture::<T, L>::generate_in_place(&mut again, w, h, options).map(|t| t.texels().to_vec());
+    let in_place =
+        Texture::<T, L>::generate_in_place_with_layout(&mut again, w, h, options).map(|t| t.texels().to_vec());
     assert_eq!(in_place.as_ref().err().copied(), wrap_expected, "generate_in_place");
     if let (Ok(built), Ok(regenerated)) = (&built, &in_place) {
         // Generating again from the same level 0 reproduces the chain.
         assert!(bytemuck::cast_slice::<T, u8>(built) == bytemuck::cast_slice::<T, u8>(regenerated));
-        let texture = Texture::<T, L>::from_levels(built, w, h).expect("valid chain");
+        let texture = Texture::<T, L>::from_levels_with_layout(built, w, h).expect("valid chain");
         let level = usize::from(input.level) % (texture.level_count() + 1);
         let (lw, lh) = level_size(w, h, level);
         let mut out = vec![T::zeroed(); (lw * lh) as usize];
@@ -192,7 +194,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     };
     let expected_len = if size_ok && (1..=MAX_LAYERS).contains(&layers) { needed.unwrap_or(0) } else { 0 };
     assert_eq!(TextureArray::<T, L>::required_len(w, h, layers), expected_len, "array required_len");
-    match TextureArray::<T, L>::build(&base, w, h, layers, w as usize, &mut storage, options) {
+    match TextureArray::<T, L>::build_with_layout(&base, w, h, layers, w as usize, &mut storage, options) {
         Err(e) => assert_eq!(Some(e), expected, "array build"),
         Ok(array) => {
             assert_eq!(expected, None, "array build succeeded");
@@ -200,7 +202,8 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
             for k in 0..layers as usize {
                 let image = &base[k * per_layer..][..per_layer];
                 let mut alone = vec![T::zeroed(); chain.unwrap_or(0)];
-                let texture = Texture::<T, L>::build(image, w, h, w as usize, &mut alone, options).expect("valid");
+                let texture =
+                    Texture::<T, L>::build_with_layout(image, w, h, w as usize, &mut alone, options).expect("valid");
                 let layer = array.layer(k as u32).expect("in range");
                 assert!(
                     bytemuck::cast_slice::<T, u8>(layer.texels()) == bytemuck::cast_slice::<T, u8>(texture.texels())
@@ -211,7 +214,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     // Cube maps of `layers` cubes of w x w faces: the size first, then the
     // cube count, then the storage.
     let cubes = layers;
-    let cube = CubeTexture::<T, L>::from_levels(&storage, w, cubes).map(|c| c.cubes());
+    let cube = CubeTexture::<T, L>::from_levels_with_layout(&storage, w, cubes).map(|c| c.cubes());
     let square_ok = w > 0 && w <= MAX_DIMENSION;
     let wanted = if !square_ok {
         expected_error(w, w, None, 0, None)
@@ -223,7 +226,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     };
     assert_eq!(cube.err(), wanted, "cube from_levels");
     let mut face_storage = vec![T::zeroed(); 64];
-    let faces = CubeTexture::<T, L>::build_faces(&base, w, h, 1, w as usize, &mut face_storage, options);
+    let faces = CubeTexture::<T, L>::build_faces_with_layout(&base, w, h, 1, w as usize, &mut face_storage, options);
     if w != h {
         assert_eq!(faces.err(), Some(Error::NotSquare { width: w, height: h }), "non-square faces");
     }
@@ -234,7 +237,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         u32::from(input.stride_delta as u8 % 9)
     };
     let bad = |n: u32| n == 0 || n > MAX_VOLUME_DIMENSION;
-    let volume = Volume::<T, L>::from_levels(&storage, w, h, d).map(|v| v.depth());
+    let volume = Volume::<T, L>::from_levels_with_layout(&storage, w, h, d).map(|v| v.depth());
     if bad(w) || bad(h) || bad(d) {
         assert_eq!(volume, Err(Error::VolumeSize { width: w, height: h, depth: d, max: MAX_VOLUME_DIMENSION }));
         assert_eq!(Volume::<T, L>::required_len(w, h, d), 0);
@@ -363,8 +366,8 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
         })
         .collect();
     let mut storage = vec![T::zeroed(); Geometry::new::<L>(w, h).expect("valid size").len()];
-    let texture =
-        Texture::<T, L>::build(&base, w, h, w as usize, &mut storage, BuildOptions::default()).expect("valid");
+    let texture = Texture::<T, L>::build_with_layout(&base, w, h, w as usize, &mut storage, BuildOptions::default())
+        .expect("valid");
     let filter = |nearest: bool| if nearest { Filter::Nearest } else { Filter::Linear };
     let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][usize::from(input.mip % 3)];
     let sampler = |border: [f32; 4]| {
@@ -606,9 +609,16 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let layers = 1 + u32::from(input.format / 64 % 4);
             let base = texels(w * h * layers);
             let mut storage = vec![T::zeroed(); TextureArray::<T, L>::required_len(w, h, layers)];
-            let array =
-                TextureArray::<T, L>::build(&base, w, h, layers, w as usize, &mut storage, BuildOptions::default())
-                    .expect("valid");
+            let array = TextureArray::<T, L>::build_with_layout(
+                &base,
+                w,
+                h,
+                layers,
+                w as usize,
+                &mut storage,
+                BuildOptions::default(),
+            )
+            .expect("valid");
             let hull = hull_of(array.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
             let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
             let coordinate: Vec<f32> = queries.iter().map(|q| q.lod).collect();
@@ -635,8 +645,9 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
         2 => {
             let base = texels(w * w * 6);
             let mut storage = vec![T::zeroed(); CubeTexture::<T, L>::required_len(w, 1)];
-            let cube = CubeTexture::<T, L>::build(&base, w, 1, w as usize, &mut storage, BuildOptions::default())
-                .expect("valid");
+            let cube =
+                CubeTexture::<T, L>::build_with_layout(&base, w, 1, w as usize, &mut storage, BuildOptions::default())
+                    .expect("valid");
             // Seamless filtering reads no border: the hull is the texels'.
             let hull = hull_of(cube.as_array().texels().iter().map(|t| t.to_linear()), None);
             let dirs: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
@@ -659,8 +670,9 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let d = 1 + u32::from(input.format / 64 % 8);
             let base = texels(w * h * d);
             let mut storage = vec![T::zeroed(); Volume::<T, L>::required_len(w, h, d)];
-            let volume = Volume::<T, L>::build(&base, w, h, d, w as usize, &mut storage, BuildOptions::default())
-                .expect("valid");
+            let volume =
+                Volume::<T, L>::build_with_layout(&base, w, h, d, w as usize, &mut storage, BuildOptions::default())
+                    .expect("valid");
             let hull = hull_of(volume.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
             let uvw: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();

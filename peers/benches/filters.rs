@@ -464,9 +464,16 @@ fn bench_kinds(c: &mut criterion::Criterion) {
         Volume::<Rgba8, Tiled>::build(&texels, lw, lh, ld, lw as usize, &mut tiled_storage, BuildOptions::default())
             .unwrap();
     let mut linear_storage = vec![Rgba8::default(); Volume::<Rgba8, Linear>::required_len(lw, lh, ld)];
-    let linear =
-        Volume::<Rgba8, Linear>::build(&texels, lw, lh, ld, lw as usize, &mut linear_storage, BuildOptions::default())
-            .unwrap();
+    let linear = Volume::<Rgba8, Linear>::build_with_layout(
+        &texels,
+        lw,
+        lh,
+        ld,
+        lw as usize,
+        &mut linear_storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
     // Each screen row walks one row of a slice, rows of a slice in turn, 16 slices.
     let slice_walk: Vec<[f32; 3]> = (0..n)
         .map(|k| {

@@ -40,7 +40,7 @@ fn storage_for<L: Layout>() -> Vec<Rgba8> {
 
 /// The chain of `texels` (`SIZE`², row-major) in layout `L`.
 fn build<'a, L: Layout>(texels: &[Rgba8], storage: &'a mut [Rgba8]) -> Texture<'a, Rgba8, L> {
-    Texture::<Rgba8, L>::build(texels, SIZE, SIZE, SIZE as usize, storage, BuildOptions::default()).unwrap()
+    Texture::<Rgba8, L>::build_with_layout(texels, SIZE, SIZE, SIZE as usize, storage, BuildOptions::default()).unwrap()
 }
 
 fn main() {

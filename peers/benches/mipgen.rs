@@ -127,7 +127,7 @@ fn bench_chain(c: &mut criterion::Criterion, size: u32) {
     let mut linear_storage = vec![Rgba8::default(); Linear::required_len(size, size)];
     g.bench_function("mipfilter-linear-layout", |b| {
         b.iter(|| {
-            Texture::<Rgba8, Linear>::build(
+            Texture::<Rgba8, Linear>::build_with_layout(
                 &texels,
                 size,
                 size,

@@ -5,7 +5,7 @@
 //! bit for bit; compared samples are blended as the kernels blend (1e-5).
 
 use super::LanePlan;
-use super::lanes::LevelLanes;
+use super::lanes::{LevelLanes, deinterleave};
 use super::taps::{OneLevel, Source, border_of, footprint4, nearest_tap4, texel_offsets4};
 use super::{lanes_of, pairs4, store4};
 use crate::layout::Layout;
@@ -35,9 +35,9 @@ pub(crate) fn fetch_batch<T: Texel, L: Layout>(
     // Level sizes are at most 2^16: exact as i32.
     let (width, height) = (i32x4::splat(info.width as i32), i32x4::splat(info.height as i32));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
-        // Two loads of [x0 y0 x1 y1], [x2 y2 x3 y3], then four unpacks (as `pairs4`).
+        // Two loads of [x0 y0 x1 y1], [x2 y2 x3 y3], then two shuffles (as `pairs4`).
         let [first, second]: [i32x4; 2] = cast(lanes_of(xy, chunk * 4, [0, 0]));
-        let (x, y) = deinterleave(first, second);
+        let (x, y) = deinterleave_ints(first, second);
         // A wrapping add: a coordinate near i32::MAX wraps negative, outside
         // like the reference's saturated one.
         let (x, y) = (x + i32x4::splat(dx), y + i32x4::splat(dy));
@@ -51,12 +51,11 @@ pub(crate) fn fetch_batch<T: Texel, L: Layout>(
     }
 }
 
-/// `[x0 y0 x1 y1]`, `[x2 y2 x3 y3]` as `[x0 x1 x2 x3]`, `[y0 y1 y2 y3]`.
+/// [`deinterleave`] of integer pairs (bit patterns moved, not converted).
 #[inline(always)]
-fn deinterleave(first: i32x4, second: i32x4) -> (i32x4, i32x4) {
-    let (first, second): (f32x4, f32x4) = (cast(first), cast(second));
-    let (low, high) = (first.unpack_lo(second), first.unpack_hi(second)); // [x0 x2 y0 y2], [x1 x3 y1 y3]
-    (cast(low.unpack_lo(high)), cast(low.unpack_hi(high)))
+fn deinterleave_ints(first: i32x4, second: i32x4) -> (i32x4, i32x4) {
+    let (x, y) = deinterleave(cast(first), cast(second));
+    (cast(x), cast(y))
 }
 
 /// Raw lanes divided by `divisor` (`T::RAW_DIVISOR`, or one channel of it

@@ -35,6 +35,16 @@ impl Tap4 {
     }
 }
 
+/// Pairs `[x0 y0 x1 y1]`, `[x2 y2 x3 y3]` as lanes `[x0 x1 x2 x3]`,
+/// `[y0 y1 y2 y3]`: coordinates and derivatives as the batches store them,
+/// in the lane form the kernels compute in. Written with element moves (two
+/// `shufps`), which no version of `wide` deprecates.
+#[inline(always)]
+pub(crate) fn deinterleave(first: f32x4, second: f32x4) -> (f32x4, f32x4) {
+    let (a, b) = (first.to_array(), second.to_array());
+    (f32x4::from([a[0], a[2], b[0], b[2]]), f32x4::from([a[1], a[3], b[1], b[3]]))
+}
+
 /// `floor(x)` for finite `|x| <= 2^24` (what `texel_space4` gives): truncate,
 /// then step down where truncation went up. Cheaper than `f32x4::floor`
 /// without SSE4.1 and exact in this range.

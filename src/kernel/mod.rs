@@ -56,7 +56,7 @@ use crate::reference;
 use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
-use lanes::LevelLanes;
+use lanes::{LevelLanes, deinterleave};
 use plan::{anisotropic_plans, derivatives4, isotropic_lambdas};
 use single::filter_level1;
 use taps::{
@@ -273,7 +273,10 @@ fn filter4<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, plan: &LaneP
 
 /// The anisotropic gather (spec section 7): the plan's `N` taps along the
 /// major axis, four at a time (lanes = taps), all at the plan's level choice;
-/// their mean, raw units.
+/// their mean, raw units. The taps are summed one by one in tap order and
+/// the sum multiplied by `1 / N`, exactly as [`tap_stream4`] and the
+/// reference do, so that one sample has the same bits through every entry
+/// point (a lane-wise sum would add taps `k` and `k + 4` first).
 fn anisotropic_gather<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -283,7 +286,7 @@ fn anisotropic_gather<T: Texel, L: Layout>(
     lanes: &LanePlan,
 ) -> f32x4 {
     let taps = plan.taps;
-    let mut sum: Raw4 = [f32x4::ZERO; 4];
+    let mut sum = [0.0f32; 4];
     let mut first_tap = 0;
     while first_tap < taps {
         // Tap positions exactly as the reference computes them; lanes past the
@@ -294,16 +297,16 @@ fn anisotropic_gather<T: Texel, L: Layout>(
         };
         let us = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, u, plan.major[0])));
         let vs = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, v, plan.major[1])));
-        let raw = filter4(s, t, lanes, us, vs);
-        let live = taps - first_tap; // lanes 0..live hold taps
-        let keep = f32x4::from([0u32, 1, 2, 3].map(|lane| if lane < live { 1.0 } else { 0.0 }));
-        for c in 0..4 {
-            sum[c] = keep.mul_add(raw[c], sum[c]);
+        let raw = filter4(s, t, lanes, us, vs).map(|channel| channel.to_array());
+        let live = (taps - first_tap).min(4) as usize; // lanes 0..live hold taps
+        for lane in 0..live {
+            for c in 0..4 {
+                sum[c] += raw[c][lane & 3];
+            }
         }
         first_tap += 4;
     }
-    let inv = 1.0 / taps as f32;
-    f32x4::from(sum.map(|channel| channel.reduce_add() * inv))
+    f32x4::from(sum) * f32x4::splat(1.0 / taps as f32)
 }
 
 /// Where the LODs of a batch come from.
@@ -321,10 +324,9 @@ pub(crate) enum Lods<'a> {
 /// derivatives `[du, dv]`) as two lanes, the last repeated past the end.
 #[inline(always)]
 fn pairs4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
-    // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then four unpacks.
+    // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then two shuffles.
     let [first, second]: [f32x4; 2] = bytemuck::cast(lanes_of(uv, start, [0.0; 2]));
-    let (low, high) = (first.unpack_lo(second), first.unpack_hi(second)); // [u0 u2 v0 v2], [u1 u3 v1 v3]
-    (low.unpack_lo(high), low.unpack_hi(high))
+    deinterleave(first, second)
 }
 
 /// Four lanes of a slice starting at `start`, the last element repeated past its end.
@@ -611,10 +613,10 @@ fn grad4<T: Texel, L: Layout>(
 ) -> Raw4 {
     let (ua, va) = (u.to_array(), v.to_array());
     if s.anisotropy() == Anisotropy::Ewa {
-        // Back to raw units: `finish4` scales again (and clamps 8-bit formats).
+        // Back to raw units: `finish4` divides again (and clamps 8-bit formats).
         let mut raw = [f32x4::ZERO; 4];
         for k in 0..4 {
-            set_lane(&mut raw, k, f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) / f32x4::from(T::RAW_SCALE));
+            set_lane(&mut raw, k, f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) * f32x4::from(T::RAW_DIVISOR));
         }
         return raw;
     }

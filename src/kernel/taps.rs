@@ -1,8 +1,10 @@
 //! One level, four samples: where the taps are (lane-wise index math) and
 //! what they blend to. Four samples travel as structure of arrays: `Raw4[c]`
 //! holds channel `c` of the four samples, in the texel format's raw units
-//! (`Texel::to_raw_lanes`); `finish4` scales them to linear light, clamps the
-//! 8-bit formats to [0, 1], and transposes to one RGBA per sample.
+//! (`Texel::to_raw_lanes`); `finish4` divides them by the format's unorm
+//! maxima (`Texel::RAW_DIVISOR`: the one correctly rounded decode of spec
+//! section 4b, so a texel read with weight 1 is exactly its decoded value),
+//! clamps the 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
 use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use crate::layout::sealed::LayoutLanes as _;
@@ -19,7 +21,14 @@ pub(crate) type Raw4 = [f32x4; 4];
 /// The border colour in raw units of `T`.
 #[inline(always)]
 pub(crate) fn raw_border<T: Texel>(sampler: &Sampler) -> f32x4 {
-    f32x4::from(sampler.border()) / f32x4::from(T::RAW_SCALE)
+    f32x4::from(sampler.border()) * f32x4::from(T::RAW_DIVISOR)
+}
+
+/// Whether raw units are linear already (every divisor 1): the float
+/// formats, whose results skip the division.
+#[inline(always)]
+fn raw_is_linear<T: Texel>() -> bool {
+    T::RAW_DIVISOR == [1.0; 4]
 }
 
 /// Where results may lie: for the 8-bit formats, `[0, 1]` widened to the
@@ -57,23 +66,24 @@ impl Bounds {
     }
 }
 
-/// Raw units of one sample to linear light, within `bounds`.
+/// Raw units of one sample to linear light (`raw / RAW_DIVISOR`, one
+/// correctly rounded division per channel), within `bounds`.
 #[inline(always)]
 pub(crate) fn finish<T: Texel>(raw: f32x4, bounds: Bounds) -> [f32; 4] {
-    let linear = raw * f32x4::from(T::RAW_SCALE);
+    let linear = if raw_is_linear::<T>() { raw } else { raw / f32x4::from(T::RAW_DIVISOR) };
     match bounds.0 {
         Some((low, high)) => linear.fast_max(low).fast_min(high).to_array(),
         None => linear.to_array(),
     }
 }
 
-/// [`finish`] for four samples: scale, clamp, and transpose to one RGBA each.
+/// [`finish`] for four samples: divide, clamp, and transpose to one RGBA each.
 #[inline(always)]
 pub(crate) fn finish4<T: Texel>(raw: Raw4, bounds: Bounds) -> [f32x4; 4] {
-    let scale = T::RAW_SCALE;
+    let divisor = T::RAW_DIVISOR;
     let mut channels = [f32x4::ZERO; 4];
     for c in 0..4 {
-        let linear = raw[c] * f32x4::splat(scale[c]);
+        let linear = if divisor[c] == 1.0 { raw[c] } else { raw[c] / f32x4::splat(divisor[c]) };
         channels[c] = match bounds.channel(c) {
             Some((low, high)) => linear.fast_max(low).fast_min(high),
             None => linear,

@@ -12,14 +12,16 @@ use crate::texel::Texel;
 /// filters read it: texels inside the face are the face's; a texel outside
 /// it on one axis is [`cube_texel_across_edge`]'s; a texel outside on both
 /// axes (a corner) is the average of the three texels that meet there: the
-/// face's corner texel and the two across its edges (Vulkan's rule). The
+/// face's corner texel and the two across its edges (Vulkan's rule). A
+/// nearest filter clamps to the face instead ([`Source::read_nearest`]:
+/// Vulkan's `CLAMP_TO_EDGE` for nearest filtering of cube maps). The
 /// sampler's wrap modes, border and offsets do not apply (Vulkan: cube maps
 /// filter seamlessly and take no offsets).
 ///
 /// ```
 /// use mipfilter::{reference::{self, CubeFaceSource}, CubeFace, CubeTexture, R32F, Linear, Sampler};
 /// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect(); // 1x1 faces
-/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
 /// let face = CubeFaceSource::new(&cube, CubeFace::PositiveX);
 /// let level = *cube.geometry().level(0).unwrap();
 /// // Left of +X is +Z (4); its top-left corner meets +Y (2) and +Z (4).
@@ -61,6 +63,11 @@ impl<T: Texel, L: Layout> Source for CubeFaceSource<'_, '_, T, L> {
     fn border(&self, sampler: &Sampler) -> [f32; 4] {
         sampler.border()
     }
+    fn read_nearest(&self, _sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
+        let last = level.width.saturating_sub(1) as i32;
+        // Clamped into 0..=last (a face is at most 2^16 wide): the casts are exact.
+        self.stored(level, i.clamp(0, last) as u32, j.clamp(0, last) as u32)
+    }
     fn read(&self, _sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
         let n = level.width;
         let last = n as i32 - 1;
@@ -89,7 +96,7 @@ impl<T: Texel, L: Layout> Source for CubeFaceSource<'_, '_, T, L> {
 /// ```
 /// use mipfilter::{reference, CubeTexture, R32F, Linear, Sampler};
 /// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
-/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
 /// assert_eq!(reference::sample_cube_lod(&Sampler::NEAREST, &cube, [0.0, 0.0, -2.0], 0.0)[0], 5.0);
 /// ```
 #[must_use]
@@ -120,7 +127,7 @@ pub fn sample_cube<T: Texel, L: Layout>(
 /// ```
 /// use mipfilter::{reference, CubeTexture, R32F, Linear, Sampler};
 /// let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
-/// let cube = CubeTexture::<R32F, Linear>::from_levels(&texels, 1, 1).unwrap();
+/// let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
 /// let c = reference::sample_cube_grad(&Sampler::TRILINEAR, &cube, [1.0, 0.0, 0.0], [0.0, 0.0, 0.1], [0.0, 0.1, 0.0]);
 /// assert_eq!(c[0], 0.0); // the middle of +X's only texel
 /// ```

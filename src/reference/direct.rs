@@ -18,7 +18,7 @@ use crate::wrap::texel_space;
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::fetch(&Sampler::NEAREST, &t, 1, 1, 0), [3.0, 0.0, 0.0, 1.0]);
 /// assert_eq!(reference::fetch(&Sampler::NEAREST, &t, 2, 0, 0), [0.0; 4]); // outside
 /// assert_eq!(reference::fetch(&Sampler::NEAREST.with_offset([1, 0]), &t, 0, 0, 0)[0], 1.0);
@@ -50,7 +50,7 @@ pub fn fetch<T: Texel, L: Layout>(
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// // The middle: i0 = j0 = 0, i1 = j1 = 1.
 /// assert_eq!(reference::gather(&Sampler::BILINEAR, &t, 0.5, 0.5, 0), [2.0, 3.0, 1.0, 0.0]);
 /// ```

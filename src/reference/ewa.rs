@@ -75,7 +75,7 @@ impl EwaAxes {
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// let s = Sampler::anisotropic(4.0).with_anisotropy(Anisotropy::Ewa);
 /// let c = reference::ewa(&s, &t, 0.5, 0.5, [0.5, 0.0], [0.0, 0.2]);
 /// assert!(c[0] >= 0.0 && c[0] <= 3.0);

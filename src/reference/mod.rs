@@ -9,7 +9,7 @@
 //! use mipfilter::{reference, BuildOptions, R32F, Sampler, Texture, Linear};
 //! let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 //! let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-//! let texture = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+//! let texture = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 //! // The middle of the texture: all four texels weighted 1/4.
 //! assert_eq!(reference::sample(&Sampler::BILINEAR, &texture, 0.5, 0.5)[0], 1.5);
 //! ```
@@ -53,13 +53,15 @@ use crate::wrap::texel_space;
 /// Texel `(i, j)` of `level`, moved by the sampler's constant offset, after
 /// wrapping (spec section 2): the border colour where `ClampToBorder` sends
 /// a tap outside. Every filter of the reference reads its texels here,
-/// through its [`Source`] (a texture, or a texture's depth comparisons).
+/// through its [`Source`] (a texture, or a texture's depth comparisons),
+/// except nearest, which reads [`Source::read_nearest`] (the same but on a
+/// cube-map face).
 ///
 /// ```
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// let level = *t.geometry().level(0).unwrap();
 /// assert_eq!(reference::wrapped_texel(&Sampler::BILINEAR, &t, &level, -1, 0)[0], 1.0); // repeat: column 1
 /// ```
@@ -91,7 +93,7 @@ fn offset_and_wrap<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: &L
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// use mipfilter::reference::{Compared, Source};
 /// let level = *t.geometry().level(0).unwrap();
 /// assert_eq!(t.stored(&level, 1, 1), [3.0, 0.0, 0.0, 1.0]);
@@ -111,6 +113,14 @@ pub trait Source: source::Sealed {
     #[inline]
     fn read(&self, sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
         offset_and_wrap(sampler, self, level, i, j)
+    }
+    /// The texel a nearest filter reads at `(i, j)`: [`Source::read`]'s,
+    /// except on a cube-map face, which clamps to its edges (Vulkan: cube
+    /// maps ignore the wrap modes, and nearest filtering within a level
+    /// uses `CLAMP_TO_EDGE` there; only linear filtering reads across).
+    #[inline]
+    fn read_nearest(&self, sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
+        self.read(sampler, level, i, j)
     }
 }
 
@@ -148,7 +158,7 @@ impl<T: Texel, L: Layout> Source for Texture<'_, T, L> {
 /// use mipfilter::{reference::{self, Compared}, BuildOptions, CompareOp, D32F, Linear, Sampler, Texture};
 /// let base = [D32F(0.2), D32F(0.6)];
 /// let mut storage = [D32F(0.0); Linear::required_len(2, 1)];
-/// let t = Texture::<D32F, Linear>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
+/// let t = Texture::<D32F, Linear>::build_with_layout(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
 /// // Lit (1) where 0.5 <= D: only the second texel; halfway between them, half lit.
 /// let shadow = Compared::new(&t, CompareOp::LessOrEqual, 0.5);
 /// let s = Sampler::BILINEAR.with_wrap(mipfilter::Wrap::ClampToEdge, mipfilter::Wrap::ClampToEdge);
@@ -246,7 +256,7 @@ pub fn lerp4(a: [f32; 4], b: [f32; 4], t: f32) -> [f32; 4] {
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::nearest(&Sampler::NEAREST, &t, 0, 0.9, 0.1)[0], 1.0);
 /// ```
 #[must_use]
@@ -255,7 +265,7 @@ pub fn nearest<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: usize,
     // texel_space clamps to ±2^24, so the casts to i32 are exact.
     let i = libm::floorf(texel_space(u, level.width, 0.0)) as i32;
     let j = libm::floorf(texel_space(v, level.height, 0.0)) as i32;
-    wrapped_texel(sampler, texture, level, i, j)
+    texture.read_nearest(sampler, level, i, j)
 }
 
 /// Bilinear on one level at texel-space `(x, y)`, where texel `(i, j)`'s value
@@ -303,7 +313,7 @@ pub fn bilinear_texel_space<S: Source + ?Sized>(
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::bilinear(&Sampler::BILINEAR, &t, 0, 0.5, 0.5)[0], 1.5);
 /// ```
 #[must_use]
@@ -320,7 +330,7 @@ pub fn bilinear<S: Source + ?Sized>(sampler: &Sampler, texture: &S, level: usize
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::filter_level(&Sampler::TRILINEAR, &t, Filter::Nearest, 1, 0.2, 0.2)[0], 1.5);
 /// ```
 #[inline]
@@ -347,7 +357,7 @@ pub fn filter_level<S: Source + ?Sized>(
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// // Halfway between level 0 (bilinear 1.5 at the centre) and level 1 (1.5).
 /// assert_eq!(reference::sample_at_lambda(&Sampler::TRILINEAR, &t, 0.5, 0.5, 0.5)[0], 1.5);
 /// ```
@@ -369,7 +379,7 @@ pub fn sample_at_lambda<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::sample_lod(&Sampler::TRILINEAR, &t, 0.25, 0.25, 1.0)[0], 1.5);
 /// ```
 #[must_use]
@@ -383,7 +393,7 @@ pub fn sample_lod<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v:
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// assert_eq!(reference::sample(&Sampler::NEAREST, &t, 0.75, 0.75)[0], 3.0);
 /// ```
 #[must_use]
@@ -399,7 +409,7 @@ pub fn sample<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// let s = Sampler::anisotropic(16.0);
 /// let plan = lod::anisotropic_plan(&s, [0.5, 0.0], [0.0, 0.25], 2, 2, 2);
 /// assert_eq!(plan.taps, 2);
@@ -441,7 +451,7 @@ pub fn anisotropic_taps<S: Source + ?Sized>(
 /// # use mipfilter::*;
 /// # let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
-/// # let t = Texture::<R32F, Linear>::build(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
+/// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// // A footprint of 2 texels: LOD 1, the 1x1 level.
 /// assert_eq!(reference::sample_grad(&Sampler::TRILINEAR, &t, 0.3, 0.3, [1.0, 0.0], [0.0, 1.0])[0], 1.5);
 /// ```

@@ -18,7 +18,7 @@ use crate::wrap::texel_space;
 /// ```
 /// use mipfilter::{reference, R32F, Linear, Sampler, Volume, Wrap};
 /// let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(0.0)]).collect(); // 2x2x2 + 1x1x1
-/// let v = Volume::<R32F, Linear>::from_levels(&texels, 2, 2, 2).unwrap();
+/// let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
 /// assert_eq!(reference::volume_texel(&Sampler::NEAREST, &v, 0, 1, 0, 1)[0], 5.0);
 /// assert_eq!(reference::volume_texel(&Sampler::NEAREST, &v, 0, 1, 0, 3)[0], 5.0); // repeat on w
 /// ```
@@ -46,7 +46,7 @@ pub fn volume_texel<T: Texel, L: Layout>(
 /// ```
 /// # use mipfilter::{reference, R32F, Linear, Sampler, Volume};
 /// # let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(0.0)]).collect();
-/// # let v = Volume::<R32F, Linear>::from_levels(&texels, 2, 2, 2).unwrap();
+/// # let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
 /// assert_eq!(reference::volume_nearest(&Sampler::NEAREST, &v, 0, [0.9, 0.1, 0.9])[0], 5.0);
 /// ```
 #[must_use]
@@ -75,7 +75,7 @@ pub fn volume_nearest<T: Texel, L: Layout>(
 /// ```
 /// # use mipfilter::{reference, R32F, Linear, Sampler, Volume, Wrap};
 /// # let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(0.0)]).collect();
-/// # let v = Volume::<R32F, Linear>::from_levels(&texels, 2, 2, 2).unwrap();
+/// # let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
 /// // The centre: the mean of all eight, 3.5.
 /// assert_eq!(reference::volume_linear(&Sampler::BILINEAR, &v, 0, [0.5, 0.5, 0.5])[0], 3.5);
 /// ```
@@ -129,7 +129,7 @@ pub fn sample_volume_at_lambda<T: Texel, L: Layout>(
 /// ```
 /// # use mipfilter::{reference, R32F, Linear, Sampler, Volume};
 /// # let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(3.5)]).collect();
-/// # let v = Volume::<R32F, Linear>::from_levels(&texels, 2, 2, 2).unwrap();
+/// # let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
 /// assert_eq!(reference::sample_volume_lod(&Sampler::TRILINEAR, &v, [0.1, 0.2, 0.3], 1.0)[0], 3.5);
 /// ```
 #[must_use]
@@ -156,7 +156,7 @@ pub fn sample_volume<T: Texel, L: Layout>(sampler: &Sampler, volume: &Volume<'_,
 /// ```
 /// # use mipfilter::{reference, R32F, Linear, Sampler, Volume};
 /// # let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(3.5)]).collect();
-/// # let v = Volume::<R32F, Linear>::from_levels(&texels, 2, 2, 2).unwrap();
+/// # let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
 /// assert_eq!(reference::volume_lambda(&Sampler::TRILINEAR, &v, [0.0, 0.0, 1.0], [0.0; 3]), 1.0);
 /// ```
 #[must_use]

@@ -101,7 +101,8 @@ impl<T: TestTexel> Owned<T> {
     }
 
     pub fn build<L: Layout>(&mut self, options: BuildOptions) -> Texture<'_, T, L> {
-        Texture::build(&self.base, self.width, self.height, self.width as usize, &mut self.storage, options).unwrap()
+        Texture::build_with_layout(&self.base, self.width, self.height, self.width as usize, &mut self.storage, options)
+            .unwrap()
     }
 }
 

@@ -101,7 +101,8 @@ pub extern "C" fn _start() -> ! {
     // The row-major layout too.
     let base = black_box([R8(3); 16]);
     let mut storage = [R8(0); Linear::required_len(4, 4)];
-    if let Ok(texture) = Texture::<R8, Linear>::build(&base, 4, 4, 4, &mut storage, BuildOptions::default()) {
+    if let Ok(texture) = Texture::<R8, Linear>::build_with_layout(&base, 4, 4, 4, &mut storage, BuildOptions::default())
+    {
         sum += Sampler::anisotropic(16.0).sample_grad(&texture, 0.5, 0.5, [1.0, 0.0], [0.0, 0.1])[0];
     }
     sum += kinds(&mut out);
