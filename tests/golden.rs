@@ -1,6 +1,6 @@
 //! Golden images: small fixed scenes rendered through the public API and
-//! compared with the PNGs committed under `tests/golden/`, at most 1/255 per
-//! channel apart. A refactor that changes what users see fails here until
+//! compared with the PNGs committed under `tests/golden/` (colour stored
+//! sRGB-encoded, alpha linear), at most one code per channel apart. A refactor that changes what users see fails here until
 //! the images are regenerated on purpose and the change is reviewed:
 //!
 //! ```text
@@ -14,7 +14,9 @@
 use mipfilter::*;
 use std::path::PathBuf;
 
-/// Linear RGBA results, stored as 8-bit codes `round(clamp(v) * 255)`.
+/// Linear RGBA results, stored as `Rgba8Srgb` would store them: colour
+/// sRGB-encoded (nearest code), alpha linear. Dark detail keeps its steps
+/// (a linear 8-bit code would quantise most of it to 0 or 1).
 struct Picture {
     width: u32,
     height: u32,
@@ -29,7 +31,7 @@ impl Picture {
         self.pixels[(y * self.width + x) as usize] = rgba;
     }
     fn codes(&self) -> Vec<u8> {
-        self.pixels.iter().flat_map(|p| p.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8)).collect()
+        self.pixels.iter().flat_map(|&p| Rgba8Srgb::from_linear(p).0).collect()
     }
 }
 
@@ -37,11 +39,24 @@ fn golden_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"))
 }
 
-/// Compare with the committed image, or write it under `MIPFILTER_BLESS=1`.
+/// Whether this run writes the images (`MIPFILTER_BLESS=1`).
+fn blessing() -> bool {
+    std::env::var_os("MIPFILTER_BLESS").is_some()
+}
+
+/// The end of every golden test: a run that blessed has checked nothing,
+/// so it fails all the same (`scripts/bless-golden` runs the check again
+/// afterwards).
+fn fail_if_blessed() {
+    assert!(!blessing(), "images blessed: review them (git diff), then run again without MIPFILTER_BLESS");
+}
+
+/// Compare with the committed image, within one stored code per channel;
+/// under `MIPFILTER_BLESS=1` write it instead.
 fn check(name: &str, picture: &Picture) {
     let path = golden_path(name);
     let codes = picture.codes();
-    if std::env::var_os("MIPFILTER_BLESS").is_some() {
+    if blessing() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         image::RgbaImage::from_raw(picture.width, picture.height, codes).unwrap().save(&path).unwrap();
         return;
@@ -128,6 +143,7 @@ fn ground_plane_under_each_filter() {
     for (name, sampler) in filters {
         check(name, &ground_plane(&sampler, &texture));
     }
+    fail_if_blessed();
 }
 
 #[test]
@@ -150,6 +166,7 @@ fn wrap_modes_around_a_small_texture() {
         }
     }
     check("wrap-modes", &picture);
+    fail_if_blessed();
 }
 
 #[test]
@@ -167,6 +184,7 @@ fn srgb_texture_minified() {
         }
     }
     check("srgb-minified", &picture);
+    fail_if_blessed();
 }
 
 #[test]
@@ -191,4 +209,5 @@ fn every_level_of_an_odd_chain() {
         left += level.width + 1;
     }
     check("odd-chain", &picture);
+    fail_if_blessed();
 }

@@ -338,3 +338,36 @@ fn anisotropic_entry_points_are_bit_identical() {
     anisotropic_entry_points_agree::<Rgba32F>(Precision::F32);
     anisotropic_entry_points_agree::<Rgba8>(Precision::Gpu8);
 }
+
+/// Issue: the isotropic derivative path (`max_anisotropy == 1`, what
+/// `TRILINEAR` uses) was reached by the property tests with probability
+/// near 0, with no bias and runs shorter than its 256-sample block. Here:
+/// batches of 1000 (four blocks, the last partial) with biases, LOD ranges
+/// and every wrap, each sample against the reference and the single-sample
+/// path.
+#[test]
+fn long_isotropic_derivative_batches_equal_the_reference() {
+    let mut owned = Owned::<Rgba8>::random::<Tiled>(64, 32, 91);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    let mut rng = SplitMix(92);
+    let n = 1000;
+    for case in 0..12u32 {
+        let s = sampler_from(case * 4 % 48, case as usize % 5, (case as usize + 2) % 5, [0.2, 0.4, 0.6, 0.8], 1.0)
+            .with_lod_bias([0.0, 1.25, -0.75, 2.5][case as usize % 4])
+            .with_lod_range([0.0, 0.5, 1.0][case as usize % 3], [20.0, 3.5, 2.0][case as usize % 3]);
+        assert_eq!(s.max_anisotropy(), 1.0);
+        let uv: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]).collect();
+        // Derivatives drifting slowly along the batch (runs of equal LODs
+        // and changes inside blocks), magnified and minified.
+        let ddx: Vec<[f32; 2]> = (0..n).map(|k| [2f32.powf((k / 40) as f32 * 0.4 - 8.0), 0.0]).collect();
+        let ddy: Vec<[f32; 2]> = (0..n).map(|k| [0.0, 2f32.powf(((n - k) / 70) as f32 * 0.5 - 9.0)]).collect();
+        let mut out = vec![[0.0; 4]; n];
+        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+        for k in 0..n {
+            let single = s.sample_grad(&t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+            let spec = reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+            assert_close(out[k], spec, TOLERANCE, &format!("batch sample {k}, case {case}"));
+            assert_close(single, spec, TOLERANCE, &format!("single sample {k}, case {case}"));
+        }
+    }
+}

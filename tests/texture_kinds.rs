@@ -877,28 +877,70 @@ impl<L: Layout> CubeModel<'_, '_, L> {
 
     /// spec sections 5 and 6 at an explicit LOD (no bias, default range).
     fn sample_lod(&self, sampler: &Sampler, direction: [f32; 3], lod: f32) -> f64 {
+        self.sample_lambda(sampler, direction, f64::from(lod).max(0.0))
+    }
+
+    /// The filter at a lambda already clamped to `[0, inf)`.
+    fn sample_lambda(&self, sampler: &Sampler, direction: [f32; 3], lambda: f64) -> f64 {
         let (face, s, t) = expected_face(sanitised(direction));
         let (s, t) = (f64::from(s), f64::from(t));
-        let levels = self.cube.level_count();
-        let filter = |filter: Filter, level: usize| match filter {
-            Filter::Nearest => self.nearest(face.index(), level, s, t),
-            Filter::Linear => self.bilinear(face.index(), level, s, t),
-        };
-        let last = (levels - 1) as f64;
-        let lambda = f64::from(lod).max(0.0);
-        if lambda <= 0.0 {
-            return filter(sampler.mag_filter(), 0);
-        }
-        let lambda = lambda.min(last);
-        let min = sampler.min_filter();
-        match sampler.mip_mode() {
-            MipMode::None => filter(min, 0),
-            MipMode::Nearest => filter(min, ((lambda + 0.5).ceil() as usize).saturating_sub(1).min(levels - 1)),
-            MipMode::Linear => {
-                let l0 = lambda.floor();
-                let f = lambda - l0;
-                let first = filter(min, l0 as usize);
-                if f == 0.0 { first } else { first + f * (filter(min, l0 as usize + 1) - first) }
+        let taps = level_taps(sampler, lambda, self.cube.level_count());
+        taps.iter()
+            .map(|&(filter, level, weight)| {
+                weight
+                    * match filter {
+                        Filter::Nearest => self.nearest(face.index(), level, s, t),
+                        Filter::Linear => self.bilinear(face.index(), level, s, t),
+                    }
+            })
+            .sum()
+    }
+
+    /// spec sections 5 and 15 for a trilinear (isotropic) sampler: the
+    /// direction derivatives on the face by the quotient rule, then
+    /// `lambda = log2(max |(ds n, dt n)|)`, all in f64.
+    fn sample_grad(&self, sampler: &Sampler, direction: [f32; 3], ddx: [f32; 3], ddy: [f32; 3]) -> f64 {
+        let n = self.size(0) as f64;
+        let [dx, dy] = [ddx, ddy].map(|d| face_derivative64(sanitised(direction), d));
+        let rho2 = |d: [f64; 2]| (d[0] * n).powi(2) + (d[1] * n).powi(2);
+        let lambda = 0.5 * rho2(dx).max(rho2(dy)).log2();
+        self.sample_lambda(sampler, direction, if lambda.is_nan() { f64::INFINITY } else { lambda.max(0.0) })
+    }
+}
+
+/// Vulkan's cube derivative transform in f64: `ds = (|ma| dsc - sc d|ma|) /
+/// (2 ma^2)`, `dt` alike, on the face the direction selects.
+fn face_derivative64(direction: [f32; 3], d: [f32; 3]) -> [f64; 2] {
+    let r = direction.map(f64::from);
+    let d = d.map(f64::from);
+    let (face, _, _) = select_face64(r);
+    let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face];
+    let major = r[ma].abs();
+    let dmajor = ms * d[ma];
+    let along = |axis: usize, sign: f64| (major * sign * d[axis] - sign * r[axis] * dmajor) / (2.0 * major * major);
+    [along(sa, ss), along(ta, ts)]
+}
+
+/// The levels a lambda (already biased and clamped) reads, with the filter
+/// and weight of each (spec sections 5 and 6, Vulkan's rounding for nearest
+/// mip selection): the model of `LevelChoice`, written from the spec.
+fn level_taps(sampler: &Sampler, lambda: f64, levels: usize) -> Vec<(Filter, usize, f64)> {
+    if lambda <= 0.0 {
+        return vec![(sampler.mag_filter(), 0, 1.0)];
+    }
+    let last = (levels - 1) as f64;
+    let lambda = lambda.min(last);
+    let min = sampler.min_filter();
+    match sampler.mip_mode() {
+        MipMode::None => vec![(min, 0, 1.0)],
+        MipMode::Nearest => vec![(min, ((lambda + 0.5).ceil() as usize).saturating_sub(1).min(levels - 1), 1.0)],
+        MipMode::Linear => {
+            let l0 = lambda.floor();
+            let f = lambda - l0;
+            if f == 0.0 {
+                vec![(min, l0 as usize, 1.0)]
+            } else {
+                vec![(min, l0 as usize, 1.0 - f), (min, l0 as usize + 1, f)]
             }
         }
     }
@@ -1015,4 +1057,263 @@ fn cube_edges_and_ties_match_the_model() {
             check(grad_batch[k], magnified, "sample_cube_grad_batch", d);
         }
     }
+}
+
+/// Issue: `cube_derivative`'s only independent check was at +X's centre,
+/// where the quotient rule's second term is zero, and the cube tests held
+/// the sampler to the reference, which calls the same function. Here both
+/// the transform and the LOD it gives are held to the f64 model: the face
+/// derivatives within f32 rounding of the terms, and trilinear from
+/// derivatives (single, batch, reference) within what the crate's `log2`
+/// (2^-12 in lambda) allows on [0, 1] data.
+#[test]
+fn cube_derivatives_and_their_lods_match_the_model() {
+    let (storage, size) = random_cube::<Tiled>(16, 51);
+    let cube = CubeTexture::<R32F>::from_levels(&storage, size, 1).unwrap();
+    let model = CubeModel { cube: &cube };
+    let mut rng = SplitMix(52);
+    let n = 3000;
+    let dirs: Vec<[f32; 3]> = (0..n).map(|_| random_direction(&mut rng)).collect();
+    let scaled = |rng: &mut SplitMix| {
+        let scale = 2f32.powf(rng.unit() * 9.0 - 10.0);
+        random_direction(rng).map(|c| c * scale)
+    };
+    let ddx: Vec<[f32; 3]> = (0..n).map(|_| scaled(&mut rng)).collect();
+    let ddy: Vec<[f32; 3]> = (0..n).map(|_| scaled(&mut rng)).collect();
+    for k in 0..n {
+        let coords = cube_coords(dirs[k]);
+        for d in [ddx[k], ddy[k]] {
+            let got = cube_derivative(dirs[k], &coords, d);
+            let want = face_derivative64(dirs[k], d);
+            // The two terms' size bounds the f32 rounding of their difference.
+            let r = dirs[k].map(f64::from);
+            let scale = r.iter().map(|c| c.abs()).fold(0.0, f64::max);
+            let terms = d.iter().map(|c| f64::from(*c).abs()).fold(0.0, f64::max) / scale;
+            for c in 0..2 {
+                assert!(
+                    (f64::from(got[c]) - want[c]).abs() <= 1e-6 * terms + 1e-30,
+                    "{:?} {d:?}: {got:?} vs {want:?}",
+                    dirs[k]
+                );
+            }
+        }
+    }
+    let s = Sampler::TRILINEAR;
+    let mut out = vec![[0.0; 4]; n];
+    s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+    for k in 0..n {
+        let want = model.sample_grad(&s, dirs[k], ddx[k], ddy[k]);
+        let what = format!("{:?} {:?} {:?}", dirs[k], ddx[k], ddy[k]);
+        for (got, name) in [
+            (out[k], "batch"),
+            (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
+            (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
+        ] {
+            assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want} at {what}", got[0]);
+        }
+    }
+}
+
+/// A 3D model from docs/spec.md section 16, in f64, reading only the
+/// stored texels: texel space, the wrap on each axis (border included),
+/// offsets, nearest and trilinear within a level, levels as section 6.
+struct VolumeModel<'v, 'a> {
+    volume: &'v Volume<'a, R32F, Linear>,
+    sampler: Sampler,
+}
+
+impl VolumeModel<'_, '_> {
+    fn texel(&self, level: usize, index: [i64; 3]) -> f64 {
+        let info = self.volume.geometry().level(level).unwrap();
+        let size = [info.width, info.height, info.depth].map(i64::from);
+        let (wu, wv) = self.sampler.wrap();
+        let modes = [wu, wv, self.sampler.wrap_w()];
+        let [ox, oy] = self.sampler.offset();
+        let offsets = [ox, oy, self.sampler.offset_w()].map(|o| i64::from(o.clamp(-8, 7)));
+        let mut at = [0u32; 3];
+        for c in 0..3 {
+            match common::oracle::wrap_index(modes[c], index[c] + offsets[c], size[c]) {
+                Some(i) => at[c] = i as u32,
+                None => return f64::from(self.sampler.border()[0]),
+            }
+        }
+        f64::from(self.volume.texel(level, at[0], at[1], at[2]).unwrap().0)
+    }
+
+    /// Texel-space position on `level` (`offset` 0 for nearest, 0.5 for
+    /// linear), NaN as 0, clamped to ±2^24.
+    fn position(&self, level: usize, uvw: [f32; 3], offset: f64) -> [f64; 3] {
+        let info = self.volume.geometry().level(level).unwrap();
+        let size = [info.width, info.height, info.depth].map(f64::from);
+        let limit = 16_777_216.0;
+        core::array::from_fn(|c| {
+            let u = if uvw[c].is_nan() { 0.0 } else { f64::from(uvw[c]) };
+            (u * size[c] - offset).clamp(-limit, limit)
+        })
+    }
+
+    fn filter(&self, filter: Filter, level: usize, uvw: [f32; 3]) -> f64 {
+        match filter {
+            Filter::Nearest => self.texel(level, self.position(level, uvw, 0.0).map(|x| x.floor() as i64)),
+            Filter::Linear => {
+                let p = self.position(level, uvw, 0.5);
+                let base = p.map(|x| x.floor() as i64);
+                let frac: [f64; 3] = core::array::from_fn(|c| p[c] - base[c] as f64);
+                let mut sum = 0.0;
+                for corner in 0..8 {
+                    let bit = |c: usize| (corner >> c) & 1;
+                    let weight: f64 = (0..3).map(|c| if bit(c) == 1 { frac[c] } else { 1.0 - frac[c] }).product();
+                    sum += weight * self.texel(level, core::array::from_fn(|c| base[c] + bit(c) as i64));
+                }
+                sum
+            }
+        }
+    }
+
+    /// The sampler's lambda of an explicit LOD: bias (one f32 addition, as
+    /// the spec's `lod + bias` is stated for f32 inputs), then its range.
+    fn clamp_lambda(&self, lod: f64) -> f64 {
+        let lambda = f64::from(lod as f32 + self.sampler.lod_bias());
+        let (low, high) = (f64::from(self.sampler.min_lod()), f64::from(self.sampler.max_lod()));
+        if lambda.is_nan() { high } else { lambda.clamp(low, high) }
+    }
+
+    /// section 16's isotropic LOD: `rho = |(du W, dv H, dw D)|`.
+    fn lambda(&self, ddx: [f32; 3], ddy: [f32; 3]) -> f64 {
+        let size = [self.volume.width(), self.volume.height(), self.volume.depth()].map(f64::from);
+        let rho2 = |d: [f32; 3]| (0..3).map(|c| (f64::from(d[c]) * size[c]).powi(2)).sum::<f64>();
+        let rho2 = rho2(ddx).max(rho2(ddy));
+        self.clamp_lambda(if rho2.is_finite() { 0.5 * rho2.log2() } else { f64::INFINITY })
+    }
+
+    /// The result at a clamped lambda, and whether a decision lies within
+    /// rounding of its threshold (such results are not compared).
+    fn sample(&self, uvw: [f32; 3], lambda: f64) -> (f64, bool) {
+        let taps = level_taps(&self.sampler, lambda, self.volume.level_count());
+        // Within rounding of a threshold, but not on it (a clamped lambda
+        // sits exactly on 0 or on a half, and both sides decide alike there).
+        let near = |distance: f64| distance != 0.0 && distance.abs() < 1e-4;
+        let mut sensitive = self.sampler.mag_filter() != self.sampler.min_filter() && near(lambda);
+        if self.sampler.mip_mode() == MipMode::Nearest && lambda > 0.0 {
+            sensitive |= near((lambda - lambda.floor()) - 0.5);
+        }
+        let mut value = 0.0;
+        for (filter, level, weight) in taps {
+            if filter == Filter::Nearest {
+                let p = self.position(level, uvw, 0.0);
+                sensitive |= p.iter().any(|x| (x - x.round()).abs() < 1e-4);
+            }
+            value += weight * self.filter(filter, level, uvw);
+        }
+        (value, sensitive)
+    }
+}
+
+/// Issue: the 3D LOD (`reference::volume_lambda`, the production one) and
+/// the 3D filters had no independent model. Every filter combination, wrap
+/// per axis, border, offsets, bias and LOD range, on volumes of unequal and
+/// odd sizes: `volume_lambda` within the crate's `log2` bound of the f64
+/// formula; explicit-LOD sampling (single, batch, reference) within 1e-5 of
+/// the model wherever no decision sits on its threshold (at least 90% of
+/// queries); trilinear from derivatives within what the LOD bound allows.
+#[test]
+fn volume_lods_and_filters_match_the_model() {
+    let mut rng = SplitMix(61);
+    let (mut total, mut compared) = (0u32, 0u32);
+    for (case, size) in [[16u32, 4, 32], [5, 9, 3], [1, 7, 12]].into_iter().enumerate() {
+        let storage = random_volume::<R32F, Linear>(size, 62 + case as u64, r32f);
+        let volume = Volume::<R32F, Linear>::from_levels_with_layout(&storage, size[0], size[1], size[2]).unwrap();
+        for combo in 0..36u32 {
+            let filter = |bit: u32| if combo & bit == 0 { Filter::Nearest } else { Filter::Linear };
+            let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][(combo / 4 % 3) as usize];
+            let wraps = common::WRAPS;
+            let sampler = Sampler::new(filter(1), filter(2), mip)
+                .with_wrap(wraps[rng.below(5) as usize], wraps[rng.below(5) as usize])
+                .with_wrap_w(wraps[rng.below(5) as usize])
+                .with_border([rng.unit(), 0.0, 0.0, 1.0])
+                .with_lod_bias(if combo % 3 == 0 { 0.0 } else { rng.unit() * 3.0 - 1.5 })
+                .with_lod_range(if combo % 5 == 0 { 1.0 } else { 0.0 }, if combo % 7 == 0 { 1.5 } else { 20.0 })
+                .with_offset(if combo >= 24 { [rng.below(5) as i32 - 2, 1] } else { [0, 0] })
+                .with_offset_w(if combo >= 30 { -1 } else { 0 });
+            let model = VolumeModel { volume: &volume, sampler };
+            let n = 64;
+            let uvw: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 3.0 - 1.0)).collect();
+            let lod: Vec<f32> = (0..n).map(|_| rng.unit() * 7.0 - 2.0).collect();
+            let deriv = |rng: &mut SplitMix| {
+                let scale = 2f32.powf(rng.unit() * 8.0 - 8.0);
+                [0; 3].map(|_| (rng.unit() * 2.0 - 1.0) * scale)
+            };
+            let ddx: Vec<[f32; 3]> = (0..n).map(|_| deriv(&mut rng)).collect();
+            let ddy: Vec<[f32; 3]> = (0..n).map(|_| deriv(&mut rng)).collect();
+            let mut lod_out = vec![[0.0; 4]; n];
+            let mut grad_out = vec![[0.0; 4]; n];
+            sampler.sample_volume_lod_batch(&volume, &uvw, &lod, &mut lod_out).unwrap();
+            sampler.sample_volume_grad_batch(&volume, &uvw, &ddx, &ddy, &mut grad_out).unwrap();
+            let what = |k: usize| {
+                format!(
+                    "{:?}/{:?}/{:?} wraps {:?} {:?} bias {} range {}..{} offset {:?} {}; {:?} lod {} size {size:?}",
+                    sampler.mag_filter(),
+                    sampler.min_filter(),
+                    sampler.mip_mode(),
+                    sampler.wrap(),
+                    sampler.wrap_w(),
+                    sampler.lod_bias(),
+                    sampler.min_lod(),
+                    sampler.max_lod(),
+                    sampler.offset(),
+                    sampler.offset_w(),
+                    uvw[k],
+                    lod[k]
+                )
+            };
+            for k in 0..n {
+                // The LOD of derivatives, against the formula.
+                let want_lambda = model.lambda(ddx[k], ddy[k]);
+                let got_lambda = f64::from(reference::volume_lambda(&sampler, &volume, ddx[k], ddy[k]));
+                assert!(
+                    (got_lambda - want_lambda).abs() <= 1.0 / 4096.0 + 1e-6 * want_lambda.abs(),
+                    "volume_lambda {got_lambda} vs {want_lambda}: {}",
+                    what(k)
+                );
+                // Explicit LODs: exact decisions, values within 1e-5.
+                let (want, sensitive) = model.sample(uvw[k], model.clamp_lambda(f64::from(lod[k])));
+                total += 1;
+                if !sensitive {
+                    compared += 1;
+                    for (got, name) in [
+                        (lod_out[k], "sample_volume_lod_batch"),
+                        (sampler.sample_volume_lod(&volume, uvw[k], lod[k]), "sample_volume_lod"),
+                        (reference::sample_volume_lod(&sampler, &volume, uvw[k], lod[k]), "reference"),
+                    ] {
+                        assert!(
+                            (f64::from(got[0]) - want).abs() <= 1e-5,
+                            "{name}: {} vs model {want}: {}",
+                            got[0],
+                            what(k)
+                        );
+                    }
+                }
+                // Derivatives: the LOD's bound, where the filter is
+                // continuous in lambda (linear everywhere).
+                let continuous = sampler.mag_filter() == Filter::Linear
+                    && sampler.min_filter() == Filter::Linear
+                    && mip != MipMode::Nearest;
+                let (want, _) = model.sample(uvw[k], want_lambda);
+                if continuous {
+                    for (got, name) in [
+                        (grad_out[k], "sample_volume_grad_batch"),
+                        (sampler.sample_volume_grad(&volume, uvw[k], ddx[k], ddy[k]), "sample_volume_grad"),
+                    ] {
+                        assert!(
+                            (f64::from(got[0]) - want).abs() <= 5e-4,
+                            "{name}: {} vs model {want}: {}",
+                            got[0],
+                            what(k)
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared * 10 >= total * 9, "only {compared} of {total} volume queries compared by value");
 }

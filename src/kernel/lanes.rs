@@ -37,12 +37,14 @@ impl Tap4 {
 
 /// Pairs `[x0 y0 x1 y1]`, `[x2 y2 x3 y3]` as lanes `[x0 x1 x2 x3]`,
 /// `[y0 y1 y2 y3]`: coordinates and derivatives as the batches store them,
-/// in the lane form the kernels compute in. Written with element moves (two
-/// `shufps`), which no version of `wide` deprecates.
+/// in the lane form the kernels compute in. Four interleaves (`unpcklps`,
+/// `unpckhps`); element moves instead cost five instructions a sample more
+/// (`scripts/instruction-counts`).
 #[inline(always)]
 pub(crate) fn deinterleave(first: f32x4, second: f32x4) -> (f32x4, f32x4) {
-    let (a, b) = (first.to_array(), second.to_array());
-    (f32x4::from([a[0], a[2], b[0], b[2]]), f32x4::from([a[1], a[3], b[1], b[3]]))
+    // [x0 x2 y0 y2], [x1 x3 y1 y3]
+    let (low, high) = (first.interleave_low(second), first.interleave_high(second));
+    (low.interleave_low(high), low.interleave_high(high))
 }
 
 /// `floor(x)` for finite `|x| <= 2^24` (what `texel_space4` gives): truncate,

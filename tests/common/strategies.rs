@@ -50,7 +50,9 @@ pub fn sampler() -> impl Strategy<Value = Sampler> {
         0usize..5,
         0usize..5,
         border(),
-        1.0f32..=16.0,
+        // The constants users pass (1 is `TRILINEAR`'s isotropic path) with
+        // real probability, and anything between.
+        prop_oneof![2 => 1.0f32..=16.0, 1 => Just(1.0f32), 1 => prop::sample::select(vec![2.0f32, 4.0, 8.0, 16.0])],
         prop_oneof![3 => -1.0f32..1.0, 1 => -4.0f32..4.0],
         prop_oneof![3 => 0.0f32..3.0, 1 => -3.0f32..0.0],
         prop_oneof![3 => 0.0f32..12.0, 1 => -2.0f32..2.0],
@@ -116,8 +118,11 @@ pub fn query() -> impl Strategy<Value = Query> {
         .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy })
 }
 
-/// `cases` property cases, or `PROPTEST_CASES` when set (for longer local runs).
+/// `cases` property cases, or `PROPTEST_CASES` when set (for longer local
+/// runs). A failing case is kept in `tests/<binary>.proptest-regressions`
+/// and replayed first on every later run: commit that file with the fix.
 pub fn config(cases: u32) -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|c| c.parse().ok()).unwrap_or(cases);
-    ProptestConfig { cases, failure_persistence: None, ..ProptestConfig::default() }
+    let persistence = proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions");
+    ProptestConfig { cases, failure_persistence: Some(Box::new(persistence)), ..ProptestConfig::default() }
 }
