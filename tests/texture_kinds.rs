@@ -4,6 +4,7 @@
 
 mod common;
 
+use common::oracle::Oracle;
 use common::{SplitMix, assert_close};
 use mipfilter::*;
 
@@ -883,7 +884,11 @@ impl<L: Layout> CubeModel<'_, '_, L> {
     /// The filter at a lambda already clamped to `[0, inf)`.
     fn sample_lambda(&self, sampler: &Sampler, direction: [f32; 3], lambda: f64) -> f64 {
         let (face, s, t) = expected_face(sanitised(direction));
-        let (s, t) = (f64::from(s), f64::from(t));
+        self.on_face(sampler, face, f64::from(s), f64::from(t), lambda)
+    }
+
+    /// The filter at `(s, t)` of `face` at a clamped lambda, seamless.
+    fn on_face(&self, sampler: &Sampler, face: CubeFace, s: f64, t: f64, lambda: f64) -> f64 {
         let taps = level_taps(sampler, lambda, self.cube.level_count());
         taps.iter()
             .map(|&(filter, level, weight)| {
@@ -894,6 +899,37 @@ impl<L: Layout> CubeModel<'_, '_, L> {
                     }
             })
             .sum()
+    }
+
+    /// spec sections 7 and 15: the face derivatives (f32, as the crate's
+    /// public `cube_derivative` gives them, held to the f64 transform by
+    /// the test above), the oracle's anisotropic plan of them on a face, its
+    /// taps along the major axis each filtered seamlessly, their mean.
+    /// `None` where the plan is within rounding of a decision.
+    fn sample_anisotropic(
+        &self,
+        oracle: &Oracle,
+        sampler: &Sampler,
+        direction: [f32; 3],
+        ddx: [f32; 3],
+        ddy: [f32; 3],
+    ) -> Option<f64> {
+        let coords = cube_coords(direction);
+        let (dx, dy) = (cube_derivative(direction, &coords, ddx), cube_derivative(direction, &coords, ddy));
+        let plan = oracle.plan(dx, dy, f64::from(sampler.max_anisotropy()));
+        if plan.sensitive || !plan.finite {
+            return None;
+        }
+        let (face, s, t) = expected_face(sanitised(direction));
+        let (s, t) = (f64::from(s), f64::from(t));
+        let n = f64::from(plan.taps);
+        let sum: f64 = (0..plan.taps)
+            .map(|k| {
+                let along = (f64::from(k) + 0.5) / n - 0.5;
+                self.on_face(sampler, face, s + along * plan.major[0], t + along * plan.major[1], plan.lambda)
+            })
+            .sum();
+        Some(sum / n)
     }
 
     /// spec sections 5 and 15 for a trilinear (isotropic) sampler: the
@@ -1316,4 +1352,66 @@ fn volume_lods_and_filters_match_the_model() {
         }
     }
     assert!(compared * 10 >= total * 9, "only {compared} of {total} volume queries compared by value");
+}
+
+/// Issue: cube footprints that reach an edge run the reference's seamless
+/// filter, so the kernel-vs-reference test compared it with itself; long
+/// anisotropic taps read far across an edge. Directions near the edges with
+/// footprints up to 16 taps long crossing them, against the model's taps
+/// (the oracle's plan on the face, each tap seamless), single, batch and
+/// reference, within the LOD bound (5e-4 on [0, 1] data), where the plan is
+/// not on a decision (at least 90% of them).
+#[test]
+fn anisotropic_cube_footprints_across_edges_match_the_model() {
+    let (storage, size) = random_cube::<Linear>(16, 71);
+    let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&storage, size, 1).unwrap();
+    let model = CubeModel { cube: &cube };
+    let mut rng = SplitMix(72);
+    let n = 2000;
+    let mut dirs = Vec::new();
+    let (mut ddx, mut ddy) = (Vec::new(), Vec::new());
+    for _ in 0..n {
+        let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[rng.below(6) as usize];
+        // Within a tenth of an edge (or a corner), footprints along s or t.
+        let edge =
+            |rng: &mut SplitMix| if rng.below(2) == 0 { 1.0 - rng.unit() * 0.1 } else { -1.0 + rng.unit() * 0.1 };
+        let sc = edge(&mut rng);
+        let tc = if rng.below(3) == 0 { edge(&mut rng) } else { rng.unit() * 2.0 - 1.0 };
+        let mut r = [0.0f32; 3];
+        r[ma] = ms as f32;
+        r[sa] = ss as f32 * sc;
+        r[ta] = ts as f32 * tc;
+        dirs.push(r);
+        let long = 2f32.powf(rng.unit() * 4.0 - 5.0);
+        let short = long / (1.0 + rng.unit() * 20.0);
+        let (mut x, mut y) = ([0.0f32; 3], [0.0f32; 3]);
+        let (along, across) = if rng.below(2) == 0 { (sa, ta) } else { (ta, sa) };
+        x[along] = long;
+        y[across] = short;
+        x[across] = short * (rng.unit() - 0.5);
+        ddx.push(x);
+        ddy.push(y);
+    }
+    let (mut total, mut compared) = (0u32, 0u32);
+    for s in [Sampler::anisotropic(16.0), Sampler::anisotropic(4.0).with_lod_bias(0.5)] {
+        let oracle = Oracle::new(&cube.face(0, CubeFace::PositiveX).unwrap(), &s);
+        let mut out = vec![[0.0; 4]; n];
+        s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+        for k in 0..n {
+            total += 1;
+            let Some(want) = model.sample_anisotropic(&oracle, &s, dirs[k], ddx[k], ddy[k]) else {
+                continue;
+            };
+            compared += 1;
+            let what = format!("{}x: {:?} {:?} {:?}", s.max_anisotropy(), dirs[k], ddx[k], ddy[k]);
+            for (got, name) in [
+                (out[k], "batch"),
+                (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
+                (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
+            ] {
+                assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want} at {what}", got[0]);
+            }
+        }
+    }
+    assert!(compared * 10 >= total * 9, "only {compared} of {total} cube footprints compared");
 }
