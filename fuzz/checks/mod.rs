@@ -400,6 +400,44 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
     }
 }
 
+/// Vulkan's wrap of an integer texel index (`None`: the border), written
+/// here from the spec, not the crate's.
+fn wrap_index(mode: Wrap, i: i64, n: i64) -> Option<i64> {
+    let mirror = |a: i64| if a >= 0 { a } else { -(1 + a) };
+    match mode {
+        Wrap::Repeat => Some(i.rem_euclid(n)),
+        Wrap::MirroredRepeat => Some((n - 1) - mirror(i.rem_euclid(2 * n) - n)),
+        Wrap::ClampToEdge => Some(i.clamp(0, n - 1)),
+        Wrap::ClampToBorder => (0..n).contains(&i).then_some(i),
+        Wrap::MirrorClampToEdge => Some(mirror(i).clamp(0, n - 1)),
+    }
+}
+
+/// `sample_compare_grad` as compare-then-filter (spec section 13): each
+/// texel's first channel compared with the reference depth (clamped to
+/// [0, 1] for unorm formats), the border's red alike, into an R32F chain of
+/// 0s and 1s, filtered by the plain reference's `sample_grad`.
+fn compare_then_filter<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, sampler: &Sampler, q: &Query) -> f32 {
+    let op = sampler.compare();
+    let dref = if T::UNIT_RANGE && !q.lod.is_nan() { q.lod.clamp(0.0, 1.0) } else { q.lod };
+    let lit = |depth: f32| if op.passes(dref, depth) { 1.0 } else { 0.0 };
+    let level0 = *texture.geometry().level(0).expect("level 0");
+    let (w, h) = (level0.width, level0.height);
+    let geometry = Geometry::new::<Linear>(w, h).expect("valid size");
+    let mut chain = vec![R32F(0.0); geometry.len()];
+    for (k, level) in geometry.levels().iter().enumerate() {
+        for y in 0..level.height {
+            for x in 0..level.width {
+                let depth = texture.texel(k, x, y).expect("inside").to_linear()[0];
+                chain[Linear::texel_index(level, x, y)] = R32F(lit(depth));
+            }
+        }
+    }
+    let lit_chain = Texture::<R32F, Linear>::from_levels_with_layout(&chain, w, h).expect("sized");
+    let on_lit = sampler.with_border([lit(sampler.border()[0]), 0.0, 0.0, 1.0]);
+    reference::sample_grad(&on_lit, &lit_chain, q.u, q.v, q.ddx, q.ddy)[0]
+}
+
 /// Border channels of the main sampling check lie within this of 0.
 const BOUNDED_BORDER: f32 = 4.0;
 
@@ -488,13 +526,43 @@ fn sample_with<T: UnitTexel, L: Layout>(
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
     }
-    // Gather and fetch: batches equal single calls (which are the reference).
+    // Gather: the batch, the single call and the reference equal the four
+    // footprint texels read here (spec section 12: level 0, Vulkan's order
+    // i0j1 i1j1 i1j0 i0j0, each wrapped by the rule written below), where
+    // the footprint is not within rounding of a texel boundary.
     let component = usize::from(input.gather_component);
     sampler.gather_batch(&texture, &uv, component, &mut out).expect("lengths match");
+    let level0 = *texture.geometry().level(0).expect("level 0");
+    let [dx, dy] = sampler.offset();
+    let (wrap_u, wrap_v) = sampler.wrap();
+    let read = |i: i64, j: i64| -> f32 {
+        let c = component.min(3);
+        match (wrap_index(wrap_u, i, i64::from(w)), wrap_index(wrap_v, j, i64::from(h))) {
+            // Wrapped into the level: the casts are exact.
+            (Some(x), Some(y)) => texture.texel(0, x as u32, y as u32).expect("inside").to_linear()[c],
+            _ => sampler.border()[c],
+        }
+    };
     for (q, got) in queries.iter().zip(&out) {
-        let single = reference::gather(&sampler, &texture, q.u, q.v, component);
+        let single = sampler.gather(&texture, q.u, q.v, component);
         assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "gather_batch {got:?} vs {single:?} at {q:?}");
         assert!(got.iter().all(|x| x.is_finite()), "gather {got:?} at {q:?}");
+        let spec = reference::gather(&sampler, &texture, q.u, q.v, component);
+        assert!(spec.map(f32::to_bits) == single.map(f32::to_bits), "gather {single:?} vs reference {spec:?}");
+        let position = |u: f32, n: u32| {
+            let x = if u.is_nan() { 0.0 } else { f64::from(u) * f64::from(n) - 0.5 };
+            x.clamp(-16_777_216.0, 16_777_216.0)
+        };
+        let (x, y) = (position(q.u, level0.width), position(q.v, level0.height));
+        let near = |c: f64| (c - c.round()).abs() < 1e-3;
+        if !near(x) && !near(y) {
+            let (i0, j0) = (x.floor() as i64 + i64::from(dx), y.floor() as i64 + i64::from(dy));
+            let by_hand = [read(i0, j0 + 1), read(i0 + 1, j0 + 1), read(i0 + 1, j0), read(i0, j0)];
+            assert!(
+                got.map(f32::to_bits) == by_hand.map(f32::to_bits),
+                "gather {got:?} vs texels {by_hand:?} at {q:?}"
+            );
+        }
     }
     // Depth comparison (the LOD as the reference depth): the batches within
     // the tolerance of the compare-then-filter reference, in [0, 1].
@@ -512,13 +580,38 @@ fn sample_with<T: UnitTexel, L: Layout>(
         assert!(gathered.map(f32::to_bits) == by_hand.map(f32::to_bits), "gather_compare {gathered:?} vs {by_hand:?}");
         let lod_value = compared.sample_compare_grad(&texture, q.u, q.v, q.lod, q.ddx, q.ddy);
         assert!((0.0..=1.0).contains(&lod_value), "compare_grad {lod_value} at {q:?}");
+        // Compare-then-filter, done here: an R32F chain of this texture's
+        // 0/1 comparisons (every level), filtered by the plain reference.
+        let compared_grad = compare_then_filter(&texture, &compared, q);
+        assert!(
+            (lod_value - compared_grad).abs() <= 1e-5,
+            "compare_grad {lod_value} vs compare-then-filter {compared_grad} at {q:?}"
+        );
     }
-    let xy: Vec<[i32; 2]> = queries.iter().map(|q| [q.u as i32, q.v as i32]).collect();
-    let level = input.mip.into();
+    // Fetch: a level of the texture (one past the last now and then) and
+    // coordinates inside it mostly (outside for a query's negative LOD),
+    // against the stored texel read here, moved by the offset; zero outside.
+    // At most 17 levels: the casts are exact.
+    let levels = texture.level_count() as u32;
+    let level = u32::from(input.mip) % (levels + 1);
+    let size = texture.geometry().level(level as usize).map_or((1, 1), |l| (l.width, l.height));
+    let xy: Vec<[i32; 2]> = queries
+        .iter()
+        .map(|q| {
+            let inside = |c: f32, n: u32| (c.abs().fract() * n as f32) as i32;
+            if q.lod < 0.0 { [q.u as i32, q.v as i32] } else { [inside(q.u, size.0), inside(q.v, size.1)] }
+        })
+        .collect();
     sampler.fetch_batch(&texture, &xy, level, &mut out).expect("lengths match");
     for (p, got) in xy.iter().zip(&out) {
         let single = reference::fetch(&sampler, &texture, p[0], p[1], level);
         assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "fetch_batch {got:?} vs {single:?} at {p:?}");
+        let (x, y) = (i64::from(p[0]) + i64::from(dx), i64::from(p[1]) + i64::from(dy));
+        let stored = match (u32::try_from(x), u32::try_from(y)) {
+            (Ok(x), Ok(y)) => texture.texel(level as usize, x, y).map_or([0.0; 4], |t| t.to_linear()),
+            _ => [0.0; 4],
+        };
+        assert!(got.map(f32::to_bits) == stored.map(f32::to_bits), "fetch {got:?} vs stored {stored:?} at {p:?}");
     }
     // Quads of four consecutive queries (and one more of the queries
     // rotated, so each query is also a quad's first pixel): one at a time,
