@@ -35,7 +35,7 @@ pub(crate) fn fetch_batch<T: Texel, L: Layout>(
     // Level sizes are at most 2^16: exact as i32.
     let (width, height) = (i32x4::splat(info.width as i32), i32x4::splat(info.height as i32));
     for (chunk, results) in out.chunks_mut(4).enumerate() {
-        // Two loads of [x0 y0 x1 y1], [x2 y2 x3 y3], then two shuffles (as `pairs4`).
+        // Two loads of [x0 y0 x1 y1], [x2 y2 x3 y3], then four interleaves (as `pairs4`).
         let [first, second]: [i32x4; 2] = cast(lanes_of(xy, chunk * 4, [0, 0]));
         let (x, y) = deinterleave_ints(first, second);
         // A wrapping add: a coordinate near i32::MAX wraps negative, outside

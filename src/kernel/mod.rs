@@ -324,7 +324,7 @@ pub(crate) enum Lods<'a> {
 /// derivatives `[du, dv]`) as two lanes, the last repeated past the end.
 #[inline(always)]
 fn pairs4(uv: &[[f32; 2]], start: usize) -> (f32x4, f32x4) {
-    // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then two shuffles.
+    // Two loads of [u0 v0 u1 v1], [u2 v2 u3 v3], then four interleaves.
     let [first, second]: [f32x4; 2] = bytemuck::cast(lanes_of(uv, start, [0.0; 2]));
     deinterleave(first, second)
 }
