@@ -16,11 +16,6 @@ use proptest::test_runner::TestCaseError;
 
 /// f32 against f64 on data in [0, 1]: a few roundings of each term.
 const VALUE_TOLERANCE: f64 = 2e-5;
-/// EWA sums up to a few hundred weighted texels in f32, and a texel whose
-/// `r^2` lies within f32 rounding of a table step may take the neighbouring
-/// entry (weights differ by at most 2/128 there).
-const EWA_TOLERANCE: f64 = 2e-3;
-
 fn compare(got: [f32; 4], want: &Answer, tolerance: f64, what: &str) -> Result<(), TestCaseError> {
     if want.sensitive {
         return Ok(());
@@ -28,7 +23,7 @@ fn compare(got: [f32; 4], want: &Answer, tolerance: f64, what: &str) -> Result<(
     for c in 0..4 {
         let (g, w) = (f64::from(got[c]), want.value[c]);
         prop_assert!(
-            (g - w).abs() <= tolerance * w.abs().max(1.0),
+            (g - w).abs() <= tolerance * w.abs().max(1.0) + want.spread[c],
             "{what}: channel {c}: crate {got:?} vs oracle {:?}",
             want.value
         );
@@ -71,40 +66,70 @@ fn values_match<T: TestTexel, L: Layout>(
     let mut owned = Owned::<T>::random::<L>(w, h, seed);
     let t = owned.build::<L>(BuildOptions::default());
     let oracle = Oracle::new(&t, &s);
-    let tolerance = if s.anisotropy() == Anisotropy::Ewa { EWA_TOLERANCE } else { VALUE_TOLERANCE };
     for q in queries {
         let lod = oracle.sample_lod(q.u, q.v, q.lod);
         compare(reference::sample_lod(&s, &t, q.u, q.v, q.lod), &lod, VALUE_TOLERANCE, "reference sample_lod")?;
         let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);
-        compare(reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), &grad, tolerance, "reference sample_grad")?;
-        stats.0 += 2;
-        stats.1 += u32::from(!lod.sensitive) + u32::from(!grad.sensitive);
+        compare(
+            reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy),
+            &grad,
+            VALUE_TOLERANCE,
+            "reference sample_grad",
+        )?;
+        // The sampler's own entry points too: EWA and some footprints run
+        // the reference inside them, and must meet the model, not only it.
+        compare(s.sample_lod(&t, q.u, q.v, q.lod), &lod, VALUE_TOLERANCE, "sample_lod")?;
+        compare(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), &grad, VALUE_TOLERANCE, "sample_grad")?;
+        // Counted where the inputs come from the generators' ordinary ranges
+        // (not their NaN, infinite, huge or tie values, drawn on purpose).
+        let plain = |x: f32, r: f32| x.is_finite() && x.abs() <= r;
+        let position = plain(q.u, 2.5) && plain(q.v, 2.5);
+        if position && plain(q.lod, 10.0) && q.lod.fract() != 0.0 && (q.lod * 2.0).fract() != 0.0 {
+            stats.0 += 1;
+            stats.1 += u32::from(!lod.sensitive);
+        }
+        if position && q.ddx.iter().chain(&q.ddy).all(|&d| plain(d, 0.3) && d.abs() > 1e-6) {
+            stats.0 += 1;
+            stats.1 += u32::from(!grad.sensitive);
+        }
     }
     Ok(())
 }
 
-proptest! {
-    #![proptest_config(config(384))]
-
-    /// Values of every filter, mip mode, wrap and anisotropy method against the
-    /// oracle, where no decision is within rounding of its threshold.
-    #[test]
-    fn reference_values_equal_the_oracle(
-        w in dimension(), h in dimension(), format in 0u8..5, tiled in any::<bool>(), seed in any::<u64>(),
-        s in sampler(),
-        queries in prop::collection::vec(
-            (near_coordinate(), near_coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
-                .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy }), 6)
-    ) {
-        let mut stats = (0, 0);
+/// Values of every filter, mip mode, wrap and anisotropy method (EWA within
+/// the range its weight table allows, `Oracle::ewa_level`) against the
+/// oracle, where no decision is within rounding of its threshold; and at
+/// least 90% of the queries drawn from the ordinary ranges compared by value
+/// (a model that called everything sensitive would check nothing).
+#[test]
+fn reference_values_equal_the_oracle() {
+    let queries = prop::collection::vec(
+        (near_coordinate(), near_coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
+            .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy }),
+        6,
+    );
+    let cases = (dimension(), dimension(), 0u8..5, any::<bool>(), any::<u64>(), sampler(), queries);
+    let stats = std::cell::Cell::new((0u32, 0u32));
+    let config = ProptestConfig { source_file: Some(file!()), ..config(384) };
+    let mut runner = proptest::test_runner::TestRunner::new(config);
+    let result = runner.run(&cases, |(w, h, format, tiled, seed, s, queries)| {
+        let mut counts = (0, 0);
         match (format, tiled) {
-            (0, true) => values_match::<Rgba8, Tiled>(w, h, seed, s, &queries, &mut stats),
-            (1, false) => values_match::<Rgba8Srgb, Linear>(w, h, seed, s, &queries, &mut stats),
-            (2, _) => values_match::<R8, Tiled>(w, h, seed, s, &queries, &mut stats),
-            (3, _) => values_match::<Rgba32F, Linear>(w, h, seed, s, &queries, &mut stats),
-            _ => values_match::<R32F, Tiled>(w, h, seed, s, &queries, &mut stats),
+            (0, true) => values_match::<Rgba8, Tiled>(w, h, seed, s, &queries, &mut counts),
+            (1, false) => values_match::<Rgba8Srgb, Linear>(w, h, seed, s, &queries, &mut counts),
+            (2, _) => values_match::<R8, Tiled>(w, h, seed, s, &queries, &mut counts),
+            (3, _) => values_match::<Rgba32F, Linear>(w, h, seed, s, &queries, &mut counts),
+            _ => values_match::<R32F, Tiled>(w, h, seed, s, &queries, &mut counts),
         }?;
+        let (total, compared) = stats.get();
+        stats.set((total + counts.0, compared + counts.1));
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
     }
+    let (total, compared) = stats.get();
+    assert!(compared * 10 >= total * 9, "only {compared} of {total} ordinary queries compared by value");
 }
 
 /// The oracle compares most queries: a model that called everything
@@ -337,4 +362,91 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
         assert_eq!(s.sample_grad(&checker, u, v, small.0, small.1), want);
         assert_eq!(reference::sample_grad(&s, &checker, u, v, small.0, small.1), want);
     }
+}
+
+/// EWA's weights are spec section 7b's table, `table[i] = exp(-2 i / 127) -
+/// exp(-2)` at `i = floor(128 r^2)`: the model above allows any weight within
+/// a table step, so this pins the steps themselves. A texture of zeros with
+/// one texel 1 returns that texel's weight over the footprint's weight sum,
+/// which does not depend on the texels: so the results for two hot texels of
+/// one footprint are in the ratio of their table entries (two `f32`
+/// roundings apart). `r^2` here is the spec's implicit ellipse in `f64`;
+/// texels within `1e-4` of a step are skipped. Texels in the last step
+/// (`r^2 >= 127/128`) weigh exactly 0: the ellipse's edge.
+#[test]
+fn ewa_weights_are_the_spec_table() {
+    let n = 64u32;
+    let table = |i: usize| (-2.0 * i as f64 / 127.0).exp() - (-2.0f64).exp();
+    let s = Sampler::new(Filter::Linear, Filter::Linear, MipMode::None)
+        .with_max_anisotropy(16.0)
+        .with_anisotropy(Anisotropy::Ewa);
+    let mut rng = SplitMix(808);
+    let (mut checked, mut last_step) = (0, 0);
+    for case in 0..24 {
+        // Axes of 2 to 6 texels, any angle; the centre away from the edges.
+        let angle = rng.unit() * std::f32::consts::PI;
+        let (long, short) = (2.0 + rng.unit() * 4.0, 1.5 + rng.unit() * 0.5);
+        let ddx = [long * angle.cos() / n as f32, long * angle.sin() / n as f32];
+        let ddy = [-short * angle.sin() / n as f32, short * angle.cos() / n as f32];
+        // The spec's ellipse, in texels of level 0 (the only level read).
+        let (a0, a1) = ([ddx[0] as f64 * 64.0, ddx[1] as f64 * 64.0], [ddy[0] as f64 * 64.0, ddy[1] as f64 * 64.0]);
+        let a = a0[1] * a0[1] + a1[1] * a1[1] + 1.0;
+        let b = -2.0 * (a0[0] * a0[1] + a1[0] * a1[1]);
+        let c = a0[0] * a0[0] + a1[0] * a1[0] + 1.0;
+        let f = a * c - b * b / 4.0;
+        // Odd cases: a random centre; even ones: the centre put so that
+        // texel (32, 32) lies in the last step (r^2 = 1 - 1/256) in a random
+        // direction from it.
+        let (u, v) = if case % 2 == 1 {
+            (0.3 + rng.unit() * 0.4, 0.3 + rng.unit() * 0.4)
+        } else {
+            let turn = f64::from(rng.unit()) * std::f64::consts::TAU;
+            let e = [turn.cos(), turn.sin()];
+            let q = (a * e[0] * e[0] + b * e[0] * e[1] + c * e[1] * e[1]) / f;
+            let d = ((1.0 - 1.0 / 256.0) / q).sqrt();
+            (((32.0 - d * e[0] + 0.5) / 64.0) as f32, ((32.0 - d * e[1] + 0.5) / 64.0) as f32)
+        };
+        let (sc, tc) = (f64::from(u) * 64.0 - 0.5, f64::from(v) * 64.0 - 0.5);
+        let r2 = |x: i64, y: i64| {
+            let (ss, tt) = (x as f64 - sc, y as f64 - tc);
+            (a * ss * ss + b * ss * tt + c * tt * tt) / f
+        };
+        let hot = |x: i64, y: i64| {
+            let mut owned = Owned::<R32F>::from_fn::<Linear>(n, n, |i, j| {
+                R32F(if (i64::from(i), i64::from(j)) == (x, y) { 1.0 } else { 0.0 })
+            });
+            let t = owned.build::<Linear>(BuildOptions::default());
+            (s.sample_grad(&t, u, v, ddx, ddy)[0], reference::sample_grad(&s, &t, u, v, ddx, ddy)[0])
+        };
+        // The texel nearest the centre: step 0 or 1 (r^2 < 1/2 / (1 + ...)).
+        let (cx, cy) = (sc.round() as i64, tc.round() as i64);
+        let centre_step = (r2(cx, cy) * 128.0).floor() as usize;
+        let (centre, centre_reference) = hot(cx, cy);
+        assert_eq!(centre, centre_reference, "case {case}: sampler and reference");
+        for y in cy - 8..=cy + 8 {
+            for x in cx - 8..=cx + 8 {
+                let q = r2(x, y);
+                let near_step = ((q * 128.0) - (q * 128.0).round()).abs() < 128e-4;
+                if q >= 1.0 || near_step || (x, y) == (cx, cy) {
+                    continue;
+                }
+                let step = (q * 128.0).floor() as usize;
+                let (got, got_reference) = hot(x, y);
+                assert_eq!(got, got_reference, "case {case}: sampler and reference at ({x}, {y})");
+                if step == 127 {
+                    assert_eq!(got, 0.0, "case {case}: r^2 {q} is in the last step: weight 0");
+                    last_step += 1;
+                } else {
+                    let want = table(step) / table(centre_step);
+                    let ratio = f64::from(got) / f64::from(centre);
+                    assert!(
+                        (ratio - want).abs() <= 1e-6 * want,
+                        "case {case}: texel ({x}, {y}) at r^2 {q}: weight ratio {ratio} vs table[{step}] / table[{centre_step}] = {want}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 500 && last_step >= 12, "{checked} texels checked, {last_step} in the last step");
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::oracle::Oracle;
+use common::oracle::{EwaFootprint, Oracle};
 use common::{SplitMix, assert_close};
 use mipfilter::*;
 
@@ -932,6 +932,26 @@ impl<L: Layout> CubeModel<'_, '_, L> {
         Some(sum / n)
     }
 
+    /// spec sections 7b and 15: the face derivatives (f32, as for the
+    /// anisotropic model), the oracle's EWA ellipse and levels of them, on
+    /// each level the model's Gaussian over seamless texels: the range the
+    /// crate's value may take (`Oracle::ewa_level`). `None` where the
+    /// ellipse is degenerate, magnified, or on a level decision.
+    fn sample_ewa(&self, oracle: &Oracle, direction: [f32; 3], ddx: [f32; 3], ddy: [f32; 3]) -> Option<(f64, f64)> {
+        let coords = cube_coords(direction);
+        let (dx, dy) = (cube_derivative(direction, &coords, ddx), cube_derivative(direction, &coords, ddy));
+        let EwaFootprint::Ellipse(footprint) = oracle.ewa_footprint(dx, dy) else {
+            return None;
+        };
+        if footprint.sensitive || footprint.lambda <= 0.0 {
+            return None;
+        }
+        let (face, s, t) = expected_face(sanitised(direction));
+        let read = |level: usize, i: i64, j: i64| [self.seamless(face.index(), level, i, j), 0.0, 0.0, 1.0];
+        let (low, high) = oracle.ewa_blend(&footprint, f64::from(s), f64::from(t), &read);
+        Some((low[0], high[0]))
+    }
+
     /// spec sections 5 and 15 for a trilinear (isotropic) sampler: the
     /// direction derivatives on the face by the quotient rule, then
     /// `lambda = log2(max |(ds n, dt n)|)`, all in f64.
@@ -1414,4 +1434,72 @@ fn anisotropic_cube_footprints_across_edges_match_the_model() {
         }
     }
     assert!(compared * 10 >= total * 9, "only {compared} of {total} cube footprints compared");
+}
+
+/// EWA on cube maps (spec sections 7b and 15) near edges and corners:
+/// ellipses of up to 8:1 that cross into the neighbouring faces, against the
+/// model's Gaussian over seamless texels (the range the weight table allows,
+/// plus 1e-5 for f32), single, batch and reference; at least 90% compared.
+#[test]
+fn ewa_cube_footprints_across_edges_match_the_model() {
+    let (storage, size) = random_cube::<Linear>(16, 73);
+    let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&storage, size, 1).unwrap();
+    let model = CubeModel { cube: &cube };
+    let mut rng = SplitMix(74);
+    let n = 600;
+    let (mut dirs, mut ddx, mut ddy) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..n {
+        let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[rng.below(6) as usize];
+        let edge =
+            |rng: &mut SplitMix| if rng.below(2) == 0 { 1.0 - rng.unit() * 0.15 } else { -1.0 + rng.unit() * 0.15 };
+        let sc = edge(&mut rng);
+        let tc = if rng.below(3) == 0 { edge(&mut rng) } else { rng.unit() * 2.0 - 1.0 };
+        let mut r = [0.0f32; 3];
+        r[ma] = ms as f32;
+        r[sa] = ss as f32 * sc;
+        r[ta] = ts as f32 * tc;
+        dirs.push(r);
+        // On a 16-texel face a direction derivative of 1/8 is about a texel:
+        // major axes of 2 to 16 texels, minor ones of at least 1.2 (EWA
+        // minifies).
+        let long = 2f32.powf(rng.unit() * 3.0 - 2.0);
+        let short = (long / (1.0 + rng.unit() * 7.0)).max(0.15);
+        let angle = rng.unit() * std::f32::consts::PI;
+        let (mut x, mut y) = ([0.0f32; 3], [0.0f32; 3]);
+        x[sa] = long * angle.cos();
+        x[ta] = long * angle.sin();
+        y[sa] = -short * angle.sin();
+        y[ta] = short * angle.cos();
+        ddx.push(x);
+        ddy.push(y);
+    }
+    let (mut total, mut compared) = (0u32, 0u32);
+    for s in [
+        Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa),
+        Sampler::anisotropic(4.0).with_anisotropy(Anisotropy::Ewa).with_lod_bias(0.5),
+    ] {
+        let oracle = Oracle::new(&cube.face(0, CubeFace::PositiveX).unwrap(), &s);
+        let mut out = vec![[0.0; 4]; n];
+        s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+        for k in 0..n {
+            total += 1;
+            let Some((low, high)) = model.sample_ewa(&oracle, dirs[k], ddx[k], ddy[k]) else {
+                continue;
+            };
+            compared += 1;
+            let what = format!("{}x: {:?} {:?} {:?}", s.max_anisotropy(), dirs[k], ddx[k], ddy[k]);
+            for (got, name) in [
+                (out[k], "batch"),
+                (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
+                (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
+            ] {
+                let g = f64::from(got[0]);
+                assert!(
+                    g >= low - 1e-5 && g <= high + 1e-5,
+                    "{name}: {g} outside the model's [{low}, {high}] at {what}"
+                );
+            }
+        }
+    }
+    assert!(compared * 10 >= total * 9, "only {compared} of {total} EWA cube footprints compared");
 }

@@ -56,6 +56,9 @@ pub struct Answer {
     pub value: [f64; 4],
     pub sensitive: bool,
     pub hull: ([f64; 4], [f64; 4]),
+    /// Half the width of the range the value may take beyond rounding (EWA:
+    /// the crate's weight table, `ewa_level`); `value` is its middle.
+    pub spread: [f64; 4],
 }
 
 /// The footprint of spec sections 5 and 7, in `f64`.
@@ -318,7 +321,12 @@ impl Oracle {
         let lambda = self.clamp_lambda(f64::from(lod));
         let (value, sensitive) = self.at_lambda(u, v, lambda);
         let large = !(u.abs() < LARGE && v.abs() < LARGE) && u.is_finite() && v.is_finite();
-        Answer { value, sensitive: sensitive || large, hull: self.hull_at(u, v, [0.0; 2], lambda, 0.0).pair() }
+        Answer {
+            value,
+            sensitive: sensitive || large,
+            hull: self.hull_at(u, v, [0.0; 2], lambda, 0.0).pair(),
+            spread: [0.0; 4],
+        }
     }
 
     /// `sample_grad` (spec sections 5, 7, and EWA).
@@ -340,7 +348,12 @@ impl Oracle {
             }
         }
         let large = !(u.abs() < LARGE && v.abs() < LARGE) && u.is_finite() && v.is_finite();
-        Answer { value, sensitive: sensitive || large, hull: self.grad_hull(u, v, ddx, ddy, &plan).pair() }
+        Answer {
+            value,
+            sensitive: sensitive || large,
+            hull: self.grad_hull(u, v, ddx, ddy, &plan).pair(),
+            spread: [0.0; 4],
+        }
     }
 
     /// The levels a clamped lambda can read, decisions taken either way.
@@ -407,12 +420,48 @@ impl Oracle {
         hull
     }
 
-    /// EWA (Heckbert; as pbrt): the ellipse of the derivative vectors plus a
-    /// unit circle, its minor axis lengthened so that it is at most
+    /// EWA (Heckbert 1989; as pbrt): the ellipse of the derivative vectors
+    /// plus a unit circle, its minor axis lengthened so that it is at most
     /// `max_aniso` times shorter than the major, LOD `log2(minor)`, the mip
-    /// mode's levels, on each the Gaussian-weighted mean (the 128-entry table
-    /// of `exp(-2 r^2) - exp(-2)`) of the texels inside.
+    /// mode's levels, on each the Gaussian-weighted mean of the texels
+    /// inside (`ewa_level`: the model's own Gaussian, with the bounds the
+    /// crate's table can reach).
     pub fn ewa(&self, u: f32, v: f32, ddx: [f32; 2], ddy: [f32; 2]) -> Answer {
+        let (w, h) = self.size();
+        let footprint = match self.ewa_footprint(ddx, ddy) {
+            EwaFootprint::Degenerate { minor_len } => {
+                // The isotropic rule of spec section 5 (one tap).
+                let plan = self.plan(ddx, ddy, 1.0);
+                let (u, v) = (f64::from(u), f64::from(v));
+                let (value, sensitive) = self.at_lambda(u, v, plan.lambda);
+                let hull = self.grad_hull(u, v, ddx, ddy, &plan);
+                let sensitive = sensitive || plan.sensitive || minor_len < 1e-3;
+                return Answer { value, sensitive, hull: hull.pair(), spread: [0.0; 4] };
+            }
+            EwaFootprint::Ellipse(footprint) => footprint,
+        };
+        let (u, v) = (f64::from(u), f64::from(v));
+        let huge = footprint.major_len > LARGE || !(u.abs() < LARGE && v.abs() < LARGE);
+        let hull = {
+            // The ellipse's bounding box at level 0 holds the one at every level.
+            let (major, minor) = (footprint.major, footprint.minor);
+            let extent = [(major[0].abs() + minor[0].abs()) / w, (major[1].abs() + minor[1].abs()) / h];
+            self.hull_at(u, v, extent, footprint.lambda, 2.0)
+        };
+        if footprint.lambda <= 0.0 {
+            let (value, sensitive) = self.at_lambda(u, v, footprint.lambda);
+            let sensitive = sensitive || footprint.lambda > -MARGIN || huge;
+            return Answer { value, sensitive, hull: hull.pair(), spread: [0.0; 4] };
+        }
+        let (low, high) = self.ewa_blend(&footprint, u, v, &|k, i, j| self.texel(k, i, j));
+        let value = core::array::from_fn(|c| 0.5 * (low[c] + high[c]));
+        let spread = core::array::from_fn(|c| 0.5 * (high[c] - low[c]));
+        Answer { value, sensitive: footprint.sensitive || huge, hull: hull.pair(), spread }
+    }
+
+    /// The EWA ellipse of spec section 7b in level-0 texels, its clamped LOD
+    /// and the levels the mip mode reads at it (in `f64`).
+    pub fn ewa_footprint(&self, ddx: [f32; 2], ddy: [f32; 2]) -> EwaFootprint {
         let (w, h) = self.size();
         let (d0, d1) = (cast(ddx), cast(ddy));
         let (mut major, mut minor) = ([d0[0] * w, d0[1] * h], [d1[0] * w, d1[1] * h]);
@@ -423,44 +472,84 @@ impl Oracle {
         let (major_len, mut minor_len) = (len(major), len(minor));
         let f32_limit = f64::from(f32::MAX);
         if !(major_len.is_finite() && minor_len.is_finite() && major_len < f32_limit) || minor_len == 0.0 {
-            // Degenerate: the isotropic rule of spec section 5 (one tap).
-            let plan = self.plan(ddx, ddy, 1.0);
-            let (u, v) = (f64::from(u), f64::from(v));
-            let (value, sensitive) = self.at_lambda(u, v, plan.lambda);
-            let hull = self.grad_hull(u, v, ddx, ddy, &plan);
-            return Answer { value, sensitive: sensitive || plan.sensitive || minor_len < 1e-3, hull: hull.pair() };
+            return EwaFootprint::Degenerate { minor_len };
         }
-        let tie = (len(major) - len(minor)).abs() < MARGIN * major_len;
         if minor_len * self.max_aniso < major_len {
             let scale = major_len / (minor_len * self.max_aniso);
             minor = [minor[0] * scale, minor[1] * scale];
             minor_len *= scale;
         }
         let lambda = self.clamp_lambda(minor_len.log2());
-        let (u, v) = (f64::from(u), f64::from(v));
-        let huge = major_len > LARGE || !(u.abs() < LARGE && v.abs() < LARGE);
-        let hull = {
-            // The ellipse's bounding box at level 0 holds the one at every level.
-            let extent = [(major[0].abs() + minor[0].abs()) / w, (major[1].abs() + minor[1].abs()) / h];
-            self.hull_at(u, v, extent, lambda, 2.0)
-        };
-        if lambda <= 0.0 {
-            let (value, sensitive) = self.at_lambda(u, v, lambda);
-            return Answer { value, sensitive: sensitive || lambda > -MARGIN || huge, hull: hull.pair() };
-        }
         let (_, levels, sensitive) = self.level_choice(lambda);
-        let mut value = [0.0; 4];
-        for (k, weight) in levels {
-            let level = self.ewa_level(k, u, v, major, minor);
-            for c in 0..4 {
-                value[c] += weight * level[c];
-            }
-        }
-        let _ = tie;
-        Answer { value, sensitive: sensitive || lambda < MARGIN || huge, hull: hull.pair() }
+        EwaFootprint::Ellipse(Ellipse {
+            major,
+            minor,
+            major_len,
+            lambda,
+            levels,
+            sensitive: sensitive || lambda.abs() < MARGIN,
+        })
     }
 
-    fn ewa_level(&self, k: usize, u: f64, v: f64, major: [f64; 2], minor: [f64; 2]) -> [f64; 4] {
+    /// The range of an EWA value over the levels of its footprint (blended
+    /// by their weights), texels read through `read(level, i, j)`.
+    pub fn ewa_blend(
+        &self,
+        footprint: &Ellipse,
+        u: f64,
+        v: f64,
+        read: &dyn Fn(usize, i64, i64) -> [f64; 4],
+    ) -> ([f64; 4], [f64; 4]) {
+        let (mut low, mut high) = ([0.0; 4], [0.0; 4]);
+        let ranges: Vec<_> = footprint
+            .levels
+            .iter()
+            .map(|&(k, weight)| (weight, self.ewa_level(k, u, v, footprint.major, footprint.minor, read)))
+            .collect();
+        for &(weight, (l, h)) in &ranges {
+            for c in 0..4 {
+                low[c] += weight * l[c];
+                high[c] += weight * h[c];
+            }
+        }
+        if let [(_, (l0, h0)), (_, (l1, h1))] = ranges[..] {
+            // The crate's log2 is within 2.32e-5 of the true one (spec
+            // section 5): the blend weight may move that far.
+            for c in 0..4 {
+                let step = 2.4e-5 * (h1[c] - l0[c]).abs().max((h0[c] - l1[c]).abs());
+                low[c] -= step;
+                high[c] += step;
+            }
+        }
+        (low, high)
+    }
+
+    /// EWA on level `k` after Heckbert's definition: the Gaussian
+    /// `exp(-2 r^2) - exp(-2)` (pbrt's alpha 2, zero on the ellipse's edge)
+    /// over the texel centres with `r^2 < 1`, their weighted mean. The crate
+    /// weighs with a 128-entry table instead (spec section 7b); this returns
+    /// the range the mean can take with any weights the table may give:
+    ///
+    /// * Tolerance derived from the table's resolution: the entry used at
+    ///   `r^2` is the Gaussian at `i / 127` with `i = floor(128 r^2)`, and
+    ///   `i / 127 - r^2` lies in `((i - 127) / (127 * 128), i / (127 * 128)]`,
+    ///   so within `1/128` of `r^2`; with `1e-4` more for the crate's `f32`
+    ///   `r^2`, each texel's weight lies in `[g(r^2 + d), g(r^2 - d)]`,
+    ///   `d = 1/128 + 1e-4` (clamped to `[0, 1]`; a texel within `1e-4`
+    ///   outside the edge may be counted, at weight 0 either way).
+    /// * The range of `sum(w x) / sum(w)` over those intervals is exact (the
+    ///   extremes take the high weight for every value above the result and
+    ///   the low one below), per channel.
+    /// * Plus the `f32` sums: `2 n 2^-24` of the largest magnitude read.
+    pub fn ewa_level(
+        &self,
+        k: usize,
+        u: f64,
+        v: f64,
+        major: [f64; 2],
+        minor: [f64; 2],
+        read: &dyn Fn(usize, i64, i64) -> [f64; 4],
+    ) -> ([f64; 4], [f64; 4]) {
         let level = &self.levels[k];
         let (w0, h0) = self.size();
         let (sx, sy) = (level.width as f64 / w0, level.height as f64 / h0);
@@ -475,35 +564,80 @@ impl Oracle {
         }
         let s = texel_coordinate(u, level.width as f64, 0.5);
         let t = texel_coordinate(v, level.height as f64, 0.5);
-        // Implicit ellipse A s^2 + B s t + C t^2 = F, with the unit circle added.
+        // The ellipse r^2 = 1 of the two axes plus the unit circle: a point
+        // p lies on it where |M^-1 p| = 1, M = [a0 a1] widened by the
+        // circle; written as the implicit form A s^2 + B s t + C t^2 = F.
         let a = a0[1] * a0[1] + a1[1] * a1[1] + 1.0;
         let b = -2.0 * (a0[0] * a0[1] + a1[0] * a1[1]);
         let c = a0[0] * a0[0] + a1[0] * a1[0] + 1.0;
         let f = a * c - b * b / 4.0;
         let (a, b, c) = (a / f, b / f, c / f);
-        // The bounding box of the ellipse r^2 = 1.
         let det = 4.0 * a * c - b * b;
-        let (du, dv) = (2.0 * (c / det).sqrt(), 2.0 * (a / det).sqrt());
+        let (du, dv) = (2.0 * (c / det).sqrt() + 1e-3, 2.0 * (a / det).sqrt() + 1e-3);
         let edge = (-2.0f64).exp();
-        let mut sum = [0.0; 4];
-        let mut weights = 0.0;
+        let gaussian = |r2: f64| (-2.0 * r2.clamp(0.0, 1.0)).exp() - edge;
+        let d = 1.0 / 128.0 + 1e-4;
+        let mut texels = Vec::new();
         for it in (t - dv).ceil() as i64..=(t + dv).floor() as i64 {
             for is in (s - du).ceil() as i64..=(s + du).floor() as i64 {
                 let (ss, tt) = (is as f64 - s, it as f64 - t);
                 let r2 = a * ss * ss + b * ss * tt + c * tt * tt;
-                if r2 < 1.0 {
-                    let index = ((r2 * 128.0) as usize).min(127);
-                    let weight = (-2.0 * index as f64 / 127.0).exp() - edge;
-                    let texel = self.texel(k, is, it);
-                    for ch in 0..4 {
-                        sum[ch] += weight * texel[ch];
-                    }
-                    weights += weight;
+                if r2 < 1.0 + 1e-4 {
+                    texels.push((read(k, is, it), gaussian(r2 + d), gaussian(r2 - d)));
                 }
             }
         }
-        sum.map(|x| x / weights)
+        let mut low = [0.0; 4];
+        let mut high = [0.0; 4];
+        for ch in 0..4 {
+            let mut items: Vec<(f64, f64, f64)> = texels.iter().map(|&(x, lo, hi)| (x[ch], lo, hi)).collect();
+            let largest = items.iter().fold(0.0f64, |m, it| m.max(it.0.abs()));
+            let rounding = 2.0 * items.len() as f64 * f64::powi(2.0, -24) * largest;
+            high[ch] = weighted_mean_max(&mut items) + rounding;
+            for it in &mut items {
+                it.0 = -it.0;
+            }
+            low[ch] = -weighted_mean_max(&mut items) - rounding;
+        }
+        (low, high)
     }
+}
+
+/// An EWA footprint (spec section 7b): a proper ellipse, or a degenerate one
+/// that takes the isotropic rule.
+pub enum EwaFootprint {
+    Degenerate { minor_len: f64 },
+    Ellipse(Ellipse),
+}
+
+/// A proper EWA ellipse in level-0 texels, its clamped LOD, and the levels
+/// read at it with their weights.
+pub struct Ellipse {
+    pub major: [f64; 2],
+    pub minor: [f64; 2],
+    pub major_len: f64,
+    pub lambda: f64,
+    pub levels: Vec<(usize, f64)>,
+    pub sensitive: bool,
+}
+
+/// The largest `sum(w x) / sum(w)` over weights `w_i` in `[lo_i, hi_i]`: at
+/// the maximum `m`, every `x_i > m` takes `hi_i` and every `x_i < m` takes
+/// `lo_i`, so it is one of the `n + 1` splits of the values sorted high to
+/// low (the first `j` high, the rest low).
+fn weighted_mean_max(items: &mut [(f64, f64, f64)]) -> f64 {
+    items.sort_by(|p, q| q.0.total_cmp(&p.0));
+    let mut num: f64 = items.iter().map(|&(x, lo, _)| lo * x).sum();
+    let mut den: f64 = items.iter().map(|&(_, lo, _)| lo).sum();
+    let mut best = if den > 0.0 { num / den } else { f64::NEG_INFINITY };
+    for &(x, lo, hi) in items.iter() {
+        num += (hi - lo) * x;
+        den += hi - lo;
+        if den > 0.0 {
+            best = best.max(num / den);
+        }
+    }
+    best
 }
 
 /// The indices `lo..=hi` wrapped on an axis of `n` texels: `(index, inside)`,
