@@ -80,6 +80,13 @@ fn values_match<T: TestTexel, L: Layout>(
         // the reference inside them, and must meet the model, not only it.
         compare(s.sample_lod(&t, q.u, q.v, q.lod), &lod, VALUE_TOLERANCE, "sample_lod")?;
         compare(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), &grad, VALUE_TOLERANCE, "sample_grad")?;
+        // Texel space (spec section 1): x = u w - 0.5, derivatives in texels.
+        let (wf, hf) = (w as f32, h as f32);
+        let (x, y) = (q.u * wf - 0.5, q.v * hf - 0.5);
+        let (tdx, tdy) = ([q.ddx[0] * wf, q.ddx[1] * hf], [q.ddy[0] * wf, q.ddy[1] * hf]);
+        let texel =
+            oracle.sample_grad((x + 0.5) / wf, (y + 0.5) / hf, [tdx[0] / wf, tdx[1] / hf], [tdy[0] / wf, tdy[1] / hf]);
+        compare(s.sample_texel_grad(&t, x, y, tdx, tdy), &texel, VALUE_TOLERANCE, "sample_texel_grad")?;
         // Counted where the inputs come from the generators' ordinary ranges
         // (not their NaN, infinite, huge or tie values, drawn on purpose).
         let plain = |x: f32, r: f32| x.is_finite() && x.abs() <= r;

@@ -384,6 +384,86 @@ proptest! {
     }
 }
 
+/// Sampling through the other tile sizes (`TiledN<1..=3>`) is bit-identical
+/// to `Linear` too: the kernels compute tile addresses of their own. Two
+/// formats (the 8-bit and the float kernels) keep the build small: each
+/// format and layout instantiates every kernel.
+fn tile_sizes_sample_alike<T: TestTexel>(
+    w: u32,
+    h: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[Query],
+) -> Result<(), TestCaseError> {
+    let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
+    let linear = linear.build::<Linear>(BuildOptions::default());
+    let (mut t1, mut t2, mut t3) = (
+        Owned::<T>::random::<TiledN<1>>(w, h, seed),
+        Owned::<T>::random::<TiledN<2>>(w, h, seed),
+        Owned::<T>::random::<TiledN<3>>(w, h, seed),
+    );
+    let (t1, t2, t3) = (
+        t1.build::<TiledN<1>>(BuildOptions::default()),
+        t2.build::<TiledN<2>>(BuildOptions::default()),
+        t3.build::<TiledN<3>>(BuildOptions::default()),
+    );
+    let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
+    let (ddx, ddy): (Vec<_>, Vec<_>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+    let bits = |r: &[[f32; 4]]| r.iter().flatten().map(|c| c.to_bits()).collect::<Vec<_>>();
+    let batch = |t: &dyn Fn(&mut [[f32; 4]])| {
+        let mut out = vec![[0.0f32; 4]; uv.len()];
+        t(&mut out);
+        bits(&out)
+    };
+    let want = batch(&|out| s.sample_grad_batch(&linear, &uv, &ddx, &ddy, out).unwrap());
+    for q in queries {
+        let want = bits(&all_entry_points(&s, &linear, q));
+        prop_assert_eq!(&bits(&all_entry_points(&s, &t1, q)), &want, "TiledN<1> {:?}", q);
+        prop_assert_eq!(&bits(&all_entry_points(&s, &t2, q)), &want, "TiledN<2> {:?}", q);
+        prop_assert_eq!(&bits(&all_entry_points(&s, &t3, q)), &want, "TiledN<3> {:?}", q);
+    }
+    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t1, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<1> batch");
+    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t2, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<2> batch");
+    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t3, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<3> batch");
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(128))]
+    #[test]
+    fn p9_every_tile_size_samples_as_linear(
+        w in dimension(), h in dimension(), float in any::<bool>(), seed in any::<u64>(),
+        s in sampler(), queries in prop::collection::vec(query(), 8)
+    ) {
+        if float {
+            tile_sizes_sample_alike::<Rgba32F>(w, h, seed, s, &queries)?;
+        } else {
+            tile_sizes_sample_alike::<Rgba8>(w, h, seed, s, &queries)?;
+        }
+    }
+}
+
+/// `with_filters(mag, min)` sets the two filters (and nothing else): each of
+/// the four pairs samples as `Sampler::new` with them, magnified and minified.
+#[test]
+fn with_filters_sets_mag_and_min() {
+    let mut owned = Owned::<R32F>::random::<Tiled>(16, 16, 5);
+    let t = owned.build::<Tiled>(BuildOptions::default());
+    for mag in [Filter::Nearest, Filter::Linear] {
+        for min in [Filter::Nearest, Filter::Linear] {
+            let base = Sampler::TRILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::Repeat).with_lod_bias(0.25);
+            let s = base.with_filters(mag, min);
+            assert_eq!((s.mag_filter(), s.min_filter()), (mag, min));
+            assert_eq!((s.mip_mode(), s.wrap(), s.lod_bias()), (base.mip_mode(), base.wrap(), base.lod_bias()));
+            let new =
+                Sampler::new(mag, min, MipMode::Linear).with_wrap(Wrap::ClampToEdge, Wrap::Repeat).with_lod_bias(0.25);
+            for (u, v, lod) in [(0.31, 0.72, -1.0), (0.43, 0.18, 1.6), (0.9, 0.05, 2.3)] {
+                assert_eq!(s.sample_lod(&t, u, v, lod), new.sample_lod(&t, u, v, lod), "{mag:?}/{min:?} at lod {lod}");
+            }
+        }
+    }
+}
+
 // ---- Property 10: bad input has defined results. ----
 
 fn bad_input_defined<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, u: f32, v: f32) -> Result<(), TestCaseError> {

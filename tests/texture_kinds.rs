@@ -1503,3 +1503,106 @@ fn ewa_cube_footprints_across_edges_match_the_model() {
     }
     assert!(compared * 10 >= total * 9, "only {compared} of {total} EWA cube footprints compared");
 }
+
+/// Every texel of every level of every face of two cube textures.
+fn same_cube_texels<T: Texel + PartialEq + core::fmt::Debug, L: Layout>(
+    a: &CubeTexture<'_, T, L>,
+    b: &CubeTexture<'_, T, L>,
+    what: &str,
+) {
+    assert_eq!(a.level_count(), b.level_count(), "{what}");
+    for face in CubeFace::ALL {
+        let (fa, fb) = (a.face(0, face).unwrap(), b.face(0, face).unwrap());
+        for level in 0..a.level_count() {
+            let n = a.geometry().level(level).unwrap().width;
+            for y in 0..n {
+                for x in 0..n {
+                    assert_eq!(
+                        fa.texel(level, x, y),
+                        fb.texel(level, x, y),
+                        "{what}: {face:?} level {level} ({x}, {y})"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// `cube_at` picks cube `clamp(round_ties_even(l), 0, cubes - 1)` (the
+/// layer rule written out above) of a cube array: each cube, every level,
+/// equals the cube built alone from its six images, and samples as it. An
+/// `OwnedCubeTexture` edited through `texel_mut` and regenerated equals the
+/// cubes built from the edited images; out-of-range edits are `None`.
+fn cube_arrays_and_owned_cubes<L: Layout>() {
+    let (size, cubes) = (6u32, 3u32);
+    let face_len = (size * size) as usize;
+    let mut base = random_layers(size, size, 6 * cubes, 91, r32f);
+    let alone = |base: &[R32F], c: u32| {
+        let images = &base[c as usize * 6 * face_len..][..6 * face_len];
+        let mut storage = vec![R32F(0.0); CubeTexture::<R32F, L>::required_len(size, 1)];
+        CubeTexture::<R32F, L>::build_with_layout(
+            images,
+            size,
+            1,
+            size as usize,
+            &mut storage,
+            BuildOptions::default(),
+        )
+        .unwrap();
+        storage
+    };
+    let mut storage = vec![R32F(0.0); CubeTexture::<R32F, L>::required_len(size, cubes)];
+    let array = CubeTexture::<R32F, L>::build_with_layout(
+        &base,
+        size,
+        cubes,
+        size as usize,
+        &mut storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let singles: Vec<Vec<R32F>> = (0..cubes).map(|c| alone(&base, c)).collect();
+    let mut rng = SplitMix(92);
+    for l in [-3.0, -0.5, 0.0, 0.49, 0.5, 0.51, 1.0, 1.5, 2.0, 2.5, 2.6, 40.0, f32::NAN, f32::INFINITY, -f32::INFINITY]
+    {
+        let want = expected_layer(l, cubes);
+        let single = CubeTexture::<R32F, L>::from_levels_with_layout(&singles[want as usize], size, 1).unwrap();
+        let got = array.cube_at(l);
+        same_cube_texels(&got, &single, &format!("cube_at({l})"));
+        for _ in 0..20 {
+            let d = random_direction(&mut rng);
+            let lod = rng.unit() * 3.0;
+            assert_eq!(
+                Sampler::TRILINEAR.sample_cube_lod(&got, d, lod),
+                Sampler::TRILINEAR.sample_cube_lod(&single, d, lod),
+                "cube_at({l}) at {d:?}"
+            );
+        }
+    }
+    let mut owned =
+        OwnedCubeTexture::<R32F, L>::new_with_layout(&base, size, cubes, size as usize, BuildOptions::default())
+            .unwrap();
+    for (c, face, x, y, value) in
+        [(0, CubeFace::PositiveX, 0, 0, 5.0), (1, CubeFace::NegativeY, 5, 2, -3.0), (2, CubeFace::NegativeZ, 3, 5, 9.0)]
+    {
+        *owned.texel_mut(c, face, x, y).unwrap() = R32F(value);
+        base[(c * 6 + face.index() as u32) as usize * face_len + (y * size + x) as usize] = R32F(value);
+    }
+    assert!(owned.texel_mut(cubes, CubeFace::PositiveX, 0, 0).is_none());
+    assert!(owned.texel_mut(0, CubeFace::PositiveX, size, 0).is_none());
+    assert!(owned.texel_mut(0, CubeFace::PositiveX, 0, size).is_none());
+    assert!(owned.texel_mut(u32::MAX, CubeFace::NegativeZ, 0, 0).is_none());
+    owned.regenerate();
+    let view = owned.cube();
+    for c in 0..cubes {
+        let edited = alone(&base, c);
+        let single = CubeTexture::<R32F, L>::from_levels_with_layout(&edited, size, 1).unwrap();
+        same_cube_texels(&view.cube_at(c as f32), &single, &format!("owned cube {c} after regenerate"));
+    }
+}
+
+#[test]
+fn cube_arrays_select_and_owned_cubes_edit_the_right_texels() {
+    cube_arrays_and_owned_cubes::<Linear>();
+    cube_arrays_and_owned_cubes::<Tiled>();
+}
