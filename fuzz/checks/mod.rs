@@ -57,29 +57,43 @@ fn expected_error(
     None
 }
 
-/// The chain's texel count by the spec's formula (level k is
-/// max(1, w >> k) x max(1, h >> k), padded to whole tiles of `tile`, except
-/// that a level inside one tile takes its Morton span).
+/// Level `k` of size `lw x lh`: its texel count by the spec's formula
+/// (padded to whole tiles of `tile`, except that a level inside one tile
+/// takes its Morton span).
+fn level_len(lw: u64, lh: u64, k: u32, tile: u64) -> u64 {
+    let tiled = if tile > 1 && lw <= tile && lh <= tile {
+        // A level inside one tile is packed to its Morton span: one
+        // past the index of its last texel, x's bits at even places
+        // and y's at odd ones.
+        let (x, y) = (lw - 1, lh - 1);
+        let interleaved: u64 = (0..16).map(|b| ((x >> b) & 1) << (2 * b) | ((y >> b) & 1) << (2 * b + 1)).sum();
+        interleaved + 1
+    } else {
+        lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile
+    };
+    // Level 0 is tiled whatever its padding; a later level only when
+    // tiles cost nothing, else it is stored row-major.
+    if k == 0 { tiled } else { tiled.min(lw * lh) }
+}
+
+/// The chain's texel count (level k is max(1, w >> k) x max(1, h >> k)).
 fn chain_len(w: u32, h: u32, tile: u64) -> usize {
     let levels = 32 - w.max(h).leading_zeros();
+    (0..levels).map(|k| level_len(u64::from((w >> k).max(1)), u64::from((h >> k).max(1)), k, tile)).sum::<u64>()
+        as usize
+}
+
+/// A volume's texel count (spec section 16): level k halves all three axes
+/// (`floor(log2(max(w, h, d))) + 1` levels), each of its slices laid out as
+/// the 2D level k of that size.
+fn volume_len(w: u32, h: u32, d: u32, tile: u64) -> usize {
+    let levels = 32 - w.max(h).max(d).leading_zeros();
     (0..levels)
         .map(|k| {
-            let (lw, lh) = (u64::from((w >> k).max(1)), u64::from((h >> k).max(1)));
-            let tiled = if tile > 1 && lw <= tile && lh <= tile {
-                // A level inside one tile is packed to its Morton span: one
-                // past the index of its last texel, x's bits at even places
-                // and y's at odd ones.
-                let (x, y) = (lw - 1, lh - 1);
-                let interleaved: u64 = (0..16).map(|b| ((x >> b) & 1) << (2 * b) | ((y >> b) & 1) << (2 * b + 1)).sum();
-                interleaved + 1
-            } else {
-                lw.div_ceil(tile) * tile * lh.div_ceil(tile) * tile
-            };
-            // Level 0 is tiled whatever its padding; a later level only when
-            // tiles cost nothing, else it is stored row-major.
-            (if k == 0 { tiled } else { tiled.min(lw * lh) }) as usize
+            let half = |n: u32| u64::from((n >> k).max(1));
+            level_len(half(w), half(h), k, tile) * half(d)
         })
-        .sum()
+        .sum::<u64>() as usize
 }
 
 fn texels_from<T: Texel>(bytes: &[u8], len: usize) -> Vec<T> {
@@ -242,11 +256,8 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         assert_eq!(volume, Err(Error::VolumeSize { width: w, height: h, depth: d, max: MAX_VOLUME_DIMENSION }));
         assert_eq!(Volume::<T, L>::required_len(w, h, d), 0);
     } else {
-        let needed = Volume::<T, L>::required_len(w, h, d);
-        assert!(
-            needed >= (w as usize).saturating_mul(h as usize).saturating_mul(d as usize),
-            "a volume holds its base"
-        );
+        let needed = volume_len(w, h, d, tile);
+        assert_eq!(Volume::<T, L>::required_len(w, h, d), needed, "volume required_len");
         assert_eq!(volume.err(), (storage_len < needed).then_some(Error::StorageTooShort { needed, got: storage_len }));
     }
 }
@@ -365,7 +376,7 @@ fn sample_all<T: UnitTexel, L: Layout>(input: &SamplingInput) {
             T::from_bytes(core::array::from_fn(|c| bytes.get((4 * k + c) % bytes.len().max(1)).copied().unwrap_or(0)))
         })
         .collect();
-    let mut storage = vec![T::zeroed(); Geometry::new::<L>(w, h).expect("valid size").len()];
+    let mut storage = vec![T::zeroed(); chain_len(w, h, 1 << L::TILE_LOG2)];
     let texture = Texture::<T, L>::build_with_layout(&base, w, h, w as usize, &mut storage, BuildOptions::default())
         .expect("valid");
     let filter = |nearest: bool| if nearest { Filter::Nearest } else { Filter::Linear };
@@ -689,6 +700,7 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
         .with_wrap_w(WRAPS[usize::from(input.gather_component % 5)])
         .with_border(border)
         .with_max_anisotropy(input.max_anisotropy)
+        .with_anisotropy(if input.ewa { Anisotropy::Ewa } else { Anisotropy::Footprint })
         .with_lod_bias(input.lod_bias)
         .with_lod_range(input.min_lod, input.max_lod)
         .with_offset(input.offset.map(i32::from))
@@ -701,7 +713,7 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
         1 => {
             let layers = 1 + u32::from(input.format / 64 % 4);
             let base = texels(w * h * layers);
-            let mut storage = vec![T::zeroed(); TextureArray::<T, L>::required_len(w, h, layers)];
+            let mut storage = vec![T::zeroed(); chain_len(w, h, 1 << L::TILE_LOG2) * layers as usize];
             let array = TextureArray::<T, L>::build_with_layout(
                 &base,
                 w,
@@ -717,6 +729,12 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let coordinate: Vec<f32> = queries.iter().map(|q| q.lod).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
             let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
+            sampler.sample_array_batch(&array, &uv, &coordinate, &mut out).expect("lengths");
+            for k in 0..n {
+                let layer = array.layer_at(coordinate[k]);
+                let spec = reference::sample(&sampler, &layer, uv[k][0], uv[k][1]);
+                check_against(out[k], spec, hull, tolerance, "array batch");
+            }
             sampler.sample_array_lod_batch(&array, &uv, &coordinate, &lods, &mut out).expect("lengths");
             for k in 0..n {
                 let layer = array.layer_at(coordinate[k]);
@@ -737,7 +755,7 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
         }
         2 => {
             let base = texels(w * w * 6);
-            let mut storage = vec![T::zeroed(); CubeTexture::<T, L>::required_len(w, 1)];
+            let mut storage = vec![T::zeroed(); chain_len(w, w, 1 << L::TILE_LOG2) * 6];
             let cube =
                 CubeTexture::<T, L>::build_with_layout(&base, w, 1, w as usize, &mut storage, BuildOptions::default())
                     .expect("valid");
@@ -747,6 +765,12 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let ddx: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddx[0], q.ddx[1], q.ddy[0]]).collect();
             let ddy: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddy[1], q.ddx[0], q.ddy[0]]).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddy[1]).collect();
+            sampler.sample_cube_batch(&cube, &dirs, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_cube(&sampler, &cube, dirs[k]);
+                check_against(out[k], spec, hull, tolerance, "cube batch");
+                check_against(sampler.sample_cube(&cube, dirs[k]), spec, hull, tolerance, "cube");
+            }
             sampler.sample_cube_lod_batch(&cube, &dirs, &lods, &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_cube_lod(&sampler, &cube, dirs[k], lods[k]);
@@ -757,18 +781,33 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             for k in 0..n {
                 let spec = reference::sample_cube_grad(&sampler, &cube, dirs[k], ddx[k], ddy[k]);
                 check_against(out[k], spec, hull, tolerance, "cube grad batch");
+                let single = sampler.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]);
+                check_against(single, spec, hull, tolerance, "cube grad");
             }
         }
         _ => {
             let d = 1 + u32::from(input.format / 64 % 8);
             let base = texels(w * h * d);
-            let mut storage = vec![T::zeroed(); Volume::<T, L>::required_len(w, h, d)];
+            let mut storage = vec![T::zeroed(); volume_len(w, h, d, 1 << L::TILE_LOG2)];
             let volume =
                 Volume::<T, L>::build_with_layout(&base, w, h, d, w as usize, &mut storage, BuildOptions::default())
                     .expect("valid");
             let hull = hull_of(volume.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
             let uvw: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
+            sampler.sample_volume_batch(&volume, &uvw, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_volume(&sampler, &volume, uvw[k]);
+                check_against(out[k], spec, hull, tolerance, "volume batch");
+                check_against(sampler.sample_volume(&volume, uvw[k]), spec, hull, tolerance, "volume");
+            }
+            let (ddx, ddy): (Vec<[f32; 3]>, Vec<[f32; 3]>) =
+                queries.iter().map(|q| ([q.ddx[0], q.ddx[1], q.ddy[0]], [q.ddy[1], q.ddy[0], q.ddx[1]])).unzip();
+            sampler.sample_volume_grad_batch(&volume, &uvw, &ddx, &ddy, &mut out).expect("lengths");
+            for k in 0..n {
+                let spec = reference::sample_volume_grad(&sampler, &volume, uvw[k], ddx[k], ddy[k]);
+                check_against(out[k], spec, hull, tolerance, "volume grad batch");
+            }
             sampler.sample_volume_lod_batch(&volume, &uvw, &lods, &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_volume_lod(&sampler, &volume, uvw[k], lods[k]);
