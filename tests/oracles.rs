@@ -7,7 +7,7 @@
 //! The kernels are held to the reference in `tests/kernels.rs`.
 
 mod common;
-use common::oracle::{Answer, Oracle};
+use common::oracle::{Answer, Oracle, expected_layer};
 use common::strategies::*;
 use common::*;
 use mipfilter::*;
@@ -456,4 +456,94 @@ fn ewa_weights_are_the_spec_table() {
         }
     }
     assert!(checked > 500 && last_step >= 12, "{checked} texels checked, {last_step} in the last step");
+}
+
+/// Arrays (spec section 14) against the model: layers of random sizes and
+/// both layouts, the layer of each sample by the layer rule written out in
+/// the oracle (ties to even, clamped, NaN to 0: coordinates drawn near
+/// halves and past both ends), every array batch held to the oracle of that
+/// layer (EWA within its table's range) where no decision is sensitive, and
+/// to the hull always.
+fn array_values_match<L: Layout>(
+    w: u32,
+    h: u32,
+    layers: u32,
+    seed: u64,
+    s: Sampler,
+    queries: &[(Query, f32)],
+) -> Result<(), TestCaseError> {
+    let images: Vec<Owned<Rgba32F>> = (0..layers).map(|k| Owned::random::<L>(w, h, seed ^ u64::from(k))).collect();
+    let base: Vec<Rgba32F> = images.iter().flat_map(|o| o.base.iter().copied()).collect();
+    let mut storage = vec![Rgba32F([0.0; 4]); TextureArray::<Rgba32F, L>::required_len(w, h, layers)];
+    let array = TextureArray::<Rgba32F, L>::build_with_layout(
+        &base,
+        w,
+        h,
+        layers,
+        w as usize,
+        &mut storage,
+        BuildOptions::default(),
+    )
+    .unwrap();
+    let oracles: Vec<Oracle> = (0..layers).map(|k| Oracle::new(&array.layer(k).unwrap(), &s)).collect();
+    let uv: Vec<[f32; 2]> = queries.iter().map(|(q, _)| [q.u, q.v]).collect();
+    let layer: Vec<f32> = queries.iter().map(|&(_, l)| l).collect();
+    let lod: Vec<f32> = queries.iter().map(|(q, _)| q.lod).collect();
+    let (ddx, ddy): (Vec<_>, Vec<_>) = queries.iter().map(|(q, _)| (q.ddx, q.ddy)).unzip();
+    let n = queries.len();
+    let (mut plain, mut at_lod, mut at_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
+    s.sample_array_batch(&array, &uv, &layer, &mut plain).unwrap();
+    s.sample_array_lod_batch(&array, &uv, &layer, &lod, &mut at_lod).unwrap();
+    s.sample_array_grad_batch(&array, &uv, &layer, &ddx, &ddy, &mut at_grad).unwrap();
+    for (k, (q, l)) in queries.iter().enumerate() {
+        let oracle = &oracles[expected_layer(*l, layers) as usize];
+        let what = |name: &str| format!("{name} at layer coordinate {l}");
+        let base = oracle.sample_lod(q.u, q.v, 0.0);
+        compare(plain[k], &base, VALUE_TOLERANCE, &what("sample_array_batch"))?;
+        in_hull(plain[k], &base, &what("sample_array_batch"))?;
+        let lod = oracle.sample_lod(q.u, q.v, q.lod);
+        compare(at_lod[k], &lod, VALUE_TOLERANCE, &what("sample_array_lod_batch"))?;
+        in_hull(at_lod[k], &lod, &what("sample_array_lod_batch"))?;
+        let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);
+        compare(at_grad[k], &grad, VALUE_TOLERANCE, &what("sample_array_grad_batch"))?;
+        in_hull(at_grad[k], &grad, &what("sample_array_grad_batch"))?;
+    }
+    Ok(())
+}
+
+/// Layer coordinates: in range, on and near the halves, past both ends, NaN.
+fn layer_coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        4 => -0.6f32..5.6,
+        2 => (0u32..6).prop_map(|k| k as f32 + 0.5),
+        1 => prop::sample::select(vec![f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -1.0e9, 1.0e9, 0.4999999, 1.5000001]),
+    ]
+}
+
+proptest! {
+    #![proptest_config(config(96))]
+    #[test]
+    fn array_values_equal_the_oracle_of_their_layer(
+        w in 1u32..=24, h in 1u32..=24, layers in 1u32..=5, tiled in any::<bool>(), seed in any::<u64>(),
+        s in sampler(),
+        points in prop::collection::vec(
+            (near_coordinate(), near_coordinate(), lod_value(), [derivative(), derivative()], [derivative(), derivative()])
+                .prop_map(|(u, v, lod, ddx, ddy)| Query { u, v, lod, ddx, ddy }),
+            1..40),
+        // Runs of one layer, some longer than the 256-sample block, and
+        // single samples alike.
+        runs in prop::collection::vec((layer_coordinate(), prop_oneof![3 => 1usize..8, 1 => 200usize..300]), 1..5)
+    ) {
+        let queries: Vec<(Query, f32)> = runs
+            .iter()
+            .flat_map(|&(layer, len)| (0..len).map(move |i| (i, layer)))
+            .enumerate()
+            .map(|(k, (_, layer))| (points[k % points.len()], layer))
+            .collect();
+        if tiled {
+            array_values_match::<Tiled>(w, h, layers, seed, s, &queries)?;
+        } else {
+            array_values_match::<Linear>(w, h, layers, seed, s, &queries)?;
+        }
+    }
 }

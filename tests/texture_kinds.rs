@@ -4,22 +4,11 @@
 
 mod common;
 
-use common::oracle::{EwaFootprint, Oracle};
+use common::oracle::{EwaFootprint, Oracle, expected_layer};
 use common::{SplitMix, assert_close};
 use mipfilter::*;
 
 // ---------------------------------------------------------------- arrays
-
-/// `clamp(round_ties_even(l), 0, layers - 1)`, NaN to 0, written out here.
-fn expected_layer(l: f32, layers: u32) -> u32 {
-    if l.is_nan() {
-        return 0;
-    }
-    let floor = l.floor();
-    let frac = l - floor;
-    let rounded = if frac > 0.5 || (frac == 0.5 && floor % 2.0 != 0.0) { floor + 1.0 } else { floor };
-    rounded.clamp(0.0, (layers - 1) as f32) as u32
-}
 
 #[test]
 fn layer_coordinates_round_ties_to_even_and_clamp() {
@@ -1173,12 +1162,12 @@ fn cube_derivatives_and_their_lods_match_the_model() {
 /// A 3D model from docs/spec.md section 16, in f64, reading only the
 /// stored texels: texel space, the wrap on each axis (border included),
 /// offsets, nearest and trilinear within a level, levels as section 6.
-struct VolumeModel<'v, 'a> {
-    volume: &'v Volume<'a, R32F, Linear>,
+struct VolumeModel<'v, 'a, L: Layout> {
+    volume: &'v Volume<'a, R32F, L>,
     sampler: Sampler,
 }
 
-impl VolumeModel<'_, '_> {
+impl<L: Layout> VolumeModel<'_, '_, L> {
     fn texel(&self, level: usize, index: [i64; 3]) -> f64 {
         let info = self.volume.geometry().level(level).unwrap();
         let size = [info.width, info.height, info.depth].map(i64::from);
@@ -1280,98 +1269,126 @@ fn volume_lods_and_filters_match_the_model() {
         let storage = random_volume::<R32F, Linear>(size, 62 + case as u64, r32f);
         let volume = Volume::<R32F, Linear>::from_levels_with_layout(&storage, size[0], size[1], size[2]).unwrap();
         for combo in 0..36u32 {
-            let filter = |bit: u32| if combo & bit == 0 { Filter::Nearest } else { Filter::Linear };
-            let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][(combo / 4 % 3) as usize];
-            let wraps = common::WRAPS;
-            let sampler = Sampler::new(filter(1), filter(2), mip)
-                .with_wrap(wraps[rng.below(5) as usize], wraps[rng.below(5) as usize])
-                .with_wrap_w(wraps[rng.below(5) as usize])
-                .with_border([rng.unit(), 0.0, 0.0, 1.0])
-                .with_lod_bias(if combo % 3 == 0 { 0.0 } else { rng.unit() * 3.0 - 1.5 })
-                .with_lod_range(if combo % 5 == 0 { 1.0 } else { 0.0 }, if combo % 7 == 0 { 1.5 } else { 20.0 })
-                .with_offset(if combo >= 24 { [rng.below(5) as i32 - 2, 1] } else { [0, 0] })
-                .with_offset_w(if combo >= 30 { -1 } else { 0 });
-            let model = VolumeModel { volume: &volume, sampler };
-            let n = 64;
-            let uvw: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 3.0 - 1.0)).collect();
-            let lod: Vec<f32> = (0..n).map(|_| rng.unit() * 7.0 - 2.0).collect();
-            let deriv = |rng: &mut SplitMix| {
-                let scale = 2f32.powf(rng.unit() * 8.0 - 8.0);
-                [0; 3].map(|_| (rng.unit() * 2.0 - 1.0) * scale)
-            };
-            let ddx: Vec<[f32; 3]> = (0..n).map(|_| deriv(&mut rng)).collect();
-            let ddy: Vec<[f32; 3]> = (0..n).map(|_| deriv(&mut rng)).collect();
-            let mut lod_out = vec![[0.0; 4]; n];
-            let mut grad_out = vec![[0.0; 4]; n];
-            sampler.sample_volume_lod_batch(&volume, &uvw, &lod, &mut lod_out).unwrap();
-            sampler.sample_volume_grad_batch(&volume, &uvw, &ddx, &ddy, &mut grad_out).unwrap();
-            let what = |k: usize| {
-                format!(
-                    "{:?}/{:?}/{:?} wraps {:?} {:?} bias {} range {}..{} offset {:?} {}; {:?} lod {} size {size:?}",
-                    sampler.mag_filter(),
-                    sampler.min_filter(),
-                    sampler.mip_mode(),
-                    sampler.wrap(),
-                    sampler.wrap_w(),
-                    sampler.lod_bias(),
-                    sampler.min_lod(),
-                    sampler.max_lod(),
-                    sampler.offset(),
-                    sampler.offset_w(),
-                    uvw[k],
-                    lod[k]
-                )
-            };
-            for k in 0..n {
-                // The LOD of derivatives, against the formula.
-                let want_lambda = model.lambda(ddx[k], ddy[k]);
-                let got_lambda = f64::from(reference::volume_lambda(&sampler, &volume, ddx[k], ddy[k]));
-                assert!(
-                    (got_lambda - want_lambda).abs() <= 1.0 / 4096.0 + 1e-6 * want_lambda.abs(),
-                    "volume_lambda {got_lambda} vs {want_lambda}: {}",
-                    what(k)
-                );
-                // Explicit LODs: exact decisions, values within 1e-5.
-                let (want, sensitive) = model.sample(uvw[k], model.clamp_lambda(f64::from(lod[k])));
-                total += 1;
-                if !sensitive {
-                    compared += 1;
-                    for (got, name) in [
-                        (lod_out[k], "sample_volume_lod_batch"),
-                        (sampler.sample_volume_lod(&volume, uvw[k], lod[k]), "sample_volume_lod"),
-                        (reference::sample_volume_lod(&sampler, &volume, uvw[k], lod[k]), "reference"),
-                    ] {
-                        assert!(
-                            (f64::from(got[0]) - want).abs() <= 1e-5,
-                            "{name}: {} vs model {want}: {}",
-                            got[0],
-                            what(k)
-                        );
-                    }
-                }
-                // Derivatives: the LOD's bound, where the filter is
-                // continuous in lambda (linear everywhere).
-                let continuous = sampler.mag_filter() == Filter::Linear
-                    && sampler.min_filter() == Filter::Linear
-                    && mip != MipMode::Nearest;
-                let (want, _) = model.sample(uvw[k], want_lambda);
-                if continuous {
-                    for (got, name) in [
-                        (grad_out[k], "sample_volume_grad_batch"),
-                        (sampler.sample_volume_grad(&volume, uvw[k], ddx[k], ddy[k]), "sample_volume_grad"),
-                    ] {
-                        assert!(
-                            (f64::from(got[0]) - want).abs() <= 5e-4,
-                            "{name}: {} vs model {want}: {}",
-                            got[0],
-                            what(k)
-                        );
-                    }
-                }
-            }
+            let (t, c) = volume_case(&volume, size, combo, &mut rng);
+            total += t;
+            compared += c;
         }
     }
     assert!(compared * 10 >= total * 9, "only {compared} of {total} volume queries compared by value");
+}
+
+/// One sampler of the volume model test: `combo` picks the filters, the mip
+/// mode, and whether bias, LOD range and offsets are set (the rest from
+/// `rng`); 64 queries. Returns (queries, compared by value); panics on a
+/// mismatch.
+fn volume_case<L: Layout>(volume: &Volume<'_, R32F, L>, size: [u32; 3], combo: u32, rng: &mut SplitMix) -> (u32, u32) {
+    let (mut total, mut compared) = (0u32, 0u32);
+    let filter = |bit: u32| if combo & bit == 0 { Filter::Nearest } else { Filter::Linear };
+    let mip = [MipMode::None, MipMode::Nearest, MipMode::Linear][(combo / 4 % 3) as usize];
+    let wraps = common::WRAPS;
+    let sampler = Sampler::new(filter(1), filter(2), mip)
+        .with_wrap(wraps[rng.below(5) as usize], wraps[rng.below(5) as usize])
+        .with_wrap_w(wraps[rng.below(5) as usize])
+        .with_border([rng.unit(), 0.0, 0.0, 1.0])
+        .with_lod_bias(if combo.is_multiple_of(3) { 0.0 } else { rng.unit() * 3.0 - 1.5 })
+        .with_lod_range(
+            if combo.is_multiple_of(5) { 1.0 } else { 0.0 },
+            if combo.is_multiple_of(7) { 1.5 } else { 20.0 },
+        )
+        .with_offset(if combo >= 24 { [rng.below(5) as i32 - 2, 1] } else { [0, 0] })
+        .with_offset_w(if combo >= 30 { -1 } else { 0 });
+    let model = VolumeModel { volume, sampler };
+    let n = 64;
+    let uvw: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 3.0 - 1.0)).collect();
+    let lod: Vec<f32> = (0..n).map(|_| rng.unit() * 7.0 - 2.0).collect();
+    let deriv = |rng: &mut SplitMix| {
+        let scale = 2f32.powf(rng.unit() * 8.0 - 8.0);
+        [0; 3].map(|_| (rng.unit() * 2.0 - 1.0) * scale)
+    };
+    let ddx: Vec<[f32; 3]> = (0..n).map(|_| deriv(rng)).collect();
+    let ddy: Vec<[f32; 3]> = (0..n).map(|_| deriv(rng)).collect();
+    let mut lod_out = vec![[0.0; 4]; n];
+    let mut grad_out = vec![[0.0; 4]; n];
+    sampler.sample_volume_lod_batch(volume, &uvw, &lod, &mut lod_out).unwrap();
+    sampler.sample_volume_grad_batch(volume, &uvw, &ddx, &ddy, &mut grad_out).unwrap();
+    let what = |k: usize| {
+        format!(
+            "{:?}/{:?}/{:?} wraps {:?} {:?} bias {} range {}..{} offset {:?} {}; {:?} lod {} size {size:?}",
+            sampler.mag_filter(),
+            sampler.min_filter(),
+            sampler.mip_mode(),
+            sampler.wrap(),
+            sampler.wrap_w(),
+            sampler.lod_bias(),
+            sampler.min_lod(),
+            sampler.max_lod(),
+            sampler.offset(),
+            sampler.offset_w(),
+            uvw[k],
+            lod[k]
+        )
+    };
+    for k in 0..n {
+        // The LOD of derivatives, against the formula.
+        let want_lambda = model.lambda(ddx[k], ddy[k]);
+        let got_lambda = f64::from(reference::volume_lambda(&sampler, volume, ddx[k], ddy[k]));
+        assert!(
+            (got_lambda - want_lambda).abs() <= 1.0 / 4096.0 + 1e-6 * want_lambda.abs(),
+            "volume_lambda {got_lambda} vs {want_lambda}: {}",
+            what(k)
+        );
+        // Explicit LODs: exact decisions, values within 1e-5.
+        let (want, sensitive) = model.sample(uvw[k], model.clamp_lambda(f64::from(lod[k])));
+        total += 1;
+        if !sensitive {
+            compared += 1;
+            for (got, name) in [
+                (lod_out[k], "sample_volume_lod_batch"),
+                (sampler.sample_volume_lod(volume, uvw[k], lod[k]), "sample_volume_lod"),
+                (reference::sample_volume_lod(&sampler, volume, uvw[k], lod[k]), "reference"),
+            ] {
+                assert!((f64::from(got[0]) - want).abs() <= 1e-5, "{name}: {} vs model {want}: {}", got[0], what(k));
+            }
+        }
+        // Derivatives: the LOD's bound, where the filter is
+        // continuous in lambda (linear everywhere).
+        let continuous =
+            sampler.mag_filter() == Filter::Linear && sampler.min_filter() == Filter::Linear && mip != MipMode::Nearest;
+        let (want, _) = model.sample(uvw[k], want_lambda);
+        if continuous {
+            for (got, name) in [
+                (grad_out[k], "sample_volume_grad_batch"),
+                (sampler.sample_volume_grad(volume, uvw[k], ddx[k], ddy[k]), "sample_volume_grad"),
+            ] {
+                assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want}: {}", got[0], what(k));
+            }
+        }
+    }
+    (total, compared)
+}
+
+proptest::proptest! {
+    #![proptest_config(common::strategies::config(48))]
+    /// The volume model test on random volumes: odd and unequal sizes
+    /// (1 to 17 per axis), both layouts, every filter combination, bias and
+    /// LOD range (`combo`), at least 80% of each case's queries compared.
+    #[test]
+    fn random_volumes_match_the_model(
+        size in [1u32..=17, 1u32..=17, 1u32..=17], seed in proptest::prelude::any::<u64>(), combo in 0u32..36,
+        tiled in proptest::prelude::any::<bool>()
+    ) {
+        let mut rng = SplitMix(seed);
+        let (total, compared) = if tiled {
+            let storage = random_volume::<R32F, Tiled>(size, seed, r32f);
+            let volume = Volume::<R32F, Tiled>::from_levels_with_layout(&storage, size[0], size[1], size[2]).unwrap();
+            volume_case(&volume, size, combo, &mut rng)
+        } else {
+            let storage = random_volume::<R32F, Linear>(size, seed, r32f);
+            let volume = Volume::<R32F, Linear>::from_levels_with_layout(&storage, size[0], size[1], size[2]).unwrap();
+            volume_case(&volume, size, combo, &mut rng)
+        };
+        proptest::prop_assert!(compared * 10 >= total * 8, "only {} of {} compared", compared, total);
+    }
 }
 
 /// Issue: cube footprints that reach an edge run the reference's seamless
@@ -1605,4 +1622,153 @@ fn cube_arrays_and_owned_cubes<L: Layout>() {
 fn cube_arrays_select_and_owned_cubes_edit_the_right_texels() {
     cube_arrays_and_owned_cubes::<Linear>();
     cube_arrays_and_owned_cubes::<Tiled>();
+}
+
+/// Directions for the cube proptest: anywhere; within a tenth of an edge or
+/// a corner; a few ulps inside an edge (where `s` rounds to 1); at any scale.
+fn cube_direction() -> impl proptest::strategy::Strategy<Value = [f32; 3]> {
+    use proptest::prelude::*;
+    (0usize..6, 0u32..4, 0u32..3, 0.0f32..1.0, 0.0f32..1.0, 1u32..=6, prop_oneof![Just(1.0f32), 0.01f32..100.0])
+        .prop_map(|(face, side, kind, a, b, ulps, scale)| {
+            let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face];
+            let toward = |x: f32| if side % 2 == 0 { x } else { -x };
+            let (edge, other) = match kind {
+                0 => (a * 2.0 - 1.0, b * 2.0 - 1.0),
+                1 => (toward(1.0 - a * 0.1), if b < 0.3 { toward(1.0 - b) } else { b * 2.0 - 1.0 }),
+                _ => (toward(below_one(ulps)), b * 2.0 - 1.0),
+            };
+            let (sc, tc) = if side < 2 { (edge, other) } else { (other, edge) };
+            let mut r = [0.0f32; 3];
+            r[ma] = ms as f32 * scale;
+            r[sa] = ss as f32 * sc * scale;
+            r[ta] = ts as f32 * tc * scale;
+            r
+        })
+}
+
+/// A direction, an explicit LOD, and two direction derivatives.
+type CubeQuery = ([f32; 3], f32, [f32; 3], [f32; 3]);
+
+/// Random cubes (1 to 20 texels a side, both layouts) against the seamless
+/// model: every filter combination at explicit LODs (with a bias) and
+/// trilinear from derivatives whose lengths span the levels, on directions
+/// near edges and corners.
+fn random_cube_matches<L: Layout>(
+    size: u32,
+    seed: u64,
+    choice: usize,
+    bias: f32,
+    queries: &[CubeQuery],
+) -> Result<(), proptest::test_runner::TestCaseError> {
+    let (storage, size) = random_cube::<L>(size, seed);
+    let cube = CubeTexture::<R32F, L>::from_levels_with_layout(&storage, size, 1).unwrap();
+    let model = CubeModel { cube: &cube };
+    let s = [
+        Sampler::NEAREST,
+        Sampler::BILINEAR,
+        Sampler::TRILINEAR,
+        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Linear),
+        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Nearest),
+        Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Linear),
+        Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest),
+    ][choice]
+        .with_lod_bias(bias);
+    let dirs: Vec<[f32; 3]> = queries.iter().map(|q| q.0).collect();
+    let lods: Vec<f32> = queries.iter().map(|q| q.1).collect();
+    let mut batch = vec![[0.0; 4]; queries.len()];
+    s.sample_cube_lod_batch(&cube, &dirs, &lods, &mut batch).unwrap();
+    for (k, &(d, lod, _, _)) in queries.iter().enumerate() {
+        // lambda = lod + bias (one f32 addition), clamped to [0, inf).
+        let lambda = f64::from(lod + bias).max(0.0);
+        let taps = level_taps(&s, lambda, cube.level_count());
+        // A nearest-mip tie or a mag/min switch within rounding: not compared.
+        let frac = lambda - lambda.floor();
+        if (s.mip_mode() == MipMode::Nearest && (frac - 0.5).abs() < 1e-4) || (lambda > 0.0 && lambda < 1e-4) {
+            continue;
+        }
+        let (face, fs, ft) = expected_face(sanitised(d));
+        // Within rounding of a texel boundary inside the face (at the face's
+        // own edges nearest clamps, so both sides read the same texel).
+        let on_edge = |c: f32, n: u32| {
+            let x = f64::from(c) * f64::from(n);
+            (x - x.round()).abs() < 1e-4 && x.round() > 0.0 && x.round() < f64::from(n)
+        };
+        let nearest_edge = taps.iter().any(|&(f, level, _)| {
+            let n = cube.geometry().level(level).unwrap().width;
+            f == Filter::Nearest && (on_edge(fs, n) || on_edge(ft, n))
+        });
+        if nearest_edge {
+            continue;
+        }
+        let want = model.on_face(&s, face, f64::from(fs), f64::from(ft), lambda);
+        for (got, name) in [
+            (batch[k], "sample_cube_lod_batch"),
+            (s.sample_cube_lod(&cube, d, lod), "sample_cube_lod"),
+            (reference::sample_cube_lod(&s, &cube, d, lod), "reference"),
+        ] {
+            proptest::prop_assert!(
+                (f64::from(got[0]) - want).abs() <= 1e-5,
+                "{}: {} vs model {} at {:?} lod {} ({:?}/{:?}/{:?} bias {})",
+                name,
+                got[0],
+                want,
+                d,
+                lod,
+                s.mag_filter(),
+                s.min_filter(),
+                s.mip_mode(),
+                bias
+            );
+        }
+    }
+    let t = Sampler::TRILINEAR;
+    let (ddx, ddy): (Vec<_>, Vec<_>) = queries.iter().map(|q| (q.2, q.3)).unzip();
+    s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut batch).unwrap();
+    t.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut batch).unwrap();
+    for (k, &(d, _, dx, dy)) in queries.iter().enumerate() {
+        let want = model.sample_grad(&t, d, dx, dy);
+        for (got, name) in
+            [(batch[k], "sample_cube_grad_batch"), (t.sample_cube_grad(&cube, d, dx, dy), "sample_cube_grad")]
+        {
+            proptest::prop_assert!(
+                (f64::from(got[0]) - want).abs() <= 5e-4,
+                "{}: {} vs model {} at {:?} {:?} {:?}",
+                name,
+                got[0],
+                want,
+                d,
+                dx,
+                dy
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A direction derivative: each component in `[-1, 1]`, scaled by `2^e`,
+/// `e` in `[-12, 0]`.
+fn direction_derivative() -> impl proptest::strategy::Strategy<Value = [f32; 3]> {
+    use proptest::prelude::*;
+    ([-1.0f32..1.0, -1.0f32..1.0, -1.0f32..1.0], -12.0f32..0.0).prop_map(|(d, e)| d.map(|c| c * 2f32.powf(e)))
+}
+
+proptest::proptest! {
+    #![proptest_config(common::strategies::config(64))]
+    #[test]
+    fn random_cubes_match_the_model(
+        size in 1u32..=20, seed in proptest::prelude::any::<u64>(), tiled in proptest::prelude::any::<bool>(),
+        choice in 0usize..7,
+        bias in proptest::prop_oneof![proptest::strategy::Just(0.0f32), -1.0f32..1.5],
+        queries in proptest::collection::vec(
+            (cube_direction(), -1.0f32..6.0,
+             // Derivatives from 2^-12 to 1: footprints across every level.
+             direction_derivative(), direction_derivative()),
+            1..24)
+    ) {
+        if tiled {
+            random_cube_matches::<Tiled>(size, seed, choice, bias, &queries)?;
+        } else {
+            random_cube_matches::<Linear>(size, seed, choice, bias, &queries)?;
+        }
+    }
 }

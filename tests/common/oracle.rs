@@ -77,6 +77,18 @@ fn cast<const N: usize>(a: [f32; N]) -> [f64; N] {
     a.map(f64::from)
 }
 
+/// The array layer a coordinate selects (spec section 14):
+/// `clamp(round_ties_even(l), 0, layers - 1)`, NaN to 0, written out here.
+pub fn expected_layer(l: f32, layers: u32) -> u32 {
+    if l.is_nan() {
+        return 0;
+    }
+    let floor = l.floor();
+    let frac = l - floor;
+    let rounded = if frac > 0.5 || (frac == 0.5 && floor % 2.0 != 0.0) { floor + 1.0 } else { floor };
+    rounded.clamp(0.0, (layers - 1) as f32) as u32
+}
+
 /// Vulkan's wrap of an integer texel index; `None` reads the border.
 pub fn wrap_index(mode: Wrap, i: i64, n: i64) -> Option<i64> {
     let mirror = |a: i64| if a >= 0 { a } else { -(1 + a) };
