@@ -59,10 +59,6 @@ impl<T: Texel, L: Layout> Source for CubeFaceSource<'_, '_, T, L> {
     fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4] {
         self.on_face(self.face, level, x, y)
     }
-    #[inline]
-    fn border(&self, sampler: &Sampler) -> [f32; 4] {
-        sampler.border()
-    }
     fn read_nearest(&self, _sampler: &Sampler, level: &Level, i: i32, j: i32) -> [f32; 4] {
         let last = level.width.saturating_sub(1) as i32;
         // Clamped into 0..=last (a face is at most 2^16 wide): the casts are exact.

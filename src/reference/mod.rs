@@ -105,8 +105,13 @@ pub trait Source: source::Sealed {
     fn geometry(&self) -> &Geometry;
     /// Texel `(x, y)` of `level` (in range), decoded.
     fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4];
-    /// What a tap outside the level reads under `ClampToBorder`.
-    fn border(&self, sampler: &Sampler) -> [f32; 4];
+    /// What a tap outside the level reads under `ClampToBorder` (through
+    /// the default [`Source::read`]): the sampler's colour; a depth
+    /// comparison compares it instead.
+    #[inline]
+    fn border(&self, sampler: &Sampler) -> [f32; 4] {
+        sampler.border()
+    }
     /// Texel `(i, j)` of `level`, any integers: for a 2D chain the
     /// sampler's offset and wrap, then [`Source::stored`] (or the border);
     /// a cube-map face reads across its edges instead ([`CubeFaceSource`]).
@@ -140,10 +145,6 @@ impl<T: Texel, L: Layout> Source for Texture<'_, T, L> {
     #[inline]
     fn stored(&self, level: &Level, x: u32, y: u32) -> [f32; 4] {
         self.fetch(level, x, y).to_linear()
-    }
-    #[inline]
-    fn border(&self, sampler: &Sampler) -> [f32; 4] {
-        sampler.border()
     }
 }
 
