@@ -424,14 +424,13 @@ fn wrap_index(mode: Wrap, i: i64, n: i64) -> Option<i64> {
     }
 }
 
-/// `sample_compare_grad` as compare-then-filter (spec section 13): each
-/// texel's first channel compared with the reference depth (clamped to
-/// [0, 1] for unorm formats), the border's red alike, into an R32F chain of
-/// 0s and 1s, filtered by the plain reference's `sample_grad`.
-fn compare_then_filter<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, sampler: &Sampler, q: &Query) -> f32 {
-    let op = sampler.compare();
-    let dref = if T::UNIT_RANGE && !q.lod.is_nan() { q.lod.clamp(0.0, 1.0) } else { q.lod };
-    let lit = |depth: f32| if op.passes(dref, depth) { 1.0 } else { 0.0 };
+/// Compare-then-filter (spec section 13): each texel's first channel
+/// compared with the reference depth `q.lod` (clamped to [0, 1] for unorm
+/// formats), the border's red alike, into an R32F chain of 0s and 1s,
+/// filtered by the plain reference: at LOD 0 (`sample_compare`) and from
+/// the query's derivatives (`sample_compare_grad`).
+fn compare_then_filter<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, sampler: &Sampler, q: &Query) -> (f32, f32) {
+    let lit = |depth: f32| lit_by_hand::<T>(sampler.compare(), q.lod, depth);
     let level0 = *texture.geometry().level(0).expect("level 0");
     let (w, h) = (level0.width, level0.height);
     let geometry = Geometry::new::<Linear>(w, h).expect("valid size");
@@ -446,7 +445,28 @@ fn compare_then_filter<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, sampler
     }
     let lit_chain = Texture::<R32F, Linear>::from_levels_with_layout(&chain, w, h).expect("sized");
     let on_lit = sampler.with_border([lit(sampler.border()[0]), 0.0, 0.0, 1.0]);
-    reference::sample_grad(&on_lit, &lit_chain, q.u, q.v, q.ddx, q.ddy)[0]
+    (
+        reference::sample(&on_lit, &lit_chain, q.u, q.v)[0],
+        reference::sample_grad(&on_lit, &lit_chain, q.u, q.v, q.ddx, q.ddy)[0],
+    )
+}
+
+/// One comparison (spec section 13): 1 where `reference op depth` holds,
+/// the reference clamped to [0, 1] for unorm formats (NaN kept); written
+/// here, not the crate's `CompareOp::passes`.
+fn lit_by_hand<T: Texel>(op: CompareOp, reference: f32, depth: f32) -> f32 {
+    let r = if T::UNIT_RANGE && !reference.is_nan() { reference.clamp(0.0, 1.0) } else { reference };
+    let passes = match op {
+        CompareOp::Never => false,
+        CompareOp::Less => r < depth,
+        CompareOp::Equal => r == depth,
+        CompareOp::LessOrEqual => r <= depth,
+        CompareOp::Greater => r > depth,
+        CompareOp::NotEqual => r != depth,
+        CompareOp::GreaterOrEqual => r >= depth,
+        CompareOp::Always => true,
+    };
+    if passes { 1.0 } else { 0.0 }
 }
 
 /// Border channels of the main sampling check lie within this of 0.
@@ -546,13 +566,27 @@ fn sample_with<T: UnitTexel, L: Layout>(
     let level0 = *texture.geometry().level(0).expect("level 0");
     let [dx, dy] = sampler.offset();
     let (wrap_u, wrap_v) = sampler.wrap();
-    let read = |i: i64, j: i64| -> f32 {
-        let c = component.min(3);
+    let read = |i: i64, j: i64| -> [f32; 4] {
         match (wrap_index(wrap_u, i, i64::from(w)), wrap_index(wrap_v, j, i64::from(h))) {
             // Wrapped into the level: the casts are exact.
-            (Some(x), Some(y)) => texture.texel(0, x as u32, y as u32).expect("inside").to_linear()[c],
-            _ => sampler.border()[c],
+            (Some(x), Some(y)) => texture.texel(0, x as u32, y as u32).expect("inside").to_linear(),
+            _ => sampler.border(),
         }
+    };
+    // The four texels of a query's footprint in gather order, unless it is
+    // within rounding of a texel boundary.
+    let footprint = |q: &Query| -> Option<[[f32; 4]; 4]> {
+        let position = |u: f32, n: u32| {
+            let x = if u.is_nan() { 0.0 } else { f64::from(u) * f64::from(n) - 0.5 };
+            x.clamp(-16_777_216.0, 16_777_216.0)
+        };
+        let (x, y) = (position(q.u, level0.width), position(q.v, level0.height));
+        let near = |c: f64| (c - c.round()).abs() < 1e-3;
+        if near(x) || near(y) {
+            return None;
+        }
+        let (i0, j0) = (x.floor() as i64 + i64::from(dx), y.floor() as i64 + i64::from(dy));
+        Some([read(i0, j0 + 1), read(i0 + 1, j0 + 1), read(i0 + 1, j0), read(i0, j0)])
     };
     for (q, got) in queries.iter().zip(&out) {
         let single = sampler.gather(&texture, q.u, q.v, component);
@@ -560,15 +594,8 @@ fn sample_with<T: UnitTexel, L: Layout>(
         assert!(got.iter().all(|x| x.is_finite()), "gather {got:?} at {q:?}");
         let spec = reference::gather(&sampler, &texture, q.u, q.v, component);
         assert!(spec.map(f32::to_bits) == single.map(f32::to_bits), "gather {single:?} vs reference {spec:?}");
-        let position = |u: f32, n: u32| {
-            let x = if u.is_nan() { 0.0 } else { f64::from(u) * f64::from(n) - 0.5 };
-            x.clamp(-16_777_216.0, 16_777_216.0)
-        };
-        let (x, y) = (position(q.u, level0.width), position(q.v, level0.height));
-        let near = |c: f64| (c - c.round()).abs() < 1e-3;
-        if !near(x) && !near(y) {
-            let (i0, j0) = (x.floor() as i64 + i64::from(dx), y.floor() as i64 + i64::from(dy));
-            let by_hand = [read(i0, j0 + 1), read(i0 + 1, j0 + 1), read(i0 + 1, j0), read(i0, j0)];
+        if let Some(texels) = footprint(q) {
+            let by_hand = texels.map(|t| t[component.min(3)]);
             assert!(
                 got.map(f32::to_bits) == by_hand.map(f32::to_bits),
                 "gather {got:?} vs texels {by_hand:?} at {q:?}"
@@ -582,21 +609,33 @@ fn sample_with<T: UnitTexel, L: Layout>(
     compared.sample_compare_batch(&texture, &uv, &lod, &mut lit).expect("lengths match");
     compared.gather_compare_batch(&texture, &uv, &lod, &mut out).expect("lengths match");
     for ((q, got), gathered) in queries.iter().zip(&lit).zip(&out) {
+        // Compare-then-filter, done here: an R32F chain of this texture's
+        // 0/1 comparisons (every level), filtered by the plain reference.
+        let (at_zero, from_grad) = compare_then_filter(&texture, &compared, q);
         let single = compared.sample_compare(&texture, q.u, q.v, q.lod);
         assert!(
             (0.0..=1.0).contains(got) && (got - single).abs() <= tolerance.max(1e-5),
             "compare {got} vs {single} at {q:?}"
         );
-        let by_hand = compared.gather_compare(&texture, q.u, q.v, q.lod);
-        assert!(gathered.map(f32::to_bits) == by_hand.map(f32::to_bits), "gather_compare {gathered:?} vs {by_hand:?}");
+        assert!((single - at_zero).abs() <= 1e-5, "compare {single} vs compare-then-filter {at_zero} at {q:?}");
+        let single_gather = compared.gather_compare(&texture, q.u, q.v, q.lod);
+        assert!(
+            gathered.map(f32::to_bits) == single_gather.map(f32::to_bits),
+            "gather_compare_batch {gathered:?} vs gather_compare {single_gather:?}"
+        );
+        // The four footprint texels read here, each compared by hand.
+        if let Some(texels) = footprint(q) {
+            let by_hand = texels.map(|t| lit_by_hand::<T>(compared.compare(), q.lod, t[0]));
+            assert!(
+                gathered.map(f32::to_bits) == by_hand.map(f32::to_bits),
+                "gather_compare {gathered:?} vs the texels compared here {by_hand:?} at {q:?}"
+            );
+        }
         let lod_value = compared.sample_compare_grad(&texture, q.u, q.v, q.lod, q.ddx, q.ddy);
         assert!((0.0..=1.0).contains(&lod_value), "compare_grad {lod_value} at {q:?}");
-        // Compare-then-filter, done here: an R32F chain of this texture's
-        // 0/1 comparisons (every level), filtered by the plain reference.
-        let compared_grad = compare_then_filter(&texture, &compared, q);
         assert!(
-            (lod_value - compared_grad).abs() <= 1e-5,
-            "compare_grad {lod_value} vs compare-then-filter {compared_grad} at {q:?}"
+            (lod_value - from_grad).abs() <= 1e-5,
+            "compare_grad {lod_value} vs compare-then-filter {from_grad} at {q:?}"
         );
     }
     // Fetch: a level of the texture (one past the last now and then) and
