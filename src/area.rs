@@ -7,7 +7,6 @@
 //! `2m + 1`): the partly covered end texels get their covered fraction, so no
 //! source texel is dropped and every level keeps the mean of the one above.
 //! Weights are small integers so 8-bit formats can round exactly once.
-#![forbid(unsafe_code)]
 
 /// The taps of one destination texel along one axis: up to three source texels
 /// starting at `first`, with integer weights summing to `total`.

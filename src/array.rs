@@ -3,7 +3,6 @@
 //! and entry point of the 2D API samples it; the array only adds the layer
 //! coordinate's rule ([`layer_index`]) and the batches whose samples pick
 //! their own layers.
-#![forbid(unsafe_code)]
 
 use crate::build::BuildOptions;
 use crate::error::Error;

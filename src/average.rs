@@ -3,7 +3,6 @@
 //! channels; a fixed order of `f32` operations otherwise), and the alpha
 //! modes. The formats in `texel.rs` call these from `Texel::area_average`;
 //! nothing here knows the `Texel` trait (data flows from here to there).
-#![forbid(unsafe_code)]
 
 use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
 

@@ -3,7 +3,6 @@
 //! exactly what the scalar area average computes for weights `[1, 1] x [1, 1]`
 //! (8-bit: one rounding, to nearest, ties to even; floats:
 //! `((a + b) + (c + d)) / 4`), only many texels at a time.
-#![forbid(unsafe_code)]
 
 use wide::{f32x4, u32x4};
 

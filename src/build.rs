@@ -1,6 +1,5 @@
 //! Mip generation: each level from the one above with the exact area filter
 //! (spec section 4), written straight into the layout.
-#![forbid(unsafe_code)]
 
 use crate::area::AreaTaps;
 use crate::area::AxisWeights;

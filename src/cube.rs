@@ -1,7 +1,6 @@
 //! Cube maps (spec section 15): six square faces in Vulkan's order, stored as
 //! a texture array of six layers per cube; the direction-to-face rule, the
 //! derivative transform and the rule that reads across a face's edges.
-#![forbid(unsafe_code)]
 
 use crate::array::{ArrayShape, TextureArray, layer_index};
 use crate::build::BuildOptions;

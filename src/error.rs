@@ -1,5 +1,4 @@
 //! Every way constructing a texture (or reading one back) can fail.
-#![forbid(unsafe_code)]
 
 use core::fmt;
 

@@ -7,7 +7,6 @@
 //! (`average::area_average_codes`); the kernels read the codes as raw units.
 //! Missing channels read as Vulkan substitutes them: green and blue 0,
 //! alpha 1.
-#![forbid(unsafe_code)]
 
 use crate::area::{AreaTaps, AxisWeights};
 use crate::average::{AlphaMode, area_average_codes};

@@ -31,7 +31,6 @@
 //! sRGB colour, the table's rounding, at most 1/8190). Every sum fits 32
 //! bits: codes are at most 4095, a level's value at most `4095 * 2^16`, and
 //! 16 of them less than 2^32. EWA stays `f32`.
-#![forbid(unsafe_code)]
 
 use crate::layout::Layout;
 use crate::lod::{LevelChoice, anisotropic_plan, tap_fraction};

@@ -2,7 +2,6 @@
 //! dependency: the decode is exact (every half is an `f32`); the encode
 //! and the level average round once, to nearest with ties to even, through
 //! one rounding function on an exact ratio of integers.
-#![forbid(unsafe_code)]
 
 use crate::area::{AreaTaps, AxisWeights};
 use crate::average::AlphaMode;

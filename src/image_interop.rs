@@ -2,7 +2,6 @@
 //! The colour space is chosen by the texel type: an `RgbaImage` becomes an
 //! `OwnedTexture<Rgba8>` (linear) or an `OwnedTexture<Rgba8Srgb>` (sRGB),
 //! as the caller names it; no conversion guesses.
-#![forbid(unsafe_code)]
 
 use crate::build::BuildOptions;
 use crate::error::Error;

@@ -3,8 +3,7 @@
 //! What a GPU's texture unit does, on the CPU: build a mip chain into one
 //! buffer you own, and filter it — nearest, bilinear, trilinear, anisotropic
 //! (up to 16x, adaptive to the footprint) and an EWA quality mode. `no_std`,
-//! no allocation, no panics on any input; `unsafe` only in the AVX2 texel
-//! fetch of x86-64 builds (the README says where and why).
+//! no allocation, no `unsafe`, no panics on any input.
 //!
 //! ```
 //! use mipfilter::{BuildOptions, Rgba8Srgb, Sampler, Texture, Tiled, Wrap};
@@ -101,17 +100,11 @@
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.
 #![no_std]
-// The only `unsafe` is the hardware texel fetch (`kernel/hw_gather.rs`,
-// compiled where `build.rs` sets `hw_gather`); every other module forbids it
-// itself, and builds without that module forbid it crate-wide.
-#![cfg_attr(not(hw_gather), forbid(unsafe_code))]
-#![cfg_attr(hw_gather, deny(unsafe_code))]
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 #[cfg(feature = "alloc")]
 extern crate alloc;
-#[cfg(any(feature = "std", test))]
-extern crate std;
 
 pub mod area;
 mod array;

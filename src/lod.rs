@@ -1,7 +1,6 @@
 //! Level of detail: from derivatives to a footprint (spec sections 5 and 7),
 //! with the guards that keep degenerate input defined. The arithmetic is
 //! `lod_math`'s, shared with the kernels' lanes.
-#![forbid(unsafe_code)]
 
 use crate::lod_math;
 use crate::sampler::{Filter, MipMode, Sampler};

@@ -6,7 +6,6 @@
 //! and every entry point make the same decisions bit for bit.
 //!
 //! Knows nothing of samplers or textures: callers pass the numbers.
-#![forbid(unsafe_code)]
 
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 use wide::{f32x4, i32x4};

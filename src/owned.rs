@@ -2,7 +2,6 @@
 //! for engines that keep textures in their own structs. It samples through
 //! the same [`Sampler`](crate::Sampler) entry points as the borrowed
 //! [`Texture`] (both are [`AsTexture`]).
-#![forbid(unsafe_code)]
 
 use crate::array::{ArrayShape, TextureArray};
 use crate::build::{BuildOptions, build_chain, generate_chain};

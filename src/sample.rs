@@ -1,7 +1,6 @@
 //! The public sampling entry points, as methods of [`Sampler`]: above the
 //! kernels and the reference they call (the settings live in `sampler.rs`,
 //! below both).
-#![forbid(unsafe_code)]
 
 use crate::error::Error;
 use crate::kernel::{Gathered, Lods};

@@ -2,7 +2,6 @@
 //! sample picks its layer, and every run of samples on one layer goes
 //! through the 2D batch on that layer (one-sample entry points need nothing
 //! of their own: [`TextureArray::layer_at`] hands any of them the layer).
-#![forbid(unsafe_code)]
 
 use crate::array::{TextureArray, layer_index};
 use crate::error::Error;

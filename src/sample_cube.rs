@@ -5,7 +5,6 @@
 //! reference's seamless filter ([`reference::sample_cube_lod`] and
 //! relatives). Batches send each run of consecutive samples on one face
 //! through the 2D batch kernels.
-#![forbid(unsafe_code)]
 
 use crate::cube::{CubeCoords, CubeTexture, cube_coords, cube_coords4, cube_derivative};
 use crate::error::Error;

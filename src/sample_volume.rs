@@ -2,7 +2,6 @@
 //! kernel of `kernel/volume.rs` for every one of them (a single sample is a
 //! batch of one). 3D textures filter in `f32` (GPU precision does not apply)
 //! and isotropically (Vulkan has no anisotropy for them).
-#![forbid(unsafe_code)]
 
 use crate::error::Error;
 use crate::kernel::sample_volume_batch;

@@ -1,7 +1,6 @@
 //! `Sampler`: a small `Copy` description of how to filter. The settings only:
 //! the sampling entry points are in `sample.rs`, above the kernels, so that
 //! the level-of-detail code below them can read these settings.
-#![forbid(unsafe_code)]
 
 use crate::lod_math::LodRange;
 use crate::wrap::Wrap;

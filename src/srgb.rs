@@ -9,7 +9,6 @@
 //! `core` has no `powf` in `const fn`, so the curve is evaluated here with
 //! `f64` series for `ln` and `exp` (accurate to about 1e-15, far below the
 //! `f32` results' own rounding); a test checks every entry against `libm`.
-#![forbid(unsafe_code)]
 
 const LN_2: f64 = core::f64::consts::LN_2;
 

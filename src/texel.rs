@@ -3,7 +3,6 @@
 //!
 //! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
 //! `[r, 0, 0, 1]`.
-#![forbid(unsafe_code)]
 
 use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
 use crate::average::{

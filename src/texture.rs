@@ -1,5 +1,4 @@
 //! `Texture`: a borrowed buffer holding a whole mip chain, plus its geometry.
-#![forbid(unsafe_code)]
 
 use crate::build::{BuildOptions, build_chain, generate_chain};
 use crate::error::Error;

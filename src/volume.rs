@@ -2,7 +2,6 @@
 //! each level's depth slices stored one after another, every slice laid out
 //! like the 2D level of its size (so [`Tiled`] volumes are tiled slice by
 //! slice), and the exact area average of eight to twenty-seven texels.
-#![forbid(unsafe_code)]
 
 use crate::area::AxisWeights;
 use crate::average::AlphaMode;

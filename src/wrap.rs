@@ -1,6 +1,5 @@
 //! Wrap (address) modes on integer tap indices (spec section 2, Vulkan's
 //! definitions), and the clamp that keeps texel coordinates integral-safe.
-#![forbid(unsafe_code)]
 
 /// How an integer texel index outside `[0, size)` is brought back, per axis.
 ///

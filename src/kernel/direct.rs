@@ -3,7 +3,6 @@
 //! layout offsets four at a time with the filters' lane-wise index math,
 //! one scalar load and decode a texel. Fetch and gather equal the reference
 //! bit for bit; compared samples are blended as the kernels blend (1e-5).
-#![forbid(unsafe_code)]
 
 use super::LanePlan;
 use super::lanes::{LevelLanes, deinterleave};

@@ -3,7 +3,6 @@
 //! layout offsets, bit for bit), then `crate::gpu8`'s integer rule per
 //! sample, RGBA in one register. The tests hold every batch to `gpu8`'s
 //! one-sample path bit for bit.
-#![forbid(unsafe_code)]
 
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;

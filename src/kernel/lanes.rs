@@ -3,7 +3,6 @@
 //! what its scalar counterpart in `wrap.rs` / `reference` computes (the same
 //! IEEE operations in the same order), so coordinates and tap indices are
 //! bit-identical to the reference; only blending may round differently.
-#![forbid(unsafe_code)]
 
 use crate::layout::{Geometry, Level};
 use crate::wrap::{COORD_LIMIT, Wrap};

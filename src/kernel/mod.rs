@@ -32,19 +32,15 @@
 //!   integer rule of `crate::gpu8` per sample, RGBA in one register;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
-//! Texel fetch is one scalar load per texel (`wide` has no gather), except
-//! in the loops whose lanes share one level (`uniform_batch`), which read
-//! 32-bit texels with one AVX2 gather a tap where the CPU has it
-//! (`hw_gather`, the crate's only `unsafe`; the same bits, held to the
-//! scalar loads by its unit tests). The loop is written once over its
-//! [`LevelReader`](taps::LevelReader) and compiled once per reader. Blends
-//! use `mul_add`, which fuses under `+fma`; the property tests hold every
-//! path to the reference within 1e-5 (spec section 8, item 8).
+//! Texel fetch is one scalar load per texel (`wide` has no gather, and the
+//! crate has no `unsafe`); that is also why 8-lane (`f32x8`) variants do not
+//! pay: moving eight indices out of a register and eight texels in costs more
+//! than it saves (measured: `experiments/f32x8-bilinear.patch`). Blends use
+//! `mul_add`, which fuses under `+fma`; the property tests hold every path to
+//! the reference within 1e-5 (spec section 8, item 8).
 
 mod direct;
 mod gpu8_lanes;
-#[cfg(hw_gather)]
-mod hw_gather;
 mod lanes;
 mod plan;
 mod single;
@@ -64,8 +60,7 @@ use lanes::{LevelLanes, deinterleave};
 use plan::{anisotropic_plans, derivatives4, isotropic_lambdas};
 use single::filter_level1;
 use taps::{
-    Bounds, LevelReader, Raw4, ReaderBody, ScalarLoads, Source, bilinear4, border_of, finish, finish4, nearest4,
-    nearest4_by_sample, set_lane, with_source,
+    Bounds, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane, with_source,
 };
 pub(crate) use volume::sample_volume_batch;
 use wide::f32x4;
@@ -510,65 +505,28 @@ fn uniform_choice_batch<T: Texel, L: Layout>(
     bounds: Bounds,
 ) {
     let plan = LanePlan::uniform(s, t, choice);
-    let batch = UniformBatch { s, t, plan: &plan, uv, out, bounds };
-    // The filtering batches read four texels a tap: the hardware gather
-    // where the CPU has one (the nearest loop reads one texel a sample and
-    // stays scalar).
-    #[cfg(hw_gather)]
-    let point_sampling = plan.all_nearest && plan.second.is_none();
-    #[cfg(hw_gather)]
-    if !point_sampling
-        && !hw_gather::scalar_only()
-        && let Some(gather) = hw_gather::Gather::<T>::detect(t.texels())
-    {
-        return gather.run(batch);
-    }
-    batch.run(ScalarLoads);
-}
-
-/// The arguments of [`uniform_batch`], so that the loop can be entered
-/// through the hardware gather's dispatch (`hw_gather::Gather::run`) as
-/// well as directly.
-struct UniformBatch<'p, 's, 't, 'a, T: Texel, L: Layout> {
-    s: &'s Sampler,
-    t: &'t Texture<'a, T, L>,
-    plan: &'p LanePlan,
-    uv: &'p [[f32; 2]],
-    out: &'p mut [[f32; 4]],
-    bounds: Bounds,
-}
-
-impl<T: Texel, L: Layout> ReaderBody<T> for UniformBatch<'_, '_, '_, '_, T, L> {
-    /// The loop with `reader`'s loads, the border and the filter fixed at
-    /// compile time. Inlined into its caller: under the hardware gather
-    /// that is a function compiled for the instructions it uses.
-    #[inline(always)]
-    fn run<R: LevelReader<T>>(self, reader: R) {
-        let UniformBatch { s, t, plan, uv, out, bounds } = self;
-        match (plan.border.is_some(), plan.all_nearest) {
-            (false, false) => uniform_batch::<T, L, R, false, false>(s, t, plan, uv, out, bounds, reader),
-            (false, true) => uniform_batch::<T, L, R, false, true>(s, t, plan, uv, out, bounds, reader),
-            (true, false) => uniform_batch::<T, L, R, true, false>(s, t, plan, uv, out, bounds, reader),
-            (true, true) => uniform_batch::<T, L, R, true, true>(s, t, plan, uv, out, bounds, reader),
-        }
-    }
+    let batch = match (plan.border.is_some(), plan.all_nearest) {
+        (false, false) => uniform_batch::<T, L, false, false>,
+        (false, true) => uniform_batch::<T, L, false, true>,
+        (true, false) => uniform_batch::<T, L, true, false>,
+        (true, true) => uniform_batch::<T, L, true, true>,
+    };
+    batch(s, t, &plan, uv, out, bounds);
 }
 
 /// The batch loop when every sample shares one level choice (a uniform
 /// LOD): border reads and the filter fixed at compile time, each level read
 /// through its own slice, and the per-lane nearest masks gone (all lanes
 /// filter alike).
-#[inline(always)]
-fn uniform_batch<T: Texel, L: Layout, R: LevelReader<T>, const BORDER: bool, const NEAREST: bool>(
+fn uniform_batch<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     plan: &LanePlan,
     uv: &[[f32; 2]],
     out: &mut [[f32; 4]],
     bounds: Bounds,
-    reader: R,
 ) {
-    let source = |levels: &LevelLanes| reader.level(t.texels(), levels.offset[0]);
+    let source = |levels: &LevelLanes| OneLevel::new(t.texels(), levels.offset[0]);
     let first = source(&plan.first);
     if NEAREST && plan.second.is_none() {
         // Point sampling blends nothing: texels go straight out, no
@@ -582,7 +540,7 @@ fn uniform_batch<T: Texel, L: Layout, R: LevelReader<T>, const BORDER: bool, con
         }
         return;
     }
-    let level = |source: &R::Level<'_>, levels: &LevelLanes, us: f32x4, vs: f32x4| {
+    let level = |source: &OneLevel<'_, T>, levels: &LevelLanes, us: f32x4, vs: f32x4| {
         one_level4::<T, L, BORDER, NEAREST>(s, source, levels, us, vs, plan.border)
     };
     let second = plan.second.map(|(levels, weights)| (source(&levels), levels, weights));
@@ -600,7 +558,7 @@ fn uniform_batch<T: Texel, L: Layout, R: LevelReader<T>, const BORDER: bool, con
 #[inline(always)]
 fn one_level4<T: Texel, L: Layout, const BORDER: bool, const NEAREST: bool>(
     s: &Sampler,
-    source: &impl Source<T>,
+    source: &OneLevel<'_, T>,
     levels: &LevelLanes,
     u: f32x4,
     v: f32x4,

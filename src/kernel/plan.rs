@@ -2,7 +2,6 @@
 //! and 7): `lod_math`'s arithmetic on four lanes, the same operations as
 //! the scalar instance `lod.rs` runs, so tap counts, LODs and axes are the
 //! reference's bit for bit.
-#![forbid(unsafe_code)]
 
 use crate::lod::{AnisotropicPlan, plan_of_lanes};
 use crate::lod_math::{self, Plan};

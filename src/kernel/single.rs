@@ -1,6 +1,5 @@
 //! One sample at a time: scalar index math (one division per axis), the RGBA
 //! channels blended together in one `f32x4`.
-#![forbid(unsafe_code)]
 
 use super::lanes::floor_to_int1;
 use super::taps::border_of;

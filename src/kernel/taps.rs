@@ -5,7 +5,6 @@
 //! maxima (`Texel::RAW_DIVISOR`: the one correctly rounded decode of spec
 //! section 4b, so a texel read with weight 1 is exactly its decoded value),
 //! clamps the 8-bit formats to [0, 1], and transposes to one RGBA per sample.
-#![forbid(unsafe_code)]
 
 use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use crate::layout::sealed::LayoutLanes as _;
@@ -158,44 +157,8 @@ fn rows<L: Layout, const MIXED: bool>(levels: &LevelLanes, y: Wrapped) -> AxisTa
 }
 
 /// Where four lanes read their texels, by offset within their level.
-pub(crate) trait Source<T: Texel> {
+pub(crate) trait Source<T> {
     fn texel(&self, lane: usize, local: u32) -> T;
-
-    /// Lane `k`'s texel at `local[k]`, all four in raw units, channel-major:
-    /// four scalar loads here; one hardware gather where the CPU has one
-    /// (`hw_gather`), with the same texels.
-    #[inline(always)]
-    fn raw4(&self, local: [u32; 4]) -> [[f32; 4]; 4] {
-        let texel = |k: usize| self.texel(k, local[k]);
-        T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)])
-    }
-}
-
-/// How a batch whose lanes share one level reads that level: the scalar
-/// [`OneLevel`], or the hardware gather of `hw_gather`. The batch loop is
-/// written once over this choice.
-pub(crate) trait LevelReader<T: Texel>: Copy {
-    type Level<'a>: Source<T>;
-    /// The level whose first texel is `texels[offset]`.
-    fn level<'a>(&self, texels: &'a [T], offset: usize) -> Self::Level<'a>;
-}
-
-/// A batch loop written once over its [`LevelReader`], run with whichever
-/// reader the CPU allows.
-pub(crate) trait ReaderBody<T: Texel> {
-    fn run<R: LevelReader<T>>(self, reader: R);
-}
-
-/// [`LevelReader`] for [`OneLevel`]: the path every CPU takes.
-#[derive(Clone, Copy)]
-pub(crate) struct ScalarLoads;
-
-impl<T: Texel> LevelReader<T> for ScalarLoads {
-    type Level<'a> = OneLevel<'a, T>;
-    #[inline(always)]
-    fn level<'a>(&self, texels: &'a [T], offset: usize) -> OneLevel<'a, T> {
-        OneLevel::new(texels, offset)
-    }
 }
 
 /// Every lane reads one level: the storage from that level's first texel on,
@@ -281,7 +244,9 @@ fn fetch4<T: Texel, const BORDER: bool>(
     border: Option<f32x4>,
 ) -> Raw4 {
     // Local offsets are u32 values (a level holds at most 2^32 texels).
-    let raw = source.raw4(cast(x.offset + y.offset)).map(f32x4::from);
+    let local = (x.offset + y.offset).to_array();
+    let texel = |k: usize| source.texel(k, local[k] as u32);
+    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]).map(f32x4::from);
     match border {
         Some(border) if BORDER => {
             let outside: f32x4 = cast(x.outside | y.outside);

@@ -4,7 +4,6 @@
 //! slices by [`blend_footprint4`]; or [`nearest4`] on one), each lane on its
 //! own slice through [`LaneLevels`] unless all four share one, and blended
 //! along `w`.
-#![forbid(unsafe_code)]
 
 use super::lanes::{Axis4, LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
 use super::store4;

@@ -1,7 +1,6 @@
 //! Cube maps in the reference (spec section 15): face selection, the
 //! derivative transform, then any 2D filter on the selected face read
 //! through [`CubeFaceSource`], whose texels cross the face's edges.
-#![forbid(unsafe_code)]
 
 use super::{Source, sample_grad, sample_lod, source};
 use crate::cube::{CubeFace, CubeTexture, cube_coords, cube_derivative, cube_texel_across_edge};

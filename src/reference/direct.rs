@@ -1,7 +1,6 @@
 //! The reads that do not filter (docs/spec.md, "Texel fetch" and "Gather"):
 //! one stored texel by integer coordinates, and the four texels of a
 //! bilinear footprint.
-#![forbid(unsafe_code)]
 
 use super::{Source, wrapped_texel};
 use crate::layout::Layout;

@@ -2,7 +2,6 @@
 //! the ellipse of the two derivative vectors plus a unit circle (the
 //! reconstruction term), a truncated Gaussian weight from a table, on the two
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
-#![forbid(unsafe_code)]
 
 use super::{Source, bilinear, clamp_keeping_nan, height_of, lerp4, width_of, wrapped_texel};
 use crate::lod::LevelChoice;

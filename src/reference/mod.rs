@@ -13,7 +13,6 @@
 //! // The middle of the texture: all four texels weighted 1/4.
 //! assert_eq!(reference::sample(&Sampler::BILINEAR, &texture, 0.5, 0.5)[0], 1.5);
 //! ```
-#![forbid(unsafe_code)]
 
 mod cube;
 mod direct;

@@ -1,7 +1,6 @@
 //! 3D textures in the reference (spec section 16): nearest and trilinear
 //! within a level (eight taps), linear blending between levels, each axis
 //! wrapped on its own, and the isotropic LOD of three-component derivatives.
-#![forbid(unsafe_code)]
 
 use super::lerp4;
 use crate::layout::Layout;
