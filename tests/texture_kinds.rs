@@ -1579,6 +1579,29 @@ fn cube_arrays_and_owned_cubes<L: Layout>() {
     )
     .unwrap();
     let singles: Vec<Vec<R32F>> = (0..cubes).map(|c| alone(&base, c)).collect();
+    // Each face of each cube, as a texture: the face of the cube built alone;
+    // none past the last cube.
+    for c in 0..cubes {
+        let single = CubeTexture::<R32F, L>::from_levels_with_layout(&singles[c as usize], size, 1).unwrap();
+        for face in CubeFace::ALL {
+            let (got, want) = (array.face(c, face).unwrap(), single.face(0, face).unwrap());
+            for level in 0..want.level_count() {
+                let mut texels = [vec![], vec![]];
+                for (out, t) in texels.iter_mut().zip([&got, &want]) {
+                    *out = vec![R32F(0.0); face_len];
+                    t.read_level(level, out).unwrap();
+                }
+                assert_eq!(texels[0], texels[1], "face({c}, {face:?}) level {level}");
+            }
+        }
+        assert!(array.face(cubes, CubeFace::ALL[c as usize]).is_none(), "face({cubes}, ..) past the last cube");
+    }
+    // Debug names the kind and its shape.
+    let debug = format!("{array:?}");
+    assert!(
+        debug.starts_with("CubeTexture<R32F, ") && debug.contains("6x6") && debug.ends_with("x 3 cubes"),
+        "{debug}"
+    );
     let mut rng = SplitMix(92);
     for l in [-3.0, -0.5, 0.0, 0.49, 0.5, 0.51, 1.0, 1.5, 2.0, 2.5, 2.6, 40.0, f32::NAN, f32::INFINITY, -f32::INFINITY]
     {
@@ -1771,4 +1794,60 @@ proptest::proptest! {
             random_cube_matches::<Linear>(size, seed, choice, bias, &queries)?;
         }
     }
+}
+
+/// Inside a face (footprints two texels or more from every edge), a cube
+/// sample is the 2D sample of that face at the face coordinates, bit for
+/// bit, for every cube entry point: the seamless path only matters where a
+/// footprint crosses an edge (spec section 15). This pins the routing too: a
+/// footprint sent through the seamless reference when it need not be gives
+/// other bits.
+#[test]
+fn cube_samples_inside_a_face_are_the_faces_2d_samples() {
+    let size = 32;
+    let base = random_layers(size, size, 6, 93, r32f);
+    let mut storage = vec![R32F(0.0); CubeTexture::<R32F, Tiled>::required_len(size, 1)];
+    let cube = CubeTexture::build(&base, size, 1, size as usize, &mut storage, BuildOptions::default()).unwrap();
+    let mut rng = SplitMix(94);
+    let mut compared = 0;
+    for sampler in [Sampler::BILINEAR, Sampler::TRILINEAR, Sampler::anisotropic(4.0), Sampler::anisotropic(16.0)] {
+        let s = sampler.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
+        for _ in 0..400 {
+            // A direction whose face coordinates lie in [0.25, 0.75].
+            let face = CubeFace::ALL[(rng.unit() * 6.0) as usize % 6];
+            let (fs, ft) = (0.25 + rng.unit() * 0.5, 0.25 + rng.unit() * 0.5);
+            let d = direction_of(face, fs, ft);
+            let coords = cube_coords(d);
+            let texture = cube.face(0, coords.face).unwrap();
+            let lod = rng.unit() * 2.0;
+            let bits = |p: [f32; 4]| p.map(f32::to_bits);
+            let want = bits(s.sample_lod(&texture, coords.s, coords.t, lod));
+            assert_eq!(bits(s.sample_cube_lod(&cube, d, lod)), want, "sample_cube_lod {d:?} {s:?}");
+            let mut out = [[0.0f32; 4]; 20];
+            s.sample_cube_lod_batch(&cube, &[d; 20], &[lod; 20], &mut out).unwrap();
+            assert!(out.iter().all(|&p| bits(p) == want), "sample_cube_lod_batch {d:?} {s:?}");
+            // Derivatives of up to a texel at level 0 along random directions,
+            // so that anisotropic footprints stay well inside.
+            let small = |rng: &mut SplitMix| [0, 1, 2].map(|_| (rng.unit() - 0.5) * 2.0 / size as f32);
+            let (ddx, ddy) = (small(&mut rng), small(&mut rng));
+            let (face_ddx, face_ddy) = (cube_derivative(d, &coords, ddx), cube_derivative(d, &coords, ddy));
+            let want = bits(s.sample_grad(&texture, coords.s, coords.t, face_ddx, face_ddy));
+            assert_eq!(bits(s.sample_cube_grad(&cube, d, ddx, ddy)), want, "sample_cube_grad {d:?} {s:?}");
+            s.sample_cube_grad_batch(&cube, &[d; 20], &[ddx; 20], &[ddy; 20], &mut out).unwrap();
+            assert!(out.iter().all(|&p| bits(p) == want), "sample_cube_grad_batch {d:?} {s:?}");
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 1600);
+}
+
+/// The direction through face coordinates `(s, t)` of `face` (Vulkan's
+/// table: `s = (sc / |ma| + 1) / 2`, the major component 1).
+fn direction_of(face: CubeFace, s: f32, t: f32) -> [f32; 3] {
+    let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face.index()];
+    let mut r = [0.0f32; 3];
+    r[ma] = ms as f32;
+    r[sa] = ss as f32 * (2.0 * s - 1.0);
+    r[ta] = ts as f32 * (2.0 * t - 1.0);
+    r
 }
