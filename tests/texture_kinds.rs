@@ -1408,17 +1408,10 @@ fn anisotropic_cube_footprints_across_edges_match_the_model() {
     let mut dirs = Vec::new();
     let (mut ddx, mut ddy) = (Vec::new(), Vec::new());
     for _ in 0..n {
-        let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[rng.below(6) as usize];
         // Within a tenth of an edge (or a corner), footprints along s or t.
-        let edge =
-            |rng: &mut SplitMix| if rng.below(2) == 0 { 1.0 - rng.unit() * 0.1 } else { -1.0 + rng.unit() * 0.1 };
-        let sc = edge(&mut rng);
-        let tc = if rng.below(3) == 0 { edge(&mut rng) } else { rng.unit() * 2.0 - 1.0 };
-        let mut r = [0.0f32; 3];
-        r[ma] = ms as f32;
-        r[sa] = ss as f32 * sc;
-        r[ta] = ts as f32 * tc;
-        dirs.push(r);
+        let face = rng.below(6) as usize;
+        dirs.push(near_an_edge(&mut rng, face, 0.1));
+        let (_, (sa, _), (ta, _)) = FACE_TABLE[face];
         let long = 2f32.powf(rng.unit() * 4.0 - 5.0);
         let short = long / (1.0 + rng.unit() * 20.0);
         let (mut x, mut y) = ([0.0f32; 3], [0.0f32; 3]);
@@ -1466,16 +1459,9 @@ fn ewa_cube_footprints_across_edges_match_the_model() {
     let n = 600;
     let (mut dirs, mut ddx, mut ddy) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..n {
-        let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[rng.below(6) as usize];
-        let edge =
-            |rng: &mut SplitMix| if rng.below(2) == 0 { 1.0 - rng.unit() * 0.15 } else { -1.0 + rng.unit() * 0.15 };
-        let sc = edge(&mut rng);
-        let tc = if rng.below(3) == 0 { edge(&mut rng) } else { rng.unit() * 2.0 - 1.0 };
-        let mut r = [0.0f32; 3];
-        r[ma] = ms as f32;
-        r[sa] = ss as f32 * sc;
-        r[ta] = ts as f32 * tc;
-        dirs.push(r);
+        let face = rng.below(6) as usize;
+        dirs.push(near_an_edge(&mut rng, face, 0.15));
+        let (_, (sa, _), (ta, _)) = FACE_TABLE[face];
         // On a 16-texel face a direction derivative of 1/8 is about a texel:
         // major axes of 2 to 16 texels, minor ones of at least 1.2 (EWA
         // minifies).
@@ -1844,10 +1830,27 @@ fn cube_samples_inside_a_face_are_the_faces_2d_samples() {
 /// The direction through face coordinates `(s, t)` of `face` (Vulkan's
 /// table: `s = (sc / |ma| + 1) / 2`, the major component 1).
 fn direction_of(face: CubeFace, s: f32, t: f32) -> [f32; 3] {
-    let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face.index()];
+    direction_of_sc_tc(face.index(), 2.0 * s - 1.0, 2.0 * t - 1.0)
+}
+
+/// The direction whose major axis is face `face`'s (index into Vulkan's
+/// order) with `sc / |ma| = sc`, `tc / |ma| = tc` (each in [-1, 1]).
+fn direction_of_sc_tc(face: usize, sc: f32, tc: f32) -> [f32; 3] {
+    let ((ma, ms), (sa, ss), (ta, ts)) = FACE_TABLE[face];
     let mut r = [0.0f32; 3];
     r[ma] = ms as f32;
-    r[sa] = ss as f32 * (2.0 * s - 1.0);
-    r[ta] = ts as f32 * (2.0 * t - 1.0);
+    r[sa] = ss as f32 * sc;
+    r[ta] = ts as f32 * tc;
     r
+}
+
+/// A direction on `face` within `margin` (in `sc`, `tc` units) of one of
+/// its edges, and of a corner one time in three.
+fn near_an_edge(rng: &mut SplitMix, face: usize, margin: f32) -> [f32; 3] {
+    let edge = |rng: &mut SplitMix| {
+        if rng.below(2) == 0 { 1.0 - rng.unit() * margin } else { -1.0 + rng.unit() * margin }
+    };
+    let sc = edge(rng);
+    let tc = if rng.below(3) == 0 { edge(rng) } else { rng.unit() * 2.0 - 1.0 };
+    direction_of_sc_tc(face, sc, tc)
 }
