@@ -1434,16 +1434,29 @@ fn anisotropic_cube_footprints_across_edges_match_the_model() {
             };
             compared += 1;
             let what = format!("{}x: {:?} {:?} {:?}", s.max_anisotropy(), dirs[k], ddx[k], ddy[k]);
-            for (got, name) in [
-                (out[k], "batch"),
-                (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
-                (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
-            ] {
+            for (got, name) in grad_entry_points(&s, &cube, out[k], dirs[k], ddx[k], ddy[k]) {
                 assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want} at {what}", got[0]);
             }
         }
     }
     assert!(compared * 10 >= total * 9, "only {compared} of {total} cube footprints compared");
+}
+
+/// A cube sample from derivatives through the batch (its result given),
+/// the single call and the reference, each with its name.
+fn grad_entry_points(
+    s: &Sampler,
+    cube: &CubeTexture<'_, R32F, Linear>,
+    batch: [f32; 4],
+    d: [f32; 3],
+    ddx: [f32; 3],
+    ddy: [f32; 3],
+) -> [([f32; 4], &'static str); 3] {
+    [
+        (batch, "batch"),
+        (s.sample_cube_grad(cube, d, ddx, ddy), "single"),
+        (reference::sample_cube_grad(s, cube, d, ddx, ddy), "reference"),
+    ]
 }
 
 /// EWA on cube maps (spec sections 7b and 15) near edges and corners:
@@ -1491,11 +1504,7 @@ fn ewa_cube_footprints_across_edges_match_the_model() {
             };
             compared += 1;
             let what = format!("{}x: {:?} {:?} {:?}", s.max_anisotropy(), dirs[k], ddx[k], ddy[k]);
-            for (got, name) in [
-                (out[k], "batch"),
-                (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
-                (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
-            ] {
+            for (got, name) in grad_entry_points(&s, &cube, out[k], dirs[k], ddx[k], ddy[k]) {
                 let g = f64::from(got[0]);
                 assert!(
                     g >= low - 1e-5 && g <= high + 1e-5,
