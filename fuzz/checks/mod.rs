@@ -582,7 +582,11 @@ fn sample_with<T: UnitTexel, L: Layout>(
         };
         let (x, y) = (position(q.u, level0.width), position(q.v, level0.height));
         let near = |c: f64| (c - c.round()).abs() < 1e-3;
-        if near(x) || near(y) {
+        // Past 2^22 texels the sampler's f32 texel space (u w - 0.5) no
+        // longer holds the half texel, so its footprint is not this exact
+        // one (such queries are still held to the reference above).
+        let exact = |c: f64| c.abs() < 4_194_304.0;
+        if near(x) || near(y) || !exact(x) || !exact(y) {
             return None;
         }
         let (i0, j0) = (x.floor() as i64 + i64::from(dx), y.floor() as i64 + i64::from(dy));
