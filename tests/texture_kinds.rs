@@ -1060,16 +1060,7 @@ fn cube_edges_and_ties_match_the_model() {
     let n = dirs.len();
     let lods: Vec<f32> = (0..n).map(|k| [-1.0, 0.0, 0.5, 1.0, 1.5, 1.75, 2.0, 9.0][k % 8]).collect();
     let zero = vec![[0.0f32; 3]; n];
-    let samplers = [
-        Sampler::NEAREST,
-        Sampler::BILINEAR,
-        Sampler::TRILINEAR,
-        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Linear),
-        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Nearest),
-        Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Linear),
-        Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest),
-    ];
-    for s in samplers {
+    for s in CUBE_FILTERS {
         let nearest_only = s.mag_filter() == Filter::Nearest && s.min_filter() == Filter::Nearest;
         // Nearest reads one stored texel (or blends two levels' texels):
         // exact but for the blend's rounding; bilinear within 1e-5.
@@ -1642,6 +1633,19 @@ fn cube_arrays_select_and_owned_cubes_edit_the_right_texels() {
     cube_arrays_and_owned_cubes::<Tiled>();
 }
 
+/// The filter combinations the cube tests run: nearest, bilinear,
+/// trilinear, nearest with linear and with nearest mips, and both mixed
+/// mag/min filters.
+const CUBE_FILTERS: [Sampler; 7] = [
+    Sampler::NEAREST,
+    Sampler::BILINEAR,
+    Sampler::TRILINEAR,
+    Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Linear),
+    Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Nearest),
+    Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Linear),
+    Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest),
+];
+
 /// Directions for the cube proptest: anywhere; within a tenth of an edge or
 /// a corner; a few ulps inside an edge (where `s` rounds to 1); at any scale.
 fn cube_direction() -> impl proptest::strategy::Strategy<Value = [f32; 3]> {
@@ -1681,16 +1685,7 @@ fn random_cube_matches<L: Layout>(
     let (storage, size) = random_cube::<L>(size, seed);
     let cube = CubeTexture::<R32F, L>::from_levels_with_layout(&storage, size, 1).unwrap();
     let model = CubeModel { cube: &cube };
-    let s = [
-        Sampler::NEAREST,
-        Sampler::BILINEAR,
-        Sampler::TRILINEAR,
-        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Linear),
-        Sampler::new(Filter::Nearest, Filter::Nearest, MipMode::Nearest),
-        Sampler::new(Filter::Linear, Filter::Nearest, MipMode::Linear),
-        Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Nearest),
-    ][choice]
-        .with_lod_bias(bias);
+    let s = CUBE_FILTERS[choice].with_lod_bias(bias);
     let dirs: Vec<[f32; 3]> = queries.iter().map(|q| q.0).collect();
     let lods: Vec<f32> = queries.iter().map(|q| q.1).collect();
     let mut batch = vec![[0.0; 4]; queries.len()];
@@ -1775,7 +1770,7 @@ proptest::proptest! {
     #[test]
     fn random_cubes_match_the_model(
         size in 1u32..=20, seed in proptest::prelude::any::<u64>(), tiled in proptest::prelude::any::<bool>(),
-        choice in 0usize..7,
+        choice in 0..CUBE_FILTERS.len(),
         bias in proptest::prop_oneof![proptest::strategy::Just(0.0f32), -1.0f32..1.5],
         queries in proptest::collection::vec(
             (cube_direction(), -1.0f32..6.0,
