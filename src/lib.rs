@@ -50,7 +50,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/bad_input.rs` (the owning-texture and chain rows in `tests/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/direct_reads.rs`, the depth rows in `tests/depth_compare.rs`, the array, cube-map and 3D rows in `tests/texture_kinds.rs`).
+//! section 8, item 10). Each row has a test in `tests/suite/bad_input.rs` (the owning-texture and chain rows in `tests/suite/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/suite/direct_reads.rs`, the depth rows in `tests/suite/depth_compare.rs`, the array, cube-map and 3D rows in `tests/suite/texture_kinds.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|

@@ -160,7 +160,7 @@ const G: [f32; 5] = [1.441_917_1 - 1.0, -0.709_096_4, 0.415_605_88, -0.193_575_5
 
 /// The crate's `log2` (spec section 5): exact at every power of two,
 /// monotone, within 2^-12 of the true `log2` (measured: 2.32e-5, about
-/// 2^-15.4, over every 61st positive float: `cargo test --test log2 --
+/// 2^-15.4, over every 61st positive float: `cargo test --test suite log2:: --
 /// --nocapture`). `log2(0) = -inf`, `log2(inf) = inf`, NaN and negative
 /// inputs give NaN.
 #[inline(always)]

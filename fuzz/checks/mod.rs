@@ -474,7 +474,7 @@ const BOUNDED_BORDER: f32 = 4.0;
 
 /// Every entry point against the reference within `tolerance`, and inside the
 /// convex hull of the chain and the border (the fuzz target's coarse hull;
-/// tests/oracles.rs holds the footprint's own).
+/// tests/suite/oracles.rs holds the footprint's own).
 fn sample_with<T: UnitTexel, L: Layout>(
     texture: &Texture<'_, T, L>,
     sampler: &Sampler,

@@ -6,9 +6,8 @@
 //! outside, NaN and infinities, LODs out of range, degenerate derivatives);
 //! bit-identical between `Tiled` and `Linear`; never the default.
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

@@ -5,9 +5,8 @@
 //! and is layout independent; gather with a reference returns the four
 //! comparisons; bad references are defined.
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

@@ -4,12 +4,11 @@
 //! names, not read from the crate); encodes back to itself; unit values
 //! encode to the nearest code; and every entry point on every format equals
 //! the reference (1e-5), keeps a constant, and is layout independent.
-//! (Level averaging: `tests/mip_generation.rs`; half floats: the `half`
+//! (Level averaging: `tests/suite/mip_generation.rs`; half floats: the `half`
 //! unit tests, exhaustive.)
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -229,7 +228,7 @@ macro_rules! for_new_format {
 
 /// Every entry point against the reference; a constant texture gives its
 /// constant everywhere. (Both layouts agreeing bit for bit, spec section 8
-/// item 9, is `tests/properties.rs`'s, for every format: instantiating every
+/// item 9, is `tests/suite/properties.rs`'s, for every format: instantiating every
 /// entry point a second time here would double this binary's build.)
 fn format_samples_like_the_reference<T: TestTexel>(
     w: u32,

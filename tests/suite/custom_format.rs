@@ -4,9 +4,8 @@
 //! area average) and every sampling entry point, which must equal the
 //! reference, and the reference the independent model.
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 

@@ -2,10 +2,9 @@
 //! rules against independent statements of Vulkan's, seamless filtering, the
 //! kernels against the reference, layouts, and bad input.
 
-mod common;
-
-use common::oracle::{EwaFootprint, Oracle, expected_layer};
-use common::{SplitMix, assert_close};
+use crate::common;
+use crate::common::oracle::{EwaFootprint, Oracle, expected_layer};
+use crate::common::{SplitMix, assert_close};
 use mipfilter::*;
 
 // ---------------------------------------------------------------- arrays

@@ -2,8 +2,7 @@
 //! slice, edited in place and regenerated, read back, sampled through the
 //! same entry points as the borrowed texture; bad input is a typed error.
 
-mod common;
-use common::*;
+use crate::common::*;
 use mipfilter::*;
 
 fn base(w: u32, h: u32, seed: u64) -> Vec<Rgba8> {

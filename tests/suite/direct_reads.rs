@@ -4,10 +4,9 @@
 //! independent computation; an offset is the coordinate moved by whole
 //! texels; the batches equal the single calls bit for bit, on both layouts.
 
-mod common;
-use common::oracle::wrap_index;
-use common::strategies::*;
-use common::*;
+use crate::common::oracle::wrap_index;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

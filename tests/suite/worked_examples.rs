@@ -1,8 +1,7 @@
 //! The textbook worked examples (with docs/spec.md's corrections) and cases
 //! computed by hand.
 
-mod common;
-use common::*;
+use crate::common::*;
 use mipfilter::*;
 
 #[test]

@@ -3,9 +3,8 @@
 //! every filter and mip mode, and coordinates, LODs and derivatives that
 //! include far-away values, exact edges, NaN and infinities.
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -91,7 +90,7 @@ proptest! {
 }
 
 // ---- Property 2 (and 10): every result is finite and in the convex hull
-// of the texels its footprint can touch: tests/oracles.rs, where the hull
+// of the texels its footprint can touch: tests/suite/oracles.rs, where the hull
 // comes from the independent model of the footprint. ----
 
 // ---- Property 3: bilinear at a texel centre returns that texel. ----

@@ -34,7 +34,7 @@ fn within_the_bound_and_monotone_over_a_dense_stride() {
         bits += 61;
     }
     assert!(checked > 30_000_000);
-    // The figure quoted in the docs: `cargo test --test log2 -- --nocapture`.
+    // The figure quoted in the docs: `cargo test --test suite log2:: -- --nocapture`.
     eprintln!("log2: worst error {worst:e} (2^{:.2}) over {checked} floats", worst.log2());
     // Far below the bound (measured: about 2^-15.4).
     assert!(worst < BOUND / 8.0, "worst error {worst:e}");

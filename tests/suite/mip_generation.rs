@@ -1,8 +1,7 @@
 //! Mip generation statistics (spec section 4, section 8 item 6) and the sRGB
 //! tables against an independent computation.
 
-mod common;
-use common::*;
+use crate::common::*;
 use mipfilter::*;
 
 /// Mean of one channel of a level, in 8-bit steps.
@@ -372,7 +371,7 @@ fn every_level_of_every_format_is_the_exact_area_average_of_the_level_above() {
 }
 
 mod fast_generation {
-    use super::common::*;
+    use crate::common::*;
     use mipfilter::*;
     use proptest::prelude::*;
 

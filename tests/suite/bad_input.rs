@@ -1,8 +1,7 @@
 //! One test per row of the "Bad input" table in the crate docs and README:
 //! every construction error, and what every degenerate sampling input gets.
 
-mod common;
-use common::*;
+use crate::common::*;
 use mipfilter::*;
 
 fn texture_4x4() -> Owned<R32F> {

@@ -6,10 +6,9 @@
 //! independent model (`common/oracle.rs`), whose f64 sums propagate
 //! non-finite texels by plain arithmetic.
 
-mod common;
-use common::oracle::{Answer, Oracle};
-use common::strategies::*;
-use common::*;
+use crate::common::oracle::{Answer, Oracle};
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

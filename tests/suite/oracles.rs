@@ -4,12 +4,11 @@
 //! and positions (through the values they produce), bilinear, trilinear,
 //! anisotropic and EWA values, and the convex hull of what a footprint can
 //! touch (spec section 8, item 2), for the reference and every fast path.
-//! The kernels are held to the reference in `tests/kernels.rs`.
+//! The kernels are held to the reference in `tests/suite/kernels.rs`.
 
-mod common;
-use common::oracle::{Answer, Oracle, expected_layer};
-use common::strategies::*;
-use common::*;
+use crate::common::oracle::{Answer, Oracle, expected_layer};
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -456,6 +455,95 @@ fn ewa_weights_are_the_spec_table() {
         }
     }
     assert!(checked > 500 && last_step >= 12, "{checked} texels checked, {last_step} in the last step");
+}
+
+/// EWA where only a clamped LOD leads: footprints the level-of-detail rule
+/// alone never makes, held to the model (`Oracle::ewa`), at the production
+/// entry point and the reference.
+///
+/// * Small ellipses: `with_lod_range(1, 1)` reads level 1 for footprints
+///   of about one level-0 texel, so the ellipse at that level is the unit
+///   reconstruction circle widened by axes of 0.45 to 0.65 texels: the
+///   scan box must reach the texels at `r^2` near 1 (a box from a wrong
+///   extent formula, smaller than the ellipse, loses them).
+/// * Long slanted ellipses: `with_lod_range(0.25, 0.25)` reads level 0 for
+///   footprints of 180 to 190 texels by 12 to 13, on the diagonal, so the
+///   axis cap (64 texels at the level read, spec section 7b) shrinks both
+///   axes by about a third. The texture is diagonal stripes along the
+///   major axis, 11.3 texels wide (16 in `i + j`); footprints centred in a
+///   stripe read 1 exactly (the shrunk minor semi-axis with the unit
+///   circle is at most 4.7 texels), ones on a stripe's edge a blend: a
+///   minor axis shrunk wrongly (one component scaled, the other not)
+///   reaches the next stripe.
+#[test]
+fn ewa_footprints_at_clamped_lods_match_the_model() {
+    let mut rng = SplitMix(2212);
+    let check = |t: &Texture<R32F, Linear>, s: &Sampler, u: f32, v: f32, ddx: [f32; 2], ddy: [f32; 2]| {
+        let want = Oracle::new(t, s).ewa(u, v, ddx, ddy);
+        assert!(!want.sensitive, "a query the model cannot decide: {u} {v} {ddx:?} {ddy:?}");
+        for (what, got) in [
+            ("sample_grad", s.sample_grad(t, u, v, ddx, ddy)),
+            ("reference", reference::sample_grad(s, t, u, v, ddx, ddy)),
+        ] {
+            let (g, w) = (f64::from(got[0]), want.value[0]);
+            assert!(
+                (g - w).abs() <= VALUE_TOLERANCE + want.spread[0],
+                "{what}: {g} vs model {w} +- {} at ({u}, {v}) {ddx:?} {ddy:?}",
+                want.spread[0]
+            );
+        }
+        want.value[0]
+    };
+    let ewa = |min_lod, max_lod| {
+        Sampler::new(Filter::Linear, Filter::Linear, MipMode::Nearest)
+            .with_max_anisotropy(16.0)
+            .with_anisotropy(Anisotropy::Ewa)
+            .with_lod_range(min_lod, max_lod)
+    };
+
+    let n = 32u32;
+    let base: Vec<R32F> = (0..n * n).map(|_| R32F(rng.unit())).collect();
+    let mut storage = vec![R32F(0.0); Linear::required_len(n, n)];
+    let noise =
+        Texture::<R32F, Linear>::build_with_layout(&base, n, n, n as usize, &mut storage, BuildOptions::default())
+            .unwrap();
+    let s = ewa(1.0, 1.0);
+    for _ in 0..200 {
+        let angle = rng.unit() * std::f32::consts::PI;
+        let (long, short) = (0.9 + rng.unit() * 0.4, 0.9 + rng.unit() * 0.4);
+        let ddx = [long * angle.cos() / n as f32, long * angle.sin() / n as f32];
+        let ddy = [-short * angle.sin() / n as f32, short * angle.cos() / n as f32];
+        check(&noise, &s, 0.1 + rng.unit() * 0.8, 0.1 + rng.unit() * 0.8, ddx, ddy);
+    }
+
+    let n = 128u32;
+    let stripes: Vec<R32F> = (0..n * n).map(|i| R32F(f32::from(u8::from((i % n + i / n) % 32 < 16)))).collect();
+    let mut storage = vec![R32F(0.0); Linear::required_len(n, n)];
+    let striped =
+        Texture::<R32F, Linear>::build_with_layout(&stripes, n, n, n as usize, &mut storage, BuildOptions::default())
+            .unwrap();
+    let s = ewa(0.25, 0.25);
+    let (mut inside, mut across) = (0, 0);
+    for case in 0..60 {
+        let (long, short) = (180.0 + rng.unit() * 10.0, 12.0 + rng.unit());
+        let h = std::f32::consts::FRAC_1_SQRT_2;
+        let ddx = [-long * h / n as f32, long * h / n as f32];
+        let ddy = [short * h / n as f32, short * h / n as f32];
+        // Texel indices i + j in [0, 16) + 32 k read 1: a centre on the
+        // stripe's middle line (i + j = 7.5), or on its edge (i + j = 15.5).
+        let along = rng.unit() * n as f32;
+        let line = if case % 2 == 0 { 7.5 } else { 15.5 };
+        let (x, y) = (along, line - along + 128.0);
+        let value = check(&striped, &s, (x + 0.5) / n as f32, (y + 0.5) / n as f32, ddx, ddy);
+        if case % 2 == 0 {
+            assert_eq!(value, 1.0, "the model's ellipse stays in its stripe");
+            inside += 1;
+        } else {
+            assert!(value > 0.2 && value < 0.8, "the model's ellipse straddles the edge: {value}");
+            across += 1;
+        }
+    }
+    assert_eq!((inside, across), (30, 30));
 }
 
 /// Arrays (spec section 14) against the model: layers of random sizes and

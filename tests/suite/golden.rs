@@ -1,10 +1,10 @@
 //! Golden images: small fixed scenes rendered through the public API and
-//! compared with the PNGs committed under `tests/golden/` (colour stored
+//! compared with the PNGs committed under `tests/suite/golden/` (colour stored
 //! sRGB-encoded, alpha linear), at most one code per channel apart. A refactor that changes what users see fails here until
 //! the images are regenerated on purpose and the change is reviewed:
 //!
 //! ```text
-//! scripts/bless-golden      # MIPFILTER_BLESS=1 cargo test --test golden
+//! scripts/bless-golden      # MIPFILTER_BLESS=1 cargo test --test suite golden::
 //! ```
 //!
 //! Scenes: a ground plane to the horizon under each filter (the demo's view,
@@ -36,7 +36,7 @@ impl Picture {
 }
 
 fn golden_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(format!("{name}.png"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/suite/golden").join(format!("{name}.png"))
 }
 
 /// Whether this run writes the images (`MIPFILTER_BLESS=1`).

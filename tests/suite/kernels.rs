@@ -4,9 +4,8 @@
 //! coordinates far outside [0, 1], exact edges, NaN and infinities, LODs below
 //! 0 and past the last level, and derivatives zero, tiny, huge, sheared or NaN.
 
-mod common;
-use common::strategies::*;
-use common::*;
+use crate::common::strategies::*;
+use crate::common::*;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

@@ -1,0 +1,28 @@
+//! The integration tests, one binary (one build of the shared fixtures in
+//! `common/` and of the crate's generic code they instantiate): each module
+//! one subject. What must stay separate is beside this folder:
+//! `tests/no_alloc.rs` (a counting global allocator),
+//! `tests/image_interop.rs` (behind the `image` feature, so that the
+//! default build does not compile the suite twice) and
+//! `tests/fuzz_corpus.rs` (the fuzz checks, behind a feature).
+//!
+//! Run one subject with `cargo test --test suite <module>::`.
+
+mod common;
+
+mod bad_input;
+mod custom_format;
+mod depth_compare;
+mod direct_reads;
+mod formats;
+mod golden;
+mod gpu8;
+mod kernels;
+mod log2;
+mod mip_generation;
+mod nonfinite_texels;
+mod oracles;
+mod owned;
+mod properties;
+mod texture_kinds;
+mod worked_examples;
