@@ -35,7 +35,7 @@
 //! Texel fetch is one scalar load per texel (`wide` has no gather, and the
 //! crate has no `unsafe`); that is also why 8-lane (`f32x8`) variants do not
 //! pay: moving eight indices out of a register and eight texels in costs more
-//! than it saves (measured: `experiments/f32x8-bilinear.patch`). Blends use
+//! than it saves (measured: BENCHMARKS.md, "8-lane variants"). Blends use
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
 //! the reference within 1e-5 (spec section 8, item 8).
 

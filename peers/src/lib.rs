@@ -1,1 +1,0 @@
-//! Benchmarks only: see `benches/` and BENCHMARKS.md at the repository root.
