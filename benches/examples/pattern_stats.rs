@@ -1,4 +1,4 @@
-//! Tap statistics of the benchmark patterns: `cargo run --release -p mipfilter-benches --example pattern_stats`.
+//! Tap statistics of the benchmark patterns: `cargo run --release -p mipfilter-benches --features pattern-stats --example pattern_stats`.
 #[path = "../benches/common/mod.rs"]
 mod common;
 use mipfilter::*;
