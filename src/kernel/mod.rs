@@ -57,7 +57,7 @@ use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::{LevelLanes, deinterleave};
-use plan::{anisotropic_plans, derivatives4, isotropic_lambdas};
+use plan::{anisotropic_plans, derivatives4, isotropic_lambdas, plan_lambdas};
 use single::filter_level1;
 use taps::{
     Bounds, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane, with_source,
@@ -364,43 +364,81 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
             uniform_choice_batch(s, t, uv, &choice, out, bounds);
         }
         Lods::PerSample(lod) => lod_runs(s, t, uv, lod, Lambdas::Unclamped, out, &mut F32Runs { s, t, bounds }),
-        Lods::Gradients(ddx, ddy) if s.anisotropy() == Anisotropy::Footprint && s.max_anisotropy() <= 1.0 => {
-            // Trilinear from derivatives (spec section 7: no plan at all):
-            // the LODs of a block, four at a time, then the explicit-LOD
-            // loop, runs of one level choice included.
-            const BLOCK: usize = 256;
-            let last = count.saturating_sub(1) as f32;
-            let mut start = 0;
-            while start < out.len() {
-                let end = (start + BLOCK).min(out.len());
-                let mut lambdas = [0.0f32; BLOCK];
-                for (k, chunk) in lambdas[..end - start].chunks_mut(4).enumerate() {
-                    let at = start + 4 * k;
-                    let four = isotropic_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height());
-                    let four = canonical_lambdas(s, four, last).to_array();
-                    match <&mut [f32; 4]>::try_from(&mut *chunk) {
-                        Ok(whole) => *whole = four,
-                        Err(_) => chunk.copy_from_slice(&four[..chunk.len()]),
-                    }
-                }
-                let block_uv = uv.get(start..end).unwrap_or(&[]);
-                let block_out = &mut out[start..end];
-                lod_runs(
-                    s,
-                    t,
-                    block_uv,
-                    &lambdas[..end - start],
-                    Lambdas::Clamped,
-                    block_out,
-                    &mut F32Runs { s, t, bounds },
-                );
-                start = end;
-            }
+        Lods::Gradients(ddx, ddy) if s.anisotropy() == Anisotropy::Footprint => {
+            gradient_blocks(s, t, uv, ddx, ddy, out, bounds);
         }
         Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, bounds, |start| {
             let (us, vs) = coordinates(start);
             grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
         }),
+    }
+}
+
+/// Trilinear and anisotropic filtering from derivatives (spec section 7),
+/// a block at a time: the footprints of the block four at a time, then
+/// every stretch of chunks whose samples take one tap each through the
+/// explicit-LOD loop (runs of one level choice included, as for explicit
+/// LODs), and each chunk with more taps through [`grad4`]. Trilinear
+/// (`max_anisotropy == 1`) makes no plan at all: one tap by definition.
+fn gradient_blocks<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]],
+    ddx: &[[f32; 2]],
+    ddy: &[[f32; 2]],
+    out: &mut [[f32; 4]],
+    bounds: Bounds,
+) {
+    /// Samples a block; its chunks fit the `u64` of multi-tap chunks.
+    const BLOCK: usize = 256;
+    let count = t.level_count();
+    let last = count.saturating_sub(1) as f32;
+    let isotropic = s.max_anisotropy() <= 1.0;
+    let mut start = 0;
+    while start < out.len() {
+        let end = (start + BLOCK).min(out.len());
+        let mut lambdas = [0.0f32; BLOCK];
+        // Bit `k`: chunk `k` of the block has a sample of more than one tap.
+        let mut multi_tap = 0u64;
+        for (k, chunk) in lambdas[..end - start].chunks_mut(4).enumerate() {
+            let at = start + 4 * k;
+            let four = if isotropic {
+                isotropic_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height())
+            } else {
+                let (lambdas, more_taps) = plan_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height(), count);
+                if more_taps {
+                    multi_tap |= 1 << (k & 63);
+                }
+                lambdas
+            };
+            let four = canonical_lambdas(s, four, last).to_array();
+            match <&mut [f32; 4]>::try_from(&mut *chunk) {
+                Ok(whole) => *whole = four,
+                Err(_) => chunk.copy_from_slice(&four[..chunk.len()]),
+            }
+        }
+        let chunks = (end - start).div_ceil(4);
+        let mut k = 0;
+        while k < chunks {
+            let taps_one = multi_tap & (1 << (k & 63)) == 0;
+            // The stretch of chunks from `k` of one kind.
+            let stretch = (k..chunks).take_while(|&j| (multi_tap & (1 << (j & 63)) == 0) == taps_one).count();
+            let (from, to) = (start + 4 * k, (start + 4 * (k + stretch)).min(end));
+            let block_out = &mut out[from..to];
+            if taps_one {
+                let lods = &lambdas[from - start..to - start];
+                let mut runs = F32Runs { s, t, bounds };
+                lod_runs(s, t, uv.get(from..to).unwrap_or(&[]), lods, Lambdas::Clamped, block_out, &mut runs);
+            } else {
+                by_chunks::<T>(block_out, bounds, |offset| {
+                    let at = from + offset;
+                    let (us, vs) = pairs4(uv, at);
+                    grad4(s, t, us, vs, lanes_of(ddx, at, [0.0; 2]), lanes_of(ddy, at, [0.0; 2]))
+                });
+            }
+            k += stretch;
+        }
+        start = end;
     }
 }
 

@@ -31,6 +31,32 @@ pub(crate) fn isotropic_lambdas(s: &Sampler, ddx: Derivatives4, ddy: Derivatives
     lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2)
 }
 
+/// The LODs of four samples' anisotropic plans, and whether any of them
+/// takes more than one tap (what a batch needs to know to filter a chunk
+/// as isotropic samples). Footprints whose squared lengths are within
+/// `2^-22` of each other skip the plan: their `eta` is below `1 + 2^-21`
+/// after every rounding, under the tap count's slack, so the plan would
+/// give one tap at `0.5 * log2(max(rho_x^2, rho_y^2))` (the isotropic LOD,
+/// the same bits; spec section 7).
+#[inline(always)]
+pub(crate) fn plan_lambdas(
+    s: &Sampler,
+    ddx: Derivatives4,
+    ddy: Derivatives4,
+    width: u32,
+    height: u32,
+    levels: usize,
+) -> (f32x4, bool) {
+    let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
+    let near = f32x4::splat(1.0 + 1.0 / 4_194_304.0);
+    if (rho_x2.simd_le(rho_y2 * near) & rho_y2.simd_le(rho_x2 * near)).all() {
+        return (lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2), false);
+    }
+    let last_level = levels.saturating_sub(1) as f32;
+    let plans = lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2);
+    (plans.lambda, plans.taps.simd_gt(f32x4::ONE).any())
+}
+
 /// `lod::anisotropic_plan` for four samples: lane `k` from `ddx[k]`, `ddy[k]`.
 #[inline]
 pub(crate) fn anisotropic_plans(

@@ -370,3 +370,61 @@ fn long_isotropic_derivative_batches_equal_the_reference() {
         }
     }
 }
+
+/// Anisotropic batches take chunks whose four footprints are one tap each
+/// through the explicit-LOD loop (runs of one level choice), skipping the
+/// plan where the squared lengths are within `2^-22` of each other. Here:
+/// batches of 1100 (five blocks, the last partial) whose stretches mix
+/// exactly isotropic footprints (rotated), ones a few ulps apart (inside
+/// the shortcut), ones just past the tap count's slack (`eta` about
+/// `1 + 2^-18`: two taps), footprints of 2 to 16 taps and ones at the last
+/// level, at several biases and LOD ranges; every sample bit for bit
+/// against `sample_grad` and within the tolerance of the reference.
+#[test]
+fn anisotropic_batches_of_one_tap_footprints_equal_the_single_samples() {
+    fn check<T: TestTexel>(seed: u64) {
+        let mut owned = Owned::<T>::random::<Tiled>(64, 64, seed);
+        let t = owned.build::<Tiled>(BuildOptions::default());
+        let mut rng = SplitMix(seed + 1);
+        let n = 1100;
+        for case in 0..6usize {
+            let s = Sampler::anisotropic([16.0, 4.0, 2.0][case % 3])
+                .with_lod_bias([0.0, 0.75, -1.5][case % 3])
+                .with_lod_range([0.0, 0.5][case % 2], [20.0, 3.0][case % 2]);
+            let (mut uv, mut ddx, mut ddy) = (Vec::new(), Vec::new(), Vec::new());
+            let mut kind = 0;
+            while uv.len() < n {
+                // A stretch of one kind, 1 to 40 samples long.
+                let stretch = 1 + rng.below(40) as usize;
+                kind = (kind + 1 + rng.below(4) as usize) % 5;
+                for _ in 0..stretch {
+                    let angle = rng.unit() * std::f32::consts::TAU;
+                    let long = 2f32.powf(rng.unit() * 9.0 - 9.0);
+                    let (c, sn) = (angle.cos() * long, angle.sin() * long);
+                    let ratio = match kind {
+                        0 => 1.0,
+                        1 => 1.0 + f32::EPSILON * (1 + rng.below(2)) as f32,
+                        2 => 1.0 + 1.0 / 131_072.0,
+                        3 => 2.0 + rng.unit() * 14.0,
+                        _ => 1.0,
+                    };
+                    let scale = if kind == 4 { 4096.0 } else { 1.0 };
+                    uv.push([rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]);
+                    ddx.push([c * ratio * scale, sn * ratio * scale]);
+                    ddy.push([-sn * scale, c * scale]);
+                }
+            }
+            let mut out = vec![[0.0; 4]; uv.len()];
+            s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+            for k in 0..uv.len() {
+                let single = s.sample_grad(&t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+                let what = format!("{} sample {k}, case {case}: {:?} {:?} {:?}", T::NAME, uv[k], ddx[k], ddy[k]);
+                assert_eq!(out[k].map(f32::to_bits), single.map(f32::to_bits), "batch vs single, {what}");
+                let spec = reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+                assert_close(out[k], spec, TOLERANCE, &what);
+            }
+        }
+    }
+    check::<Rgba8>(301);
+    check::<Rgba32F>(302);
+}
