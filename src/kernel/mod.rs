@@ -57,7 +57,7 @@ use crate::sampler::{Anisotropy, Filter, Sampler};
 use crate::texel::Texel;
 use crate::texture::Texture;
 use lanes::{LevelLanes, deinterleave};
-use plan::{anisotropic_plans, derivatives4, isotropic_lambdas, plan_lambdas};
+use plan::{Footprints4, anisotropic_plans, derivatives4, footprints4, isotropic_lambdas, plans_of_lanes};
 use single::filter_level1;
 use taps::{
     Bounds, OneLevel, Raw4, bilinear4, border_of, finish, finish4, nearest4, nearest4_by_sample, set_lane, with_source,
@@ -374,12 +374,11 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
     }
 }
 
-/// Trilinear and anisotropic filtering from derivatives (spec section 7),
-/// a block at a time: the footprints of the block four at a time, then
-/// every stretch of chunks whose samples take one tap each through the
-/// explicit-LOD loop (runs of one level choice included, as for explicit
-/// LODs), and each chunk with more taps through [`grad4`]. Trilinear
-/// (`max_anisotropy == 1`) makes no plan at all: one tap by definition.
+/// Trilinear and anisotropic filtering from derivatives (spec section 7):
+/// the footprints four at a time ([`footprints4`]); stretches of samples
+/// of one tap each wait (up to a block) for the explicit-LOD loop, runs of
+/// one level choice included, as for explicit LODs; a chunk with more taps
+/// streams them at once ([`tap_stream4`]).
 fn gradient_blocks<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -389,57 +388,47 @@ fn gradient_blocks<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
     bounds: Bounds,
 ) {
-    /// Samples a block; its chunks fit the `u64` of multi-tap chunks.
+    /// The longest stretch of one-tap samples filtered at once (its LODs on the stack).
     const BLOCK: usize = 256;
     let count = t.level_count();
     let last = count.saturating_sub(1) as f32;
-    let isotropic = s.max_anisotropy() <= 1.0;
-    let mut start = 0;
-    while start < out.len() {
-        let end = (start + BLOCK).min(out.len());
-        let mut lambdas = [0.0f32; BLOCK];
-        // Bit `k`: chunk `k` of the block has a sample of more than one tap.
-        let mut multi_tap = 0u64;
-        for (k, chunk) in lambdas[..end - start].chunks_mut(4).enumerate() {
-            let at = start + 4 * k;
-            let four = if isotropic {
-                isotropic_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height())
-            } else {
-                let (lambdas, more_taps) = plan_lambdas(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height(), count);
-                if more_taps {
-                    multi_tap |= 1 << (k & 63);
+    // The one-tap samples `pending..at`, their LODs in `lambdas[..at - pending]`.
+    let mut lambdas = [0.0f32; BLOCK];
+    let (mut pending, mut at) = (0, 0);
+    let one_tap = |from: usize, to: usize, lambdas: &[f32; BLOCK], out: &mut [[f32; 4]]| {
+        let (Some(uv), Some(lods), Some(out)) = (uv.get(from..to), lambdas.get(..to - from), out.get_mut(from..to))
+        else {
+            return;
+        };
+        lod_runs(s, t, uv, lods, Lambdas::Clamped, out, &mut F32Runs { s, t, bounds });
+    };
+    while at < out.len() {
+        let end = (at + 4).min(out.len());
+        match footprints4(s, pairs4(ddx, at), pairs4(ddy, at), t.width(), t.height(), count) {
+            Footprints4::OneTap(four) => {
+                let four = canonical_lambdas(s, four, last).to_array();
+                // `at - pending < BLOCK`, a multiple of 4: the chunk fits.
+                if let Some(slots) = lambdas.get_mut(at - pending..end - pending) {
+                    slots.copy_from_slice(&four[..end - at]);
                 }
-                lambdas
-            };
-            let four = canonical_lambdas(s, four, last).to_array();
-            match <&mut [f32; 4]>::try_from(&mut *chunk) {
-                Ok(whole) => *whole = four,
-                Err(_) => chunk.copy_from_slice(&four[..chunk.len()]),
+                at = end;
+                if at - pending == BLOCK {
+                    one_tap(pending, at, &lambdas, out);
+                    pending = at;
+                }
+            }
+            Footprints4::Taps(lanes) => {
+                one_tap(pending, at, &lambdas, out);
+                let plans = plans_of_lanes(&lanes, lanes_of(ddx, at, [0.0; 2]), lanes_of(ddy, at, [0.0; 2]));
+                let (us, vs) = pairs4(uv, at);
+                let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
+                let raw = tap_stream4(s, t, us.to_array(), vs.to_array(), &plans, TapLevels::PerSample(&choices));
+                store4(&mut out[at..end], bytemuck::cast(finish4::<T>(raw, bounds)));
+                (pending, at) = (end, end);
             }
         }
-        let chunks = (end - start).div_ceil(4);
-        let mut k = 0;
-        while k < chunks {
-            let taps_one = multi_tap & (1 << (k & 63)) == 0;
-            // The stretch of chunks from `k` of one kind.
-            let stretch = (k..chunks).take_while(|&j| (multi_tap & (1 << (j & 63)) == 0) == taps_one).count();
-            let (from, to) = (start + 4 * k, (start + 4 * (k + stretch)).min(end));
-            let block_out = &mut out[from..to];
-            if taps_one {
-                let lods = &lambdas[from - start..to - start];
-                let mut runs = F32Runs { s, t, bounds };
-                lod_runs(s, t, uv.get(from..to).unwrap_or(&[]), lods, Lambdas::Clamped, block_out, &mut runs);
-            } else {
-                by_chunks::<T>(block_out, bounds, |offset| {
-                    let at = from + offset;
-                    let (us, vs) = pairs4(uv, at);
-                    grad4(s, t, us, vs, lanes_of(ddx, at, [0.0; 2]), lanes_of(ddy, at, [0.0; 2]))
-                });
-            }
-            k += stretch;
-        }
-        start = end;
     }
+    one_tap(pending, at, &lambdas, out);
 }
 
 /// Clamped lambdas with the same level choices as `lambdas`, the same for

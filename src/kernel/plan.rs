@@ -31,30 +31,42 @@ pub(crate) fn isotropic_lambdas(s: &Sampler, ddx: Derivatives4, ddy: Derivatives
     lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2)
 }
 
-/// The LODs of four samples' anisotropic plans, and whether any of them
-/// takes more than one tap (what a batch needs to know to filter a chunk
-/// as isotropic samples). Footprints whose squared lengths are within
-/// `2^-22` of each other skip the plan: their `eta` is below `1 + 2^-21`
-/// after every rounding, under the tap count's slack, so the plan would
-/// give one tap at `0.5 * log2(max(rho_x^2, rho_y^2))` (the isotropic LOD,
-/// the same bits; spec section 7).
+/// Four samples' footprints as a batch needs them (spec section 7): one
+/// tap each, at these LODs, or their plans' lanes ([`plans_of_lanes`]).
+pub(crate) enum Footprints4 {
+    OneTap(f32x4),
+    Taps(Plan<f32x4>),
+}
+
+/// The footprints of four samples. Trilinear (`max_anisotropy == 1`) makes
+/// no plan: one tap at the isotropic LOD. So do footprints whose squared
+/// lengths are within `2^-22` of each other: their `eta` is below
+/// `1 + 2^-21` after every rounding, under the tap count's slack, so the
+/// plan would be one tap at `0.5 * log2(max(rho_x^2, rho_y^2))`, the
+/// isotropic LOD (the same bits).
 #[inline(always)]
-pub(crate) fn plan_lambdas(
+pub(crate) fn footprints4(
     s: &Sampler,
     ddx: Derivatives4,
     ddy: Derivatives4,
     width: u32,
     height: u32,
     levels: usize,
-) -> (f32x4, bool) {
+) -> Footprints4 {
     let (rho_x2, rho_y2) = squared_lengths4(ddx, ddy, width, height);
+    let one_tap = || Footprints4::OneTap(lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2));
+    if s.max_anisotropy() <= 1.0 {
+        return one_tap();
+    }
     let near = f32x4::splat(1.0 + 1.0 / 4_194_304.0);
     if (rho_x2.simd_le(rho_y2 * near) & rho_y2.simd_le(rho_x2 * near)).all() {
-        return (lod_math::isotropic_lambda(&s.lod_range(), rho_x2, rho_y2), false);
+        return one_tap();
     }
-    let last_level = levels.saturating_sub(1) as f32;
-    let plans = lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2);
-    (plans.lambda, plans.taps.simd_gt(f32x4::ONE).any())
+    let plans = plan_lanes(s, rho_x2, rho_y2, levels);
+    if plans.taps.simd_le(f32x4::ONE).all() {
+        return Footprints4::OneTap(plans.lambda);
+    }
+    Footprints4::Taps(plans)
 }
 
 /// `lod::anisotropic_plan` for four samples: lane `k` from `ddx[k]`, `ddy[k]`.
@@ -68,8 +80,19 @@ pub(crate) fn anisotropic_plans(
     levels: usize,
 ) -> [AnisotropicPlan; 4] {
     let (rho_x2, rho_y2) = squared_lengths4(derivatives4(ddx), derivatives4(ddy), width, height);
+    plans_of_lanes(&plan_lanes(s, rho_x2, rho_y2, levels), ddx, ddy)
+}
+
+/// The plans' lanes from the squared lengths.
+#[inline(always)]
+fn plan_lanes(s: &Sampler, rho_x2: f32x4, rho_y2: f32x4, levels: usize) -> Plan<f32x4> {
     let last_level = levels.saturating_sub(1) as f32;
-    let plans = lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2);
+    lod_math::plan(&s.lod_range(), s.max_anisotropy(), last_level, s.uses_mips(), rho_x2, rho_y2)
+}
+
+/// Lane `k` of `plans` as the plan of the sample with `ddx[k]`, `ddy[k]`.
+#[inline(always)]
+pub(crate) fn plans_of_lanes(plans: &Plan<f32x4>, ddx: [[f32; 2]; 4], ddy: [[f32; 2]; 4]) -> [AnisotropicPlan; 4] {
     let (taps, lambda) = (plans.taps.to_array(), plans.lambda.to_array());
     let (x_major, finite) = (plans.x_major.to_array(), plans.finite.to_array());
     [0, 1, 2, 3].map(|k: usize| {
