@@ -16,9 +16,11 @@
 //!   loop with the filter, the border and the level fixed outside it; the
 //!   lane plan of a mixed chunk is kept while the next chunks read the same
 //!   levels with the same filters (only the blend weights change);
-//! * trilinear from derivatives (`max_anisotropy == 1`): no plan, the LODs
-//!   of a block four at a time, then the explicit-LOD loop above (runs
-//!   included: magnified stretches share one canonical LOD);
+//! * from derivatives: the footprints four at a time (`plan::footprints4`:
+//!   trilinear makes no plan, nor do footprints whose two lengths are
+//!   within `2^-22`); stretches of one-tap samples go through the
+//!   explicit-LOD loop above (runs included: magnified stretches share one
+//!   canonical LOD), chunks of more taps through the anisotropic gather;
 //! * quads (spec section 5): one LOD per quad from its coarse derivatives;
 //!   a trilinear quad batch gives each pixel its quad's LOD and runs the
 //!   explicit-LOD loop over the pixels (a quad is one 4-lane chunk at one
