@@ -81,7 +81,12 @@ fn gathered_by_hand<T: Texel, L: Layout>(
         (p * n as f64 - 0.5).clamp(-16_777_216.0, 16_777_216.0)
     };
     let (x, y) = (position(u, w), position(v, h));
-    if (x - x.round()).abs() < 1e-4 || (y - y.round()).abs() < 1e-4 {
+    // Positions within rounding of a texel boundary are left out: the
+    // sampler's `u w - 0.5` is `f32`, which is 2^-23 relative (or 2^-24
+    // per rounding) off the exact value here (at u = -852.0379, w = 66 it
+    // moved the footprint by one texel, found by CI's +avx2,+fma run).
+    let near_boundary = |p: f64| (p - p.round()).abs() < 1e-4f64.max(p.abs() * f64::powi(2.0, -21));
+    if near_boundary(x) || near_boundary(y) {
         return None;
     }
     let [dx, dy] = s.offset().map(i64::from);
