@@ -377,8 +377,9 @@ fn long_isotropic_derivative_batches_equal_the_reference() {
 /// batches of 1100 (five blocks, the last partial) whose stretches mix
 /// exactly isotropic footprints (rotated), ones a few ulps apart (inside
 /// the shortcut), ones just past the tap count's slack (`eta` about
-/// `1 + 2^-18`: two taps), footprints of 2 to 16 taps and ones at the last
-/// level, at several biases and LOD ranges; every sample bit for bit
+/// `1 + 2^-18`: two taps), footprints of 2 to 16 taps, and anisotropic ones
+/// past the last level (one tap by the plan, not by the shortcut), at
+/// several biases and LOD ranges; every sample bit for bit
 /// against `sample_grad` and within the tolerance of the reference.
 #[test]
 fn anisotropic_batches_of_one_tap_footprints_equal_the_single_samples() {
@@ -405,8 +406,9 @@ fn anisotropic_batches_of_one_tap_footprints_equal_the_single_samples() {
                         0 => 1.0,
                         1 => 1.0 + f32::EPSILON * (1 + rng.below(2)) as f32,
                         2 => 1.0 + 1.0 / 131_072.0,
-                        3 => 2.0 + rng.unit() * 14.0,
-                        _ => 1.0,
+                        // 3: 2 to 16 taps; 4: the same footprints past the
+                        // last level, where the plan is one tap.
+                        _ => 2.0 + rng.unit() * 14.0,
                     };
                     let scale = if kind == 4 { 4096.0 } else { 1.0 };
                     uv.push([rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]);
