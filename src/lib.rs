@@ -100,11 +100,20 @@
 //! Conventions follow the Vulkan specification: `u` right, `v` down, texel
 //! `(i, j)` centred at `((i + 0.5) / W, (j + 0.5) / H)`.
 #![no_std]
-#![forbid(unsafe_code)]
+// `unsafe` lives in one module, `kernel::hw_gather` (the AVX2 texel fetch,
+// compiled on x86-64 with `std` or AVX2 enabled at compile time), which
+// allows it for itself; every other build forbids it outright.
+#![cfg_attr(
+    not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))),
+    forbid(unsafe_code)
+)]
+#![cfg_attr(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")), deny(unsafe_code))]
 #![warn(missing_docs)]
 
 #[cfg(feature = "alloc")]
 extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
 
 pub mod area;
 mod array;
@@ -155,6 +164,30 @@ pub use texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Tex
 pub use texture::{AsTexture, Chain, Texture};
 pub use volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
 pub use wrap::Wrap;
+
+/// Not part of the API: switches for the test suite, which holds the
+/// hardware texel fetch (AVX2, `kernel::hw_gather`) to the safe path bit
+/// for bit through the public entry points.
+#[doc(hidden)]
+pub mod __testing {
+    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+    pub use crate::kernel::hw_gather::active as hw_gather_active;
+    #[cfg(all(target_arch = "x86_64", feature = "std"))]
+    pub use crate::kernel::hw_gather::with_safe_path;
+
+    /// Whether batches on this thread take the hardware path where it
+    /// applies (never: this build has none).
+    #[cfg(not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))))]
+    pub fn hw_gather_active() -> bool {
+        false
+    }
+
+    /// Run `f` with the hardware path off (this build has none).
+    #[cfg(not(all(target_arch = "x86_64", feature = "std")))]
+    pub fn with_safe_path<R>(f: impl FnOnce() -> R) -> R {
+        f()
+    }
+}
 
 /// The README's example is compiled and run as a doctest.
 #[cfg(doctest)]

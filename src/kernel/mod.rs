@@ -43,6 +43,8 @@
 
 mod direct;
 mod gpu8_lanes;
+#[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+pub(crate) mod hw_gather;
 mod lanes;
 mod plan;
 mod single;
@@ -534,6 +536,14 @@ fn uniform_choice_batch<T: Texel, L: Layout>(
     bounds: Bounds,
 ) {
     let plan = LanePlan::uniform(s, t, choice);
+    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+    let (uv, out) = if plan.border.is_none() && !plan.all_nearest {
+        let second = plan.second.as_ref().map(|(levels, weights)| (levels, weights.to_array()[0]));
+        let done = hw_gather::uniform_bilinear::<T, L>(t.texels(), &plan.first, second, s.wrap(), s.offset(), uv, out);
+        (uv.get(done..).unwrap_or(&[]), out.get_mut(done..).unwrap_or(&mut []))
+    } else {
+        (uv, out)
+    };
     let batch = match (plan.border.is_some(), plan.all_nearest) {
         (false, false) => uniform_batch::<T, L, false, false>,
         (false, true) => uniform_batch::<T, L, false, true>,

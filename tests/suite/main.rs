@@ -17,6 +17,7 @@ mod direct_reads;
 mod formats;
 mod golden;
 mod gpu8;
+mod hw_gather;
 mod kernels;
 mod log2;
 mod mip_generation;
