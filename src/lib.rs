@@ -103,10 +103,7 @@
 // `unsafe` lives in one module, `kernel::hw_gather` (the AVX2 texel fetch,
 // compiled on x86-64 with `std` or AVX2 enabled at compile time), which
 // allows it for itself; every other build forbids it outright.
-#![cfg_attr(
-    not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))),
-    forbid(unsafe_code)
-)]
+#![cfg_attr(not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))), forbid(unsafe_code))]
 #![cfg_attr(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")), deny(unsafe_code))]
 #![warn(missing_docs)]
 

@@ -55,6 +55,15 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.bench_function("bilinear-kernel-batch", |b| {
         b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
     });
+    // The same batch on the safe path (no AVX2 texel fetch): the baseline
+    // of the hardware path, in the same run.
+    g.bench_function("bilinear-kernel-batch-safe-path", |b| {
+        b.iter(|| {
+            __testing::with_safe_path(|| {
+                rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap())
+            })
+        })
+    });
     g.bench_function("bilinear-kernel-single", |b| {
         b.iter(|| {
             for (i, o) in out.iter_mut().enumerate() {
@@ -111,6 +120,13 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     });
     g.bench_function("trilinear-kernel-batch", |b| {
         b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
+    });
+    g.bench_function("trilinear-kernel-batch-safe-path", |b| {
+        b.iter(|| {
+            __testing::with_safe_path(|| {
+                rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap())
+            })
+        })
     });
     g.bench_function("trilinear-kernel-single", |b| {
         b.iter(|| {

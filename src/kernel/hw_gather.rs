@@ -62,7 +62,17 @@ struct Level8<'a> {
     pitch: __m256i,
     /// Log2 of the tile edge; 0 for row-major levels.
     tile_log2: i32,
+    /// Whether taps are read with hardware gathers (levels up to
+    /// [`GATHER_TEXELS`]) or eight scalar loads (larger ones).
+    gathers: bool,
 }
+
+/// The largest level (in texels) read with gathers. Measured on Zen 3
+/// (BENCHMARKS.md, session 11): gathers are 1.3-1.5x the safe path's loads
+/// on levels that stay in the caches, but 0.9x on a 1024x1024 RGBA8 level
+/// read at 2 texels a pixel, where eight scalar loads (1.1x) keep more
+/// cache misses in flight; at 512x512 the two are even.
+const GATHER_TEXELS: u32 = 1 << 18;
 
 #[derive(Clone, Copy)]
 struct Axis8 {
@@ -96,6 +106,9 @@ fn level8<'a, L: Layout>(texels: &'a [i32], levels: &LevelLanes) -> Option<Level
         rows: axis(&levels.rows),
         pitch: splat_i(levels.pitch.to_array()[0]),
         tile_log2: if row_major { 0 } else { L::TILE_LOG2 as i32 },
+        gathers: u64::from(levels.columns.size.to_array()[0].unsigned_abs())
+            * u64::from(levels.rows.size.to_array()[0].unsigned_abs())
+            <= u64::from(GATHER_TEXELS),
     })
 }
 
@@ -226,9 +239,9 @@ impl Job<'_> {
             // 128-bit halves); `store` undoes it.
             let u = _mm256_shuffle_ps::<0b10_00_10_00>(low, high);
             let v = _mm256_shuffle_ps::<0b11_01_11_01>(low, high);
-            let mut raw = self.bilinear(&self.first, u, v);
+            let mut raw = self.level(&self.first, u, v);
             if let (Some((next, _)), Some(weight)) = (&self.second, weight) {
-                let second = self.bilinear(next, u, v);
+                let second = self.level(next, u, v);
                 for c in 0..4 {
                     raw[c] = mul_add(weight, _mm256_sub_ps(second[c], raw[c]), raw[c]);
                 }
@@ -237,9 +250,16 @@ impl Job<'_> {
         }
     }
 
+    /// Bilinear on `level`, its texels read the way that pays for its size.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn level(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
+        if level.gathers { self.bilinear::<true>(level, u, v) } else { self.bilinear::<false>(level, u, v) }
+    }
+
     /// `taps::bilinear4` of eight lanes on `level`, raw units.
     #[target_feature(enable = "avx2")]
-    fn bilinear(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
+    fn bilinear<const GATHER: bool>(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
         let half = _mm256_set1_ps(0.5);
         let x = texel_space(u, level.columns.size_f, half);
         let y = texel_space(v, level.rows.size_f, half);
@@ -251,10 +271,10 @@ impl Job<'_> {
         let [y0, y1] = wrap_pair(self.wrap.1, j0, &level.rows);
         let [x0, x1] = [x0, x1].map(|x| column_offset(level.tile_log2, x));
         let [y0, y1] = [y0, y1].map(|y| row_offset(level.tile_log2, level.pitch, y));
-        let t00 = self.fetch(level, _mm256_add_epi32(x0, y0));
-        let t10 = self.fetch(level, _mm256_add_epi32(x1, y0));
-        let t01 = self.fetch(level, _mm256_add_epi32(x0, y1));
-        let t11 = self.fetch(level, _mm256_add_epi32(x1, y1));
+        let t00 = self.fetch::<GATHER>(level, _mm256_add_epi32(x0, y0));
+        let t10 = self.fetch::<GATHER>(level, _mm256_add_epi32(x1, y0));
+        let t01 = self.fetch::<GATHER>(level, _mm256_add_epi32(x0, y1));
+        let t11 = self.fetch::<GATHER>(level, _mm256_add_epi32(x1, y1));
         let mut out = t00;
         for c in 0..4 {
             let top = mul_add(a, _mm256_sub_ps(t10[c], t00[c]), t00[c]);
@@ -268,17 +288,24 @@ impl Job<'_> {
     /// an index outside the level reads 0, as the safe path's
     /// `OneLevel::texel` does.
     #[target_feature(enable = "avx2")]
-    fn fetch(&self, level: &Level8<'_>, index: __m256i) -> Raw8 {
+    fn fetch<const GATHER: bool>(&self, level: &Level8<'_>, index: __m256i) -> Raw8 {
         // The lanes with 0 <= index < len (unsigned compare: negative
         // indices are huge), all bits set.
-        let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(index, _mm256_sub_epi32(level.len, _mm256_set1_epi32(1))), index);
-        // SAFETY: the gather reads `words[index[k]]` only for the lanes set
-        // in `inside`, where `0 <= index[k] < words.len()` (checked just
-        // above; `len` is `words.len()`, at most `i32::MAX`, so the signed
-        // index the instruction scales is the same value); the other lanes
-        // keep 0 and read nothing. `words` is borrowed for the call.
-        let texels = unsafe {
-            _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr(), index, inside)
+        let last = _mm256_sub_epi32(level.len, _mm256_set1_epi32(1));
+        let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(index, last), index);
+        let texels = if GATHER {
+            // SAFETY: the gather reads `words[index[k]]` only for the lanes
+            // set in `inside`, where `0 <= index[k] < words.len()` (checked
+            // just above; `len` is `words.len()`, at most `i32::MAX`, so the
+            // signed index the instruction scales is the same value); the
+            // other lanes keep 0 and read nothing. `words` is borrowed for
+            // the call.
+            unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr(), index, inside) }
+        } else {
+            // Eight bounds-checked loads; out of range reads 0, as the
+            // gather's mask does.
+            let index: [u32; 8] = bytemuck::cast(index);
+            bytemuck::cast(index.map(|i| level.words.get(i as usize).copied().unwrap_or(0)))
         };
         let byte = _mm256_set1_epi32(0xff);
         let channel = |shift: i32| {

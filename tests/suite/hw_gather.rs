@@ -112,15 +112,17 @@ proptest! {
 }
 
 /// Larger textures (many tiles, tiled levels and the row-major tail of the
-/// chain) and every wrap mode, over coordinates far outside [0, 1]:
+/// chain; 1030x260 is past the level size read with gathers, so its level
+/// 0 takes the scalar loads) and every wrap mode, over coordinates far outside [0, 1]:
 /// bilinear and trilinear, deterministic.
 #[test]
 fn hw_gather_equals_the_safe_path_on_large_textures() {
     let mut rng = SplitMix(7);
-    for (w, h) in [(300, 200), (64, 64), (1000, 3), (17, 129)] {
+    for (w, h) in [(300, 200), (64, 64), (1000, 3), (17, 129), (1030, 260)] {
         let mut linear = Owned::<Rgba8>::random::<Linear>(w, h, u64::from(w));
         let mut tiled = Owned::<Bgra8>::random::<Tiled>(w, h, u64::from(h));
-        let (linear, tiled) = (linear.build::<Linear>(BuildOptions::default()), tiled.build::<Tiled>(BuildOptions::default()));
+        let (linear, tiled) =
+            (linear.build::<Linear>(BuildOptions::default()), tiled.build::<Tiled>(BuildOptions::default()));
         let uv: Vec<[f32; 2]> = (0..1003)
             .map(|_| {
                 let spread = [1.0, 4.0, 300.0][rng.below(3) as usize];
@@ -129,11 +131,18 @@ fn hw_gather_equals_the_safe_path_on_large_textures() {
             .collect();
         for wrap_u in [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge] {
             for wrap_v in [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge] {
-                for (s, lod) in [(Sampler::BILINEAR, 0.0), (Sampler::TRILINEAR, 0.0), (Sampler::TRILINEAR, 2.3), (Sampler::TRILINEAR, 5.5)] {
+                for (s, lod) in [
+                    (Sampler::BILINEAR, 0.0),
+                    (Sampler::TRILINEAR, 0.0),
+                    (Sampler::TRILINEAR, 2.3),
+                    (Sampler::TRILINEAR, 5.5),
+                ] {
                     let s = s.with_wrap(wrap_u, wrap_v);
                     let what = format!("{w}x{h} {s:?} at {lod}");
-                    both_paths(uv.len(), &format!("linear {what}"), |out| s.sample_batch_at_lod(&linear, &uv, lod, out))
-                        .unwrap();
+                    both_paths(uv.len(), &format!("linear {what}"), |out| {
+                        s.sample_batch_at_lod(&linear, &uv, lod, out)
+                    })
+                    .unwrap();
                     both_paths(uv.len(), &format!("tiled {what}"), |out| s.sample_batch_at_lod(&tiled, &uv, lod, out))
                         .unwrap();
                 }
@@ -151,13 +160,14 @@ fn hw_gather_equals_the_safe_path_on_array_layers() {
         .map(|_| Rgba8([rng.below(256) as u8, rng.below(256) as u8, rng.below(256) as u8, rng.below(256) as u8]))
         .collect();
     let mut storage = vec![Rgba8::default(); TextureArray::<Rgba8>::required_len(w, h, layers)];
-    let array = TextureArray::<Rgba8>::build(&base, w, h, layers, w as usize, &mut storage, BuildOptions::default())
-        .unwrap();
+    let array =
+        TextureArray::<Rgba8>::build(&base, w, h, layers, w as usize, &mut storage, BuildOptions::default()).unwrap();
     let n = 500;
     let uv: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0]).collect();
     let layer_of: Vec<f32> = (0..n).map(|k| (k / 70) as f32).collect();
     let lods: Vec<f32> = (0..n).map(|k| (k / 33) as f32 * 0.4).collect();
     let s = Sampler::TRILINEAR;
     both_paths(n, "sample_array_batch", |out| s.sample_array_batch(&array, &uv, &layer_of, out)).unwrap();
-    both_paths(n, "sample_array_lod_batch", |out| s.sample_array_lod_batch(&array, &uv, &layer_of, &lods, out)).unwrap();
+    both_paths(n, "sample_array_lod_batch", |out| s.sample_array_lod_batch(&array, &uv, &layer_of, &lods, out))
+        .unwrap();
 }
