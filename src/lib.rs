@@ -3,7 +3,9 @@
 //! What a GPU's texture unit does, on the CPU: build a mip chain into one
 //! buffer you own, and filter it — nearest, bilinear, trilinear, anisotropic
 //! (up to 16x, adaptive to the footprint) and an EWA quality mode. `no_std`,
-//! no allocation, no `unsafe`, no panics on any input.
+//! no allocation, no panics on any input; `unsafe` only in the AVX2 texel
+//! fetch (x86-64 with `std` or AVX2 enabled), `forbid(unsafe_code)` in
+//! every other build (README, "Where `unsafe` is").
 //!
 //! ```
 //! use mipfilter::{BuildOptions, Rgba8Srgb, Sampler, Texture, Tiled, Wrap};

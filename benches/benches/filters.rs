@@ -583,11 +583,20 @@ fn stats(pattern: &Pattern, name: &str) {
 }
 
 fn main() {
-    let mut c = criterion();
-    bench_rgba8(&mut c);
-    bench_r8(&mut c);
-    bench_formats(&mut c);
-    bench_depth(&mut c);
-    bench_kinds(&mut c);
-    c.final_summary();
+    let run = || {
+        let mut c = criterion();
+        bench_rgba8(&mut c);
+        bench_r8(&mut c);
+        bench_formats(&mut c);
+        bench_depth(&mut c);
+        bench_kinds(&mut c);
+        c.final_summary();
+    };
+    // `MIPFILTER_SAFE_PATH=1`: every benchmark without the AVX2 texel fetch,
+    // for an A/B of the whole suite with the same binary.
+    if std::env::var_os("MIPFILTER_SAFE_PATH").is_some() {
+        __testing::with_safe_path(run);
+    } else {
+        run();
+    }
 }

@@ -54,7 +54,8 @@ fn channels_of<T: Texel>() -> Option<Channels> {
 /// texels as 32-bit words.
 #[derive(Clone, Copy)]
 struct Level8<'a> {
-    words: &'a [i32],
+    /// The level's texels on (byte-aligned: a texture may start anywhere).
+    words: &'a [[u8; 4]],
     /// The words' count as a lane, for the bounds mask (at most 2^31).
     len: __m256i,
     columns: Axis8,
@@ -84,7 +85,7 @@ struct Axis8 {
 
 /// The level `levels` reads (lane 0; every lane reads it) as words of
 /// `texels`, or `None` where this path does not apply.
-fn level8<'a, L: Layout>(texels: &'a [i32], levels: &LevelLanes) -> Option<Level8<'a>> {
+fn level8<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<Level8<'a>> {
     let words = texels.get(levels.offset[0]..)?;
     // Gathers take signed 32-bit indices; a level past 2^31 texels (8 GiB)
     // stays on the safe path.
@@ -188,9 +189,6 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let Ok(words) = bytemuck::try_cast_slice::<T, [u8; 4]>(texels) else {
         return 0;
     };
-    // Each word as an `i32`, little-endian: the byte order the decode's
-    // shifts assume, as `Rgba8::to_raw_lanes`'s `from_le_bytes`.
-    let words: &[i32] = bytemuck::cast_slice(words);
     let Some(first) = level8::<L>(words, first) else {
         return 0;
     };
@@ -204,14 +202,10 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let count = uv.len().min(out.len()) / 8 * 8;
     let job = Job { first, second, wrap, offset, channels };
     let (uv, out) = (&uv[..count], &mut out[..count]);
-    #[cfg(target_feature = "avx2")]
-    job.run(uv, out);
-    #[cfg(not(target_feature = "avx2"))]
-    // SAFETY: `available()` returned true, so this CPU has AVX2 (run-time
-    // detection by `std`); `run` needs nothing else.
-    unsafe {
-        job.run(uv, out);
-    }
+    // SAFETY: `available()` returned true: the build enables AVX2 for all
+    // code (so every CPU it runs on has it), or `std` detected it on this
+    // CPU; `run` needs nothing else.
+    unsafe { job.run(uv, out) };
     count
 }
 
@@ -298,14 +292,18 @@ impl Job<'_> {
             // set in `inside`, where `0 <= index[k] < words.len()` (checked
             // just above; `len` is `words.len()`, at most `i32::MAX`, so the
             // signed index the instruction scales is the same value); the
-            // other lanes keep 0 and read nothing. `words` is borrowed for
-            // the call.
-            unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr(), index, inside) }
+            // other lanes keep 0 and read nothing. Each read is 4 bytes with
+            // no alignment requirement (the texels are `[u8; 4]`), taken as a
+            // little-endian word, the order `Rgba8::to_raw_lanes` decodes.
+            // `words` is borrowed for the call.
+            unsafe {
+                _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr().cast(), index, inside)
+            }
         } else {
             // Eight bounds-checked loads; out of range reads 0, as the
             // gather's mask does.
             let index: [u32; 8] = bytemuck::cast(index);
-            bytemuck::cast(index.map(|i| level.words.get(i as usize).copied().unwrap_or(0)))
+            bytemuck::cast(index.map(|i| level.words.get(i as usize).map_or(0, |&b| i32::from_le_bytes(b))))
         };
         let byte = _mm256_set1_epi32(0xff);
         let channel = |shift: i32| {
@@ -324,7 +322,9 @@ impl Job<'_> {
 #[target_feature(enable = "avx2")]
 fn mul_add(a: __m256, b: __m256, c: __m256) -> __m256 {
     #[cfg(target_feature = "fma")]
-    return _mm256_fmadd_ps(a, b, c);
+    // SAFETY: this branch is compiled only when the build enables FMA for
+    // all code, so every CPU it runs on has it.
+    return unsafe { _mm256_fmadd_ps(a, b, c) };
     #[cfg(not(target_feature = "fma"))]
     return _mm256_add_ps(_mm256_mul_ps(a, b), c);
 }
@@ -520,4 +520,53 @@ fn store(out: &mut [[f32; 4]; 8], [r, g, b, a]: Raw8) {
         _mm256_permute2f128_ps::<0x31>(p26, p37), // samples 6, 7
     ]);
     *out = bytemuck::cast(pairs);
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use crate::{BuildOptions, Layout, Linear, Rgba8, Sampler, Texture, Tiled, Wrap};
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    /// Both paths on one small texture, every wrap mode without a border,
+    /// bilinear and trilinear: bit for bit. Small enough for Miri
+    /// (`cargo +nightly miri test --lib hw_gather` with `-C target-feature=+avx2`),
+    /// which checks the gathers' reads against the borrowed slice.
+    fn paths_agree<L: Layout>() {
+        let (w, h) = (20, 12);
+        let base: Vec<Rgba8> =
+            (0..w * h).map(|k| Rgba8([k as u8, (k * 7) as u8, (k * 13) as u8, 255 - k as u8])).collect();
+        let mut storage = vec![Rgba8::default(); crate::Geometry::new::<L>(w, h).unwrap().len()];
+        Texture::<Rgba8, L>::build_with_layout(&base, w, h, w as usize, &mut storage, BuildOptions::default()).unwrap();
+        // The chain one byte into a byte buffer: texels need no alignment,
+        // and the gathers read them where they are.
+        let mut bytes = vec![0u8; storage.len() * 4 + 1];
+        bytes[1..].copy_from_slice(bytemuck::cast_slice(&storage));
+        let unaligned: &[Rgba8] = bytemuck::cast_slice(&bytes[1..]);
+        for texels in [&storage[..], unaligned] {
+            check(&Texture::<Rgba8, L>::from_levels_with_layout(texels, w, h).unwrap());
+        }
+    }
+
+    fn check<L: Layout>(t: &Texture<'_, Rgba8, L>) {
+        let uv: Vec<[f32; 2]> = (0..19).map(|k| [k as f32 * 0.173 - 1.1, 0.9 - k as f32 * 0.061]).collect();
+        let modes = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge];
+        for (wrap_u, wrap_v) in modes.iter().flat_map(|&u| modes.iter().map(move |&v| (u, v))) {
+            for (s, lod) in [(Sampler::BILINEAR, 0.0), (Sampler::TRILINEAR, 1.3)] {
+                let s = s.with_wrap(wrap_u, wrap_v).with_offset([1, -2]);
+                let (mut fast, mut safe) = (vec![[0.0; 4]; uv.len()], vec![[1.0; 4]; uv.len()]);
+                s.sample_batch_at_lod(t, &uv, lod, &mut fast).unwrap();
+                super::with_safe_path(|| s.sample_batch_at_lod(t, &uv, lod, &mut safe)).unwrap();
+                let bits = |x: &[[f32; 4]]| x.iter().map(|p| p.map(f32::to_bits)).collect::<Vec<_>>();
+                assert_eq!(bits(&fast), bits(&safe), "{s:?} at {lod}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_hardware_path_equals_the_safe_path() {
+        paths_agree::<Tiled>();
+        paths_agree::<Linear>();
+        paths_agree::<crate::TiledN<2>>();
+    }
 }
