@@ -15,9 +15,11 @@
 //! `finish4`) computes for the same sample, the same IEEE operations in the
 //! same order (multiply-adds fused exactly when the build enables `fma`,
 //! as `wide`'s are), so the two paths agree bit for bit; the suite holds
-//! them to it through every entry point (`kernels::hw_gather_*`). What
-//! this path does not cover (other formats, the border colour, nearest
-//! filtering, levels beyond 2^31 texels) takes the safe path.
+//! them to it through every entry point that reaches this module (the
+//! suite's `hw_gather` tests, and this module's unit test, which also runs
+//! under Miri). What this path does not cover (other formats, the border
+//! colour, nearest filtering, storage past 2^31 texels from the level on)
+//! takes the safe path.
 
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(unsafe_code)]
@@ -50,8 +52,8 @@ fn channels_of<T: Texel>() -> Option<Channels> {
 }
 
 /// One level as every lane reads it: the splatted constants of the safe
-/// path's `LevelLanes` (the same values, not recomputed) and the level's
-/// texels as 32-bit words.
+/// path's `LevelLanes` (the same values, not recomputed) and the storage
+/// from the level's first texel on.
 #[derive(Clone, Copy)]
 struct Level8<'a> {
     /// The level's texels on (byte-aligned: a texture may start anywhere).
@@ -69,12 +71,14 @@ struct Level8<'a> {
 }
 
 /// The largest level (in texels) read with gathers. Measured on Zen 3
-/// (BENCHMARKS.md, session 11): gathers are 1.3-1.5x the safe path's loads
-/// on levels that stay in the caches, but 0.9x on a 1024x1024 RGBA8 level
-/// read at 2 texels a pixel, where eight scalar loads (1.1x) keep more
-/// cache misses in flight; at 512x512 the two are even.
-const GATHER_TEXELS: u32 = 1 << 18;
+/// (BENCHMARKS.md, session 11, `examples/hw_gather_ab.rs` of the benches):
+/// gathers are 1.3-1.5x the safe path's loads on levels that stay in the
+/// caches, but 0.9x on a 1024x1024 RGBA8 level read at 2 texels a pixel,
+/// where eight scalar loads (1.1x) keep more cache misses in flight; on a
+/// 512x512 level the two were even, so it takes the scalar loads.
+const GATHER_TEXELS: u32 = 1 << 17;
 
+/// `lanes::Axis4`'s values for eight lanes.
 #[derive(Clone, Copy)]
 struct Axis8 {
     size: __m256i,
@@ -83,7 +87,7 @@ struct Axis8 {
     inv_size: __m256,
 }
 
-/// The level `levels` reads (lane 0; every lane reads it) as words of
+/// The level `levels` reads (every lane reads the one of lane 0) within
 /// `texels`, or `None` where this path does not apply.
 fn level8<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<Level8<'a>> {
     let words = texels.get(levels.offset[0]..)?;
@@ -113,10 +117,12 @@ fn level8<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<L
     })
 }
 
+/// `x` in every lane (a value move: no instruction set needed).
 fn splat_i(x: i32) -> __m256i {
     bytemuck::cast([x; 8])
 }
 
+/// `x` in every lane.
 fn splat_f(x: f32) -> __m256 {
     bytemuck::cast([x; 8])
 }
@@ -169,7 +175,6 @@ pub fn active() -> bool {
 /// `second` by its weight) in AVX2, eight samples at a time; how many of
 /// `out`'s samples it filled (a multiple of 8; 0 where the path does not
 /// apply). The caller filters the rest on the safe path.
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     texels: &[T],
     first: &LevelLanes,
@@ -222,6 +227,7 @@ struct Job<'a> {
 type Raw8 = [__m256; 4];
 
 impl Job<'_> {
+    /// Every whole chunk of eight of `uv` into `out` (as long as `uv`).
     #[target_feature(enable = "avx2")]
     fn run(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
         let (pairs, _) = uv.as_chunks::<8>();

@@ -34,10 +34,12 @@
 //!   integer rule of `crate::gpu8` per sample, RGBA in one register;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
-//! Texel fetch is one scalar load per texel (`wide` has no gather, and the
-//! crate has no `unsafe`); that is also why 8-lane (`f32x8`) variants do not
-//! pay: moving eight indices out of a register and eight texels in costs more
-//! than it saves (measured: BENCHMARKS.md, "8-lane variants"). Blends use
+//! Texel fetch here is one scalar load per texel (`wide` has no gather).
+//! The one exception is `hw_gather`: on x86-64 with AVX2 (detected at run
+//! time with `std`, or enabled at compile time), the uniform loop's
+//! bilinear and trilinear samples on `Rgba8` / `Bgra8` run eight at a time,
+//! index math in 256-bit lanes and taps read with hardware gathers (the
+//! crate's one `unsafe` module); it equals this path bit for bit. Blends use
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
 //! the reference within 1e-5 (spec section 8, item 8).
 

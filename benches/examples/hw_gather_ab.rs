@@ -1,0 +1,81 @@
+//! The AVX2 texel fetch (`kernel::hw_gather`) against the safe path on the
+//! benchmark patterns, alternated sample by sample of the timing so that a
+//! noisy machine moves both sides alike: `cargo run --release -p
+//! mipfilter-benches --features hw-gather-ab --example hw_gather_ab`.
+//! Prints, per workload, the median over 21 rounds of the safe path's time
+//! over the hardware path's (above 1: the hardware path is faster) with
+//! its quartiles, and the median frame time of each side.
+#[path = "../benches/common/mod.rs"]
+mod common;
+use common::{Pattern, SCREEN, noise};
+use mipfilter::*;
+use std::time::Instant;
+
+/// One frame's work for a range of screen samples into their results.
+type Work<'a> = Box<dyn Fn(std::ops::Range<usize>, &mut [[f32; 4]]) + 'a>;
+
+fn main() {
+    println!("hardware path active: {}", __testing::hw_gather_active());
+    for size in [256u32, 1024] {
+        let texels: Vec<Rgba8> = noise((size * size) as usize, 1).into_iter().map(Rgba8).collect();
+        let mut storage = vec![Rgba8::default(); Tiled::required_len(size, size)];
+        Texture::<Rgba8>::build(&texels, size, size, size as usize, &mut storage, BuildOptions::default()).unwrap();
+        let t = Texture::<Rgba8>::from_levels(&storage, size, size).unwrap();
+        // The wrap modes of the criterion and llvmpipe benchmarks: the
+        // rotated pattern's coordinates are folded into [0, 1), the ground
+        // plane repeats.
+        for (pattern, wrap) in
+            [(Pattern::rotated_minified(size), Wrap::ClampToEdge), (Pattern::ground_plane(size), Wrap::Repeat)]
+        {
+            let uv = pattern.uv();
+            let mut out = vec![[0.0f32; 4]; uv.len()];
+            let rows = |out: &mut [[f32; 4]], f: &Work<'_>| {
+                for row in 0..SCREEN {
+                    let r = row * SCREEN..(row + 1) * SCREEN;
+                    f(r.clone(), &mut out[r]);
+                }
+            };
+            let bilinear = Sampler::BILINEAR.with_wrap(wrap, wrap);
+            let trilinear = Sampler::TRILINEAR.with_wrap(wrap, wrap);
+            let workloads: [(&str, Work<'_>); 3] = [
+                ("bilinear batch", Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], o).unwrap())),
+                ("trilinear, LOD 1.5", Box::new(|r, o| trilinear.sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap())),
+                (
+                    "trilinear from derivatives",
+                    Box::new(|r: std::ops::Range<usize>, o| {
+                        trilinear
+                            .sample_grad_batch(&t, &uv[r.clone()], &pattern.ddx[r.clone()], &pattern.ddy[r], o)
+                            .unwrap()
+                    }),
+                ),
+            ];
+            for (name, f) in &workloads {
+                let (mut ratios, mut hw, mut safe) = (vec![], vec![], vec![]);
+                for _ in 0..21 {
+                    let start = Instant::now();
+                    rows(&mut out, f);
+                    let h = start.elapsed().as_secs_f64();
+                    let start = Instant::now();
+                    __testing::with_safe_path(|| rows(&mut out, f));
+                    let s = start.elapsed().as_secs_f64();
+                    ratios.push(s / h);
+                    hw.push(h);
+                    safe.push(s);
+                }
+                for v in [&mut ratios, &mut hw, &mut safe] {
+                    v.sort_by(f64::total_cmp);
+                }
+                println!(
+                    "{size}x{size} {}, {name}: safe / hardware {:.2}x (quartiles {:.2}-{:.2}); hardware {:.2} ms, safe {:.2} ms",
+                    pattern.name,
+                    ratios[10],
+                    ratios[5],
+                    ratios[15],
+                    hw[10] * 1e3,
+                    safe[10] * 1e3
+                );
+                std::hint::black_box(&out);
+            }
+        }
+    }
+}
