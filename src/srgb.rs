@@ -176,17 +176,21 @@ static ENCODE_BUCKETS: [u8; BUCKET_COUNT] = {
 #[inline]
 #[must_use]
 pub fn encode(linear: f32) -> u8 {
-    // NaN is below nothing and above nothing: it lands here too.
-    if linear.is_nan() || linear < BUCKETS_FROM {
+    // Compared as bits (positive floats order as their bits): no float
+    // operation, so an FPU-less part pays no software float here. NaN and
+    // everything with the sign bit (-0 included) are above +inf's bits.
+    let bits = linear.to_bits();
+    if bits > f32::INFINITY.to_bits() || bits < BUCKETS_FROM.to_bits() {
         return 0;
     }
-    if linear >= 1.0 {
+    if bits >= 1.0f32.to_bits() {
         return 255;
     }
     // BUCKETS_FROM <= linear < 1, so the bucket is below BUCKET_COUNT.
-    let bucket = ((linear.to_bits() - BUCKETS_FROM.to_bits()) >> 16) as usize;
+    let bucket = ((bits - BUCKETS_FROM.to_bits()) >> 16) as usize;
     let byte = ENCODE_BUCKETS.get(bucket).copied().unwrap_or(255);
-    byte + u8::from(ENCODE_THRESHOLDS[usize::from(byte)] <= linear)
+    // The thresholds are positive and finite.
+    byte + u8::from(ENCODE_THRESHOLDS[usize::from(byte)].to_bits() <= bits)
 }
 
 #[cfg(test)]

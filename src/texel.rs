@@ -182,12 +182,35 @@ pub(crate) fn unorm_to_f32(code: u32, max: u32) -> f32 {
 }
 
 /// `x` as the nearest of the unorm codes `0..=max` (`max < 2^24`): clamped
-/// to `[0, 1]`, halves rounded up, NaN to 0. The product is exact in `f64`
-/// (24 + 24 bits), so the rounding is of the exact `x * max`.
+/// to `[0, 1]`, halves rounded up, NaN to 0: `floor(x max + 1/2)` of the
+/// exact product, in integers on the float's fields (no floating-point
+/// operation: firmware without an FPU, or with only a single-precision one,
+/// pays no software float here).
 #[inline]
 pub(crate) fn unorm_from_f32(x: f32, max: u32) -> u32 {
-    // In [0.5, max + 0.5] after the clamp (NaN casts to 0): the cast floors.
-    (f64::from(x.clamp(0.0, 1.0)) * f64::from(max) + 0.5) as u32
+    /// The bits of `1.0` and of `+inf`: positive floats order as their bits.
+    const ONE: u32 = 0x3f80_0000;
+    const INFINITY: u32 = 0x7f80_0000;
+    let bits = x.to_bits();
+    if bits > INFINITY {
+        // NaN, and every value with the sign bit (-0 included).
+        return 0;
+    }
+    if bits >= ONE {
+        return max;
+    }
+    // 0 <= x < 1: x = m 2^-shift with a 24-bit m (subnormals: the raw
+    // fraction at 2^-149), shift >= 24.
+    let exponent = bits >> 23;
+    let fraction = bits & 0x007f_ffff;
+    let (m, shift) = if exponent == 0 { (fraction, 149) } else { (fraction | 0x0080_0000, 150 - exponent) };
+    // m max < 2^48: from shift 49 on, x max < 1/2 and the code is 0.
+    if shift > 48 {
+        return 0;
+    }
+    let product = u64::from(m) * u64::from(max);
+    // At most max (x < 1), so the cast is exact.
+    ((product + (1u64 << (shift - 1))) >> shift) as u32
 }
 
 /// `x` in `[0, 1]` to the nearest of 256 steps (NaN to 0).
@@ -528,5 +551,92 @@ impl Texel for D32F {
     }
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         R32F::box_2x2(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst), alpha);
+    }
+}
+
+#[cfg(test)]
+mod unorm_tests {
+    use super::unorm_from_f32;
+
+    /// The rule in `f64`, as the encode computed it before: the product of a
+    /// 24-bit float and a code below 2^24 is exact there, and so is adding
+    /// 1/2 to it (the sum needs at most 50 bits).
+    fn by_f64(x: f32, max: u32) -> u32 {
+        (f64::from(x.clamp(0.0, 1.0)) * f64::from(max) + 0.5) as u32
+    }
+
+    fn neighbours(x: f32) -> impl Iterator<Item = f32> {
+        let bits = x.to_bits();
+        (bits.saturating_sub(3)..=bits.saturating_add(3)).map(f32::from_bits)
+    }
+
+    /// Every code of every format's maximum (and of 2^24 - 1, the largest
+    /// allowed), its exact value `k / max` and the half-way points
+    /// `(k + 1/2) / max`, each with three floats either side; dense random
+    /// floats in [0, 1.25); and the specials.
+    #[test]
+    fn the_integer_encode_equals_the_f64_rule() {
+        let mut checked = 0u64;
+        let mut check = |x: f32, max: u32| {
+            assert_eq!(unorm_from_f32(x, max), by_f64(x, max), "{x:e} ({:#x}) at max {max}", x.to_bits());
+            checked += 1;
+        };
+        let maxima = [1, 3, 7, 15, 31, 63, 255, 1023, 4095, 65_535, (1 << 24) - 1];
+        for max in maxima {
+            let step = (max / 70_000).max(1);
+            for k in (0..=max).step_by(step as usize) {
+                for x in [k as f32 / max as f32, (k as f32 + 0.5) / max as f32] {
+                    neighbours(x).for_each(|x| check(x, max));
+                }
+                // The half-way point computed without rounding the
+                // quotient: the nearest floats on each side of it.
+                let half = (f64::from(k) + 0.5) / f64::from(max);
+                neighbours(half as f32).for_each(|x| check(x, max));
+            }
+            for x in [
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                0.5,
+                f32::NAN,
+                -f32::NAN,
+                f32::INFINITY,
+                f32::NEG_INFINITY,
+                1e-45,
+                1e-38,
+                1.5e-8,
+                3.0e-8,
+                2.0,
+                f32::MAX,
+            ] {
+                check(x, max);
+            }
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..400_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = (state >> 40) as f32 / (1u64 << 24) as f32 * 1.25;
+            let max = maxima[(state % maxima.len() as u64) as usize];
+            check(x, max);
+            // And floats of every exponent, tiny ones included.
+            check(f32::from_bits((state as u32) & 0x3fff_ffff), max);
+        }
+        assert!(checked > 3_000_000, "{checked}");
+    }
+
+    /// Every float from 0 to 1 at every format's maximum (about 10^10
+    /// encodes: `cargo test --release --lib -- --ignored every_float`).
+    #[test]
+    #[ignore = "exhaustive: minutes in release"]
+    fn every_float_in_the_unit_range_encodes_as_in_f64() {
+        for max in [1, 3, 15, 31, 63, 255, 1023, 65_535] {
+            for bits in 0..=1.0f32.to_bits() {
+                let x = f32::from_bits(bits);
+                assert_eq!(unorm_from_f32(x, max), by_f64(x, max), "{x:e} at max {max}");
+            }
+        }
     }
 }
