@@ -102,7 +102,23 @@ impl LodFloat for f32x4 {
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
-        f32x4::sqrt(self)
+        // One instruction where `wide` has one; elsewhere (the thumb
+        // targets, 32-bit Arm) `wide` takes each lane's root in `f64`
+        // (software doubles on an FPU-less or single-precision part), so
+        // each lane goes through `libm::sqrtf` instead: both are correctly
+        // rounded, so the bits are the same.
+        #[cfg(any(
+            target_feature = "sse",
+            all(target_arch = "aarch64", target_feature = "neon"),
+            target_feature = "simd128"
+        ))]
+        return f32x4::sqrt(self);
+        #[cfg(not(any(
+            target_feature = "sse",
+            all(target_arch = "aarch64", target_feature = "neon"),
+            target_feature = "simd128"
+        )))]
+        return f32x4::from(self.to_array().map(libm::sqrtf));
     }
     #[inline(always)]
     fn min(self, other: Self) -> Self {
@@ -336,6 +352,22 @@ mod tests {
             assert!(y >= previous, "log2 decreases at {x}");
             assert!(y < 1.0, "{x}");
             previous = y;
+        }
+    }
+
+    /// The lane square root off SIMD targets is `libm::sqrtf` per lane: it
+    /// must be the correctly rounded root, as the SIMD instructions are
+    /// (the host's `f32::sqrt`), so every target computes the same LODs.
+    #[test]
+    fn libm_sqrtf_is_correctly_rounded() {
+        let mut state = 0x9e37_79b9u32;
+        for k in 0..2_000_000u32 {
+            state ^= state << 13;
+            state ^= state >> 17;
+            state ^= state << 5;
+            // Every exponent (subnormals too), and the first million floats.
+            let x = f32::from_bits(if k % 2 == 0 { state & 0x7fff_ffff } else { k / 2 });
+            assert_eq!(libm::sqrtf(x).to_bits(), x.sqrt().to_bits(), "{x:e}");
         }
     }
 }
