@@ -95,11 +95,13 @@ proptest! {
     #[test]
     fn hw_gather_equals_the_safe_path(
         w in dimension(), h in dimension(), seed in any::<u64>(),
-        choice in 0u32..12, wrap_u in 0usize..5, wrap_v in 0usize..5,
+        choice in 0u32..48, wrap_u in 0usize..5, wrap_v in 0usize..5, aniso in prop::sample::select(vec![1.0f32, 4.0, 16.0]),
         offset in [-8i32..=7, -8i32..=7], bgra in any::<bool>(), layout in 0u32..3,
         queries in queries_strategy(), lod in lod_value(),
     ) {
-        let s = sampler_from(choice, wrap_u, wrap_v, [0.25, 0.5, 0.75, 1.0], 1.0).with_offset(offset);
+        // Every filter, mip mode and anisotropy (EWA too): anisotropic
+        // derivative batches reach the loop through their one-tap stretches.
+        let s = sampler_from(choice, wrap_u, wrap_v, [0.25, 0.5, 0.75, 1.0], aniso).with_offset(offset);
         match (bgra, layout) {
             (false, 0) => entry_points_agree::<Rgba8, Linear>(w, h, seed, s, &queries, lod)?,
             (false, 1) => entry_points_agree::<Rgba8, Tiled>(w, h, seed, s, &queries, lod)?,
