@@ -184,12 +184,14 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     uv: &[[f32; 2]],
     out: &mut [[f32; 4]],
 ) -> usize {
-    if !available() || wrap.0 == Wrap::ClampToBorder || wrap.1 == Wrap::ClampToBorder {
-        return 0;
-    }
+    // The format first: a constant per instantiation, so the other
+    // formats' batches pay nothing here.
     let Some(channels) = channels_of::<T>() else {
         return 0;
     };
+    if wrap.0 == Wrap::ClampToBorder || wrap.1 == Wrap::ClampToBorder || !available() {
+        return 0;
+    }
     // Four bytes a texel (checked: `Rgba8` and `Bgra8` are `[u8; 4]`).
     let Ok(words) = bytemuck::try_cast_slice::<T, [u8; 4]>(texels) else {
         return 0;
