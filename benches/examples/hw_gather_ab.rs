@@ -76,6 +76,53 @@ fn main() {
                 );
                 std::hint::black_box(&out);
             }
+            // GPU precision (`Precision::Gpu8`) against the `f32` batch of
+            // the same filter, both on the path a user gets (issue 19's
+            // "pays" floor: 1.5x), and against its own safe path.
+            let gpu8 = |s: Sampler| s.with_precision(Precision::Gpu8);
+            let pairs: [(&str, Work<'_>, Work<'_>); 2] = [
+                (
+                    "bilinear batch",
+                    Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], o).unwrap()),
+                    Box::new(|r, o| gpu8(bilinear).sample_batch(&t, &uv[r], o).unwrap()),
+                ),
+                (
+                    "trilinear, LOD 1.5",
+                    Box::new(|r, o| trilinear.sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap()),
+                    Box::new(|r, o| gpu8(trilinear).sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap()),
+                ),
+            ];
+            for (name, f32_work, gpu8_work) in &pairs {
+                let (mut over_f32, mut over_safe, mut times) = (vec![], vec![], vec![]);
+                for _ in 0..21 {
+                    let start = Instant::now();
+                    rows(&mut out, f32_work);
+                    let f = start.elapsed().as_secs_f64();
+                    let start = Instant::now();
+                    rows(&mut out, gpu8_work);
+                    let g = start.elapsed().as_secs_f64();
+                    let start = Instant::now();
+                    __testing::with_safe_path(|| rows(&mut out, gpu8_work));
+                    let gs = start.elapsed().as_secs_f64();
+                    over_f32.push(f / g);
+                    over_safe.push(gs / g);
+                    times.push((g, f, gs));
+                }
+                for v in [&mut over_f32, &mut over_safe] {
+                    v.sort_by(f64::total_cmp);
+                }
+                times.sort_by(|a, b| a.0.total_cmp(&b.0));
+                println!(
+                    "{size}x{size} {}, {name}, Gpu8: f32 / Gpu8 {:.2}x (quartiles {:.2}-{:.2}), Gpu8 safe / hardware {:.2}x; Gpu8 {:.2} ms",
+                    pattern.name,
+                    over_f32[10],
+                    over_f32[5],
+                    over_f32[15],
+                    over_safe[10],
+                    times[10].0 * 1e3
+                );
+                std::hint::black_box(&out);
+            }
         }
     }
 }

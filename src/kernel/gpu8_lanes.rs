@@ -7,7 +7,7 @@
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;
 use super::taps::{Source, footprint4, nearest_tap4, with_source};
-use super::{Lambdas, LanePlan, Lods, RunFilter, lanes_of, lod_runs, pairs4, store4};
+use super::{Blend, Lambdas, LanePlan, Lods, RunFilter, hardware_prefix, lanes_of, lod_runs, pairs4, store4};
 use crate::gpu8;
 use crate::layout::Layout;
 use crate::lod::{AnisotropicPlan, LevelChoice, tap_fraction};
@@ -170,6 +170,7 @@ impl<T: Texel, L: Layout> RunFilter for Gpu8Runs<'_, '_, '_, T, L> {
     #[inline(always)]
     fn run(&mut self, uv: &[[f32; 2]], choice: &LevelChoice, out: &mut [[f32; 4]]) {
         let plan = LanePlan::uniform(self.s, self.t, choice);
+        let (uv, out) = hardware_prefix(Blend::Gpu8, self.s, self.t, &plan, uv, out);
         by_chunks(out, |start| {
             let (u, v) = pairs4(uv, start);
             finish::<T>(filter4(self.s, self.t, &plan, u, v, self.border))

@@ -24,8 +24,11 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(unsafe_code)]
 
+use super::Blend;
 use super::lanes::LevelLanes;
+use crate::gpu8;
 use crate::layout::Layout;
+use crate::sampler::Sampler;
 use crate::texel::{Bgra8, Rgba8, Texel};
 use crate::wrap::{COORD_LIMIT, Wrap};
 use core::any::TypeId;
@@ -176,11 +179,11 @@ pub fn active() -> bool {
 /// `out`'s samples it filled (a multiple of 8; 0 where the path does not
 /// apply). The caller filters the rest on the safe path.
 pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
+    blend: Blend,
+    s: &Sampler,
     texels: &[T],
     first: &LevelLanes,
     second: Option<(&LevelLanes, f32)>,
-    wrap: (Wrap, Wrap),
-    offset: [i32; 2],
     uv: &[[f32; 2]],
     out: &mut [[f32; 4]],
 ) -> usize {
@@ -189,6 +192,7 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let Some(channels) = channels_of::<T>() else {
         return 0;
     };
+    let (wrap, offset) = (s.wrap(), s.offset());
     if wrap.0 == Wrap::ClampToBorder || wrap.1 == Wrap::ClampToBorder || !available() {
         return 0;
     }
@@ -209,10 +213,15 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let count = uv.len().min(out.len()) / 8 * 8;
     let job = Job { first, second, wrap, offset, channels };
     let (uv, out) = (&uv[..count], &mut out[..count]);
-    // SAFETY: `available()` returned true: the build enables AVX2 for all
-    // code (so every CPU it runs on has it), or `std` detected it on this
-    // CPU; `run` needs nothing else.
-    unsafe { job.run(uv, out) };
+    // SAFETY (every arm): `available()` returned true: the build enables
+    // AVX2 for all code (so every CPU it runs on has it), or `std` detected
+    // it on this CPU; `run_with` needs nothing else.
+    match wrap_code(wrap.0) {
+        0 => unsafe { job.run_with::<0>(blend, uv, out) },
+        1 => unsafe { job.run_with::<1>(blend, uv, out) },
+        2 => unsafe { job.run_with::<2>(blend, uv, out) },
+        _ => unsafe { job.run_with::<3>(blend, uv, out) },
+    }
     count
 }
 
@@ -228,22 +237,56 @@ struct Job<'a> {
 /// Raw channels of eight samples, `[red, green, blue, alpha]`.
 type Raw8 = [__m256; 4];
 
+/// The wrap modes this path reads, as the constants that pick each loop.
+const WRAPS: [Wrap; 4] = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge];
+
+/// `mode`'s index in [`WRAPS`] (`ClampToBorder` never reaches this path).
+fn wrap_code(mode: Wrap) -> u8 {
+    match mode {
+        Wrap::Repeat => 0,
+        Wrap::MirroredRepeat => 1,
+        Wrap::ClampToEdge | Wrap::ClampToBorder => 2,
+        Wrap::MirrorClampToEdge => 3,
+    }
+}
+
+/// The wrap mode of a loop's constant: folded at compile time.
+#[inline]
+const fn wrap_of(code: u8) -> Wrap {
+    WRAPS[code as usize]
+}
+
 impl Job<'_> {
+    /// The loop of this batch's wrap modes (`WU` across, `v`'s from
+    /// `self.wrap`) and blend: each combination is its own loop, with no
+    /// wrap-mode branch in it (as llvmpipe specialises its code per sampler).
+    #[target_feature(enable = "avx2")]
+    fn run_with<const WU: u8>(&self, blend: Blend, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
+        macro_rules! loops {
+            ($($code:literal)*) => {
+                match (wrap_code(self.wrap.1), blend) {
+                    $(
+                        ($code, Blend::F32) => self.run::<WU, $code>(uv, out),
+                        ($code, Blend::Gpu8) => self.run_gpu8::<WU, $code>(uv, out),
+                    )*
+                    _ => {}
+                }
+            };
+        }
+        loops!(0 1 2 3);
+    }
+
     /// Every whole chunk of eight of `uv` into `out` (as long as `uv`).
     #[target_feature(enable = "avx2")]
-    fn run(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
+    fn run<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
         let (pairs, _) = uv.as_chunks::<8>();
         let (results, _) = out.as_chunks_mut::<8>();
         let weight = self.second.map(|(_, w)| _mm256_set1_ps(w));
         for (pairs, results) in pairs.iter().zip(results) {
-            let [low, high]: [__m256; 2] = bytemuck::cast(*pairs);
-            // Lanes in the order [0 1 4 5 2 3 6 7] (the shuffle works within
-            // 128-bit halves); `store` undoes it.
-            let u = _mm256_shuffle_ps::<0b10_00_10_00>(low, high);
-            let v = _mm256_shuffle_ps::<0b11_01_11_01>(low, high);
-            let mut raw = self.level(&self.first, u, v);
+            let (u, v) = coordinates(pairs);
+            let mut raw = self.level::<WU, WV>(&self.first, u, v);
             if let (Some((next, _)), Some(weight)) = (&self.second, weight) {
-                let second = self.level(next, u, v);
+                let second = self.level::<WU, WV>(next, u, v);
                 for c in 0..4 {
                     raw[c] = mul_add(weight, _mm256_sub_ps(second[c], raw[c]), raw[c]);
                 }
@@ -252,76 +295,325 @@ impl Job<'_> {
         }
     }
 
+    /// [`Job::run`] at GPU precision (`gpu8_lanes`'s uniform loop): the same
+    /// footprints and texels, then `crate::gpu8`'s integer blends, exactly,
+    /// with RGBA of each sample in one 128-bit half (so no transposition).
+    #[target_feature(enable = "avx2")]
+    fn run_gpu8<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
+        let (pairs, _) = uv.as_chunks::<8>();
+        let (results, _) = out.as_chunks_mut::<8>();
+        // At most 2^16: the cast is exact.
+        let lod_weight = self.second.map(|(_, w)| _mm256_set1_epi32(gpu8::lod_weight(w) as i32));
+        for (pairs, results) in pairs.iter().zip(results) {
+            let (u, v) = coordinates(pairs);
+            // SAFETY (both calls): this function enables AVX2, and is only
+            // called on a CPU with it (its `target_feature` contract).
+            let mut values = unsafe { self.gpu8_level::<WU, WV>(&self.first, u, v) };
+            if let (Some((next, _)), Some(f)) = (&self.second, lod_weight) {
+                let second = unsafe { self.gpu8_level::<WU, WV>(next, u, v) };
+                for k in 0..4 {
+                    values[k] = blend_levels(values[k], second[k], f);
+                }
+            }
+            if self.channels.red_shift != 0 {
+                // `Bgra8`: the bytes' order is blue, green, red, alpha.
+                for value in &mut values {
+                    *value = _mm256_shuffle_epi32::<0b11_00_01_10>(*value);
+                }
+            }
+            store_gpu8(results, values);
+        }
+    }
+
+    /// `gpu8::bilinear` of eight lanes on `level`, read the way that pays
+    /// for its size: codes times 2^16, samples `[0 1]`, `[2 3]`, `[4 5]`,
+    /// `[6 7]` (one sample a 128-bit half, channels in byte order).
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2 (see [`Job::footprint`]).
+    #[inline(always)]
+    unsafe fn gpu8_level<const WU: u8, const WV: u8>(&self, level: &Level8<'_>, u: __m256, v: __m256) -> [__m256i; 4] {
+        // SAFETY: the CPU has AVX2 (this function's contract), all that
+        // these functions need.
+        unsafe {
+            let footprint = self.footprint::<WU, WV>(level, u, v);
+            let texels = if level.gathers {
+                self.texels::<true>(level, &footprint)
+            } else {
+                self.texels::<false>(level, &footprint)
+            };
+            gpu8_bilinear(texels, weights8(footprint.a), weights8(footprint.b))
+        }
+    }
+
     /// Bilinear on `level`, its texels read the way that pays for its size.
     #[inline]
     #[target_feature(enable = "avx2")]
-    fn level(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
-        if level.gathers { self.bilinear::<true>(level, u, v) } else { self.bilinear::<false>(level, u, v) }
+    fn level<const WU: u8, const WV: u8>(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
+        // SAFETY: this function enables AVX2, and is only called on a CPU
+        // with it (its `target_feature` contract).
+        unsafe {
+            if level.gathers {
+                self.bilinear::<WU, WV, true>(level, u, v)
+            } else {
+                self.bilinear::<WU, WV, false>(level, u, v)
+            }
+        }
+    }
+
+    /// `taps::footprint4` of eight lanes on `level`: the fractions across
+    /// and down, and the taps' texel offsets within the level.
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2. This and the other `unsafe fn`s of `Job` are the
+    /// steps of the loops that `#[target_feature]` functions would be, but
+    /// LLVM does not inline those (they are large and called from several
+    /// places), and a call passes every vector through memory: about 15%
+    /// of the loop's time here. `#[inline(always)]`, which a
+    /// `#[target_feature]` function cannot have, merges them into their
+    /// callers, the AVX2 loops.
+    #[inline(always)]
+    unsafe fn footprint<const WU: u8, const WV: u8>(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Footprint8 {
+        // SAFETY: the CPU has AVX2 (this function's contract), all that
+        // these functions need.
+        unsafe {
+            let half = _mm256_set1_ps(0.5);
+            let x = texel_space(u, level.columns.size_f, half);
+            let y = texel_space(v, level.rows.size_f, half);
+            let (i0, j0) = (floor(x), floor(y));
+            let a = _mm256_sub_ps(x, i0.float);
+            let b = _mm256_sub_ps(y, j0.float);
+            let (i0, j0) = (i0.shifted(self.offset[0]), j0.shifted(self.offset[1]));
+            let [x0, x1] = wrap_pair(wrap_of(WU), i0, &level.columns);
+            let [y0, y1] = wrap_pair(wrap_of(WV), j0, &level.rows);
+            // No closures in this path: LLVM does not always inline them.
+            let (x0, x1) = (column_offset(level.tile_log2, x0), column_offset(level.tile_log2, x1));
+            let (y0, y1) = (row_offset(level.tile_log2, level.pitch, y0), row_offset(level.tile_log2, level.pitch, y1));
+            let taps = [
+                _mm256_add_epi32(x0, y0),
+                _mm256_add_epi32(x1, y0),
+                _mm256_add_epi32(x0, y1),
+                _mm256_add_epi32(x1, y1),
+            ];
+            Footprint8 { a, b, taps }
+        }
+    }
+
+    /// The footprint's four taps' texels (`t00`, `t10`, `t01`, `t11`).
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2 (see [`Job::footprint`]).
+    #[inline(always)]
+    unsafe fn texels<const GATHER: bool>(&self, level: &Level8<'_>, footprint: &Footprint8) -> [__m256i; 4] {
+        // SAFETY: the CPU has AVX2 (this function's contract), all that
+        // `load` needs.
+        unsafe {
+            let [t00, t10, t01, t11] = footprint.taps;
+            [
+                load::<GATHER>(level, t00),
+                load::<GATHER>(level, t10),
+                load::<GATHER>(level, t01),
+                load::<GATHER>(level, t11),
+            ]
+        }
     }
 
     /// `taps::bilinear4` of eight lanes on `level`, raw units.
-    #[target_feature(enable = "avx2")]
-    fn bilinear<const GATHER: bool>(&self, level: &Level8<'_>, u: __m256, v: __m256) -> Raw8 {
-        let half = _mm256_set1_ps(0.5);
-        let x = texel_space(u, level.columns.size_f, half);
-        let y = texel_space(v, level.rows.size_f, half);
-        let (i0, j0) = (floor(x), floor(y));
-        let a = _mm256_sub_ps(x, i0.float);
-        let b = _mm256_sub_ps(y, j0.float);
-        let (i0, j0) = (i0.shifted(self.offset[0]), j0.shifted(self.offset[1]));
-        let [x0, x1] = wrap_pair(self.wrap.0, i0, &level.columns);
-        let [y0, y1] = wrap_pair(self.wrap.1, j0, &level.rows);
-        let [x0, x1] = [x0, x1].map(|x| column_offset(level.tile_log2, x));
-        let [y0, y1] = [y0, y1].map(|y| row_offset(level.tile_log2, level.pitch, y));
-        let t00 = self.fetch::<GATHER>(level, _mm256_add_epi32(x0, y0));
-        let t10 = self.fetch::<GATHER>(level, _mm256_add_epi32(x1, y0));
-        let t01 = self.fetch::<GATHER>(level, _mm256_add_epi32(x0, y1));
-        let t11 = self.fetch::<GATHER>(level, _mm256_add_epi32(x1, y1));
-        let mut out = t00;
-        for c in 0..4 {
-            let top = mul_add(a, _mm256_sub_ps(t10[c], t00[c]), t00[c]);
-            let bottom = mul_add(a, _mm256_sub_ps(t11[c], t01[c]), t01[c]);
-            out[c] = mul_add(b, _mm256_sub_ps(bottom, top), top);
+    ///
+    /// # Safety
+    ///
+    /// The CPU has AVX2 (see [`Job::footprint`]).
+    #[inline(always)]
+    unsafe fn bilinear<const WU: u8, const WV: u8, const GATHER: bool>(
+        &self,
+        level: &Level8<'_>,
+        u: __m256,
+        v: __m256,
+    ) -> Raw8 {
+        // SAFETY: the CPU has AVX2 (this function's contract), all that
+        // these functions need.
+        unsafe {
+            let footprint = self.footprint::<WU, WV>(level, u, v);
+            let (a, b) = (footprint.a, footprint.b);
+            let [t00, t10, t01, t11] = self.texels::<GATHER>(level, &footprint);
+            let [t00, t10, t01, t11] = [self.decode(t00), self.decode(t10), self.decode(t01), self.decode(t11)];
+            let mut out = t00;
+            for c in 0..4 {
+                let top = mul_add(a, _mm256_sub_ps(t10[c], t00[c]), t00[c]);
+                let bottom = mul_add(a, _mm256_sub_ps(t11[c], t01[c]), t01[c]);
+                out[c] = mul_add(b, _mm256_sub_ps(bottom, top), top);
+            }
+            out
         }
-        out
     }
 
-    /// The raw texels at `index` (offsets within the level) of eight lanes;
-    /// an index outside the level reads 0, as the safe path's
-    /// `OneLevel::texel` does.
+    /// Eight texels' channels as `f32` codes (`Texel::to_raw_lanes`).
+    #[inline]
     #[target_feature(enable = "avx2")]
-    fn fetch<const GATHER: bool>(&self, level: &Level8<'_>, index: __m256i) -> Raw8 {
-        // The lanes with 0 <= index < len (unsigned compare: negative
-        // indices are huge), all bits set.
-        let last = _mm256_sub_epi32(level.len, _mm256_set1_epi32(1));
-        let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(index, last), index);
-        let texels = if GATHER {
-            // SAFETY: the gather reads `words[index[k]]` only for the lanes
-            // set in `inside`, where `0 <= index[k] < words.len()` (checked
-            // just above; `len` is `words.len()`, at most `i32::MAX`, so the
-            // signed index the instruction scales is the same value); the
-            // other lanes keep 0 and read nothing. Each read is 4 bytes with
-            // no alignment requirement (the texels are `[u8; 4]`), taken as a
-            // little-endian word, the order `Rgba8::to_raw_lanes` decodes.
-            // `words` is borrowed for the call.
-            unsafe {
-                _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr().cast(), index, inside)
-            }
-        } else {
-            // Eight bounds-checked loads; out of range reads 0, as the
-            // gather's mask does.
-            let index: [u32; 8] = bytemuck::cast(index);
-            bytemuck::cast(index.map(|i| level.words.get(i as usize).map_or(0, |&b| i32::from_le_bytes(b))))
-        };
-        let byte = _mm256_set1_epi32(0xff);
-        let channel = |shift: i32| {
-            // `_mm256_srl_epi32` takes its count from a register: one
-            // function for every channel's shift.
-            let shifted = _mm256_srl_epi32(texels, _mm_cvtsi32_si128(shift));
-            _mm256_cvtepi32_ps(_mm256_and_si256(shifted, byte))
-        };
-        [channel(self.channels.red_shift), channel(8), channel(self.channels.blue_shift), channel(24)]
+    fn decode(&self, texels: __m256i) -> Raw8 {
+        [
+            channel(texels, self.channels.red_shift),
+            channel(texels, 8),
+            channel(texels, self.channels.blue_shift),
+            channel(texels, 24),
+        ]
     }
+}
+
+/// The byte at `shift` of each lane's word, as an `f32` code.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn channel(texels: __m256i, shift: i32) -> __m256 {
+    // `_mm256_srl_epi32` takes its count from a register: one function for
+    // every channel's shift.
+    let shifted = _mm256_srl_epi32(texels, _mm_cvtsi32_si128(shift));
+    _mm256_cvtepi32_ps(_mm256_and_si256(shifted, _mm256_set1_epi32(0xff)))
+}
+
+/// A footprint of eight lanes: `Footprint8::taps` are texel offsets within
+/// the level, wrapped (so within its rows and columns).
+struct Footprint8 {
+    a: __m256,
+    b: __m256,
+    taps: [__m256i; 4],
+}
+
+/// The texels at `index` (offsets within the level) of eight lanes, each
+/// as the little-endian word of its four bytes; an index outside the level
+/// reads 0, as the safe path's `OneLevel::texel` does.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn load<const GATHER: bool>(level: &Level8<'_>, index: __m256i) -> __m256i {
+    // The lanes with 0 <= index < len (unsigned compare: negative
+    // indices are huge), all bits set.
+    let last = _mm256_sub_epi32(level.len, _mm256_set1_epi32(1));
+    let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(index, last), index);
+    if GATHER {
+        // SAFETY: the gather reads `words[index[k]]` only for the lanes
+        // set in `inside`, where `0 <= index[k] < words.len()` (checked
+        // just above; `len` is `words.len()`, at most `i32::MAX`, so the
+        // signed index the instruction scales is the same value); the
+        // other lanes keep 0 and read nothing. Each read is 4 bytes with
+        // no alignment requirement (the texels are `[u8; 4]`), taken as a
+        // little-endian word, the order `Rgba8::to_raw_lanes` decodes.
+        // `words` is borrowed for the call.
+        unsafe { _mm256_mask_i32gather_epi32::<4>(_mm256_setzero_si256(), level.words.as_ptr().cast(), index, inside) }
+    } else {
+        // Eight bounds-checked loads; out of range reads 0, as the
+        // gather's mask does.
+        let index: [u32; 8] = bytemuck::cast(index);
+        let mut words = [0u32; 8];
+        for (word, i) in words.iter_mut().zip(index) {
+            *word = level.words.get(i as usize).map_or(0, |&b| u32::from_le_bytes(b));
+        }
+        bytemuck::cast(words)
+    }
+}
+
+/// The `u` and `v` of eight samples, lanes in the order `[0 1 4 5 2 3 6 7]`
+/// (the shuffle works within 128-bit halves); `store` undoes it, and
+/// `gpu8_bilinear`'s unpacks put the samples back in order.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn coordinates(pairs: &[[f32; 2]; 8]) -> (__m256, __m256) {
+    let [low, high]: [__m256; 2] = bytemuck::cast(*pairs);
+    (_mm256_shuffle_ps::<0b10_00_10_00>(low, high), _mm256_shuffle_ps::<0b11_01_11_01>(low, high))
+}
+
+/// `gpu8::weights8`: fractions in `[0, 1]` as 8-bit weights (`0..=256`),
+/// rounded by adding and taking away 2^23 (`gpu8::round_small4`).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn weights8(fractions: __m256) -> __m256i {
+    let shift = _mm256_set1_ps(8_388_608.0);
+    let scaled = _mm256_mul_ps(fractions, _mm256_set1_ps(256.0));
+    _mm256_cvttps_epi32(_mm256_sub_ps(_mm256_add_ps(scaled, shift), shift))
+}
+
+/// `gpu8::bilinear` of the texels `[t00, t10, t01, t11]` of eight lanes
+/// (lanes in `coordinates`' order) with weights `a` across and `b` down:
+/// codes times 2^16, two samples a register in sample order.
+///
+/// The texels' bytes widen to 16-bit channels, two samples a 128-bit half.
+/// The lerp across is exact in 16 bits: each product and their sum are at
+/// most `255 * 256 < 2^16`. The lerp down is exact in 32: each product's
+/// low and high 16 bits (`mullo`, `mulhi`) interleave into its 32-bit value.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn gpu8_bilinear([t00, t10, t01, t11]: [__m256i; 4], a: __m256i, b: __m256i) -> [__m256i; 4] {
+    let zero = _mm256_setzero_si256();
+    // Each lane's weight in both of its 16-bit halves.
+    let (a, b) = (_mm256_or_si256(a, _mm256_slli_epi32::<16>(a)), _mm256_or_si256(b, _mm256_slli_epi32::<16>(b)));
+    // Lane positions 0 and 1 of each half hold samples 0, 1 (low half) and
+    // 2, 3 (high half); positions 2 and 3 hold 4, 5 and 6, 7.
+    let (a_low, b_low) = (_mm256_unpacklo_epi32(a, a), _mm256_unpacklo_epi32(b, b));
+    let (a_high, b_high) = (_mm256_unpackhi_epi32(a, a), _mm256_unpackhi_epi32(b, b));
+    let top_low = lerp16(_mm256_unpacklo_epi8(t00, zero), _mm256_unpacklo_epi8(t10, zero), a_low);
+    let bottom_low = lerp16(_mm256_unpacklo_epi8(t01, zero), _mm256_unpacklo_epi8(t11, zero), a_low);
+    let top_high = lerp16(_mm256_unpackhi_epi8(t00, zero), _mm256_unpackhi_epi8(t10, zero), a_high);
+    let bottom_high = lerp16(_mm256_unpackhi_epi8(t01, zero), _mm256_unpackhi_epi8(t11, zero), a_high);
+    // Samples [0 | 2] and [1 | 3], then [4 | 6] and [5 | 7].
+    let (s02, s13) = lerp32(top_low, bottom_low, b_low);
+    let (s46, s57) = lerp32(top_high, bottom_high, b_high);
+    [
+        _mm256_permute2x128_si256::<0x20>(s02, s13),
+        _mm256_permute2x128_si256::<0x31>(s02, s13),
+        _mm256_permute2x128_si256::<0x20>(s46, s57),
+        _mm256_permute2x128_si256::<0x31>(s46, s57),
+    ]
+}
+
+/// `x0 (256 - w) + x1 w` of 16-bit channels, exact (see `gpu8_bilinear`).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn lerp16(x0: __m256i, x1: __m256i, w: __m256i) -> __m256i {
+    let w0 = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+    _mm256_add_epi16(_mm256_mullo_epi16(x0, w0), _mm256_mullo_epi16(x1, w))
+}
+
+/// `top (256 - w) + bottom w` of 16-bit channels in 32 bits, exact: the
+/// first and the second sample of each 128-bit half.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn lerp32(top: __m256i, bottom: __m256i, w: __m256i) -> (__m256i, __m256i) {
+    let w0 = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+    let (p_low, p_high) = (_mm256_mullo_epi16(top, w0), _mm256_mulhi_epu16(top, w0));
+    let (q_low, q_high) = (_mm256_mullo_epi16(bottom, w), _mm256_mulhi_epu16(bottom, w));
+    let first = _mm256_add_epi32(_mm256_unpacklo_epi16(p_low, p_high), _mm256_unpacklo_epi16(q_low, q_high));
+    let second = _mm256_add_epi32(_mm256_unpackhi_epi16(p_low, p_high), _mm256_unpackhi_epi16(q_low, q_high));
+    (first, second)
+}
+
+/// `gpu8::blend_levels` of 32-bit lanes: `first + ((d f + 2^15) >> 16)`
+/// with `d = second - first`, floored, for a weight `f` in `[0, 2^16]`.
+/// Codes times 2^16 of 8-bit formats are below 2^24, so `d + 2^24` is
+/// positive and below 2^25, and its product with `f` fits the 64-bit
+/// lanes of `mul_epu32`; the bias adds exactly `f 2^8` to the quotient.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn blend_levels(first: __m256i, second: __m256i, f: __m256i) -> __m256i {
+    let biased = _mm256_add_epi32(_mm256_sub_epi32(second, first), _mm256_set1_epi32(1 << 24));
+    let half = _mm256_set1_epi64x(1 << 15);
+    let even = _mm256_srli_epi64::<16>(_mm256_add_epi64(_mm256_mul_epu32(biased, f), half));
+    let odd = _mm256_srli_epi64::<16>(_mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64::<32>(biased), f), half));
+    let shifted = _mm256_blend_epi32::<0b1010_1010>(even, _mm256_slli_epi64::<32>(odd));
+    _mm256_add_epi32(first, _mm256_sub_epi32(shifted, _mm256_slli_epi32::<8>(f)))
+}
+
+/// `gpu8::finish` of one tap (8-bit formats: `value / (255 * 2^16)`, the
+/// value below 2^24 so its conversion is exact), two samples a register.
+#[inline]
+#[target_feature(enable = "avx2")]
+fn store_gpu8(out: &mut [[f32; 4]; 8], values: [__m256i; 4]) {
+    let scale = _mm256_set1_ps(255.0 * 65_536.0);
+    let mut samples = [_mm256_setzero_ps(); 4];
+    for (sample, value) in samples.iter_mut().zip(values) {
+        *sample = _mm256_div_ps(_mm256_cvtepi32_ps(value), scale);
+    }
+    *out = bytemuck::cast(samples);
 }
 
 /// `a * b + c`, fused exactly when the build enables `fma` (as `wide`'s
@@ -504,8 +796,12 @@ fn spread(v: __m256i) -> __m256i {
 #[inline]
 #[target_feature(enable = "avx2")]
 fn finish(raw: Raw8) -> Raw8 {
-    let divisor = _mm256_set1_ps(255.0);
-    raw.map(|c| _mm256_min_ps(_mm256_max_ps(_mm256_div_ps(c, divisor), _mm256_setzero_ps()), _mm256_set1_ps(1.0)))
+    let (divisor, one) = (_mm256_set1_ps(255.0), _mm256_set1_ps(1.0));
+    let mut out = raw;
+    for c in &mut out {
+        *c = _mm256_min_ps(_mm256_max_ps(_mm256_div_ps(*c, divisor), _mm256_setzero_ps()), one);
+    }
+    out
 }
 
 /// Eight samples' channels (lanes in the order `[0 1 4 5 2 3 6 7]`) as one
@@ -537,7 +833,7 @@ mod tests {
     use alloc::vec::Vec;
 
     /// Both paths on one small texture, every wrap mode without a border,
-    /// bilinear and trilinear: bit for bit. Small enough for Miri
+    /// bilinear and trilinear, `f32` and GPU precision: bit for bit. Small enough for Miri
     /// (`cargo +nightly miri test --lib hw_gather` with `-C target-feature=+avx2`),
     /// which checks the gathers' reads against the borrowed slice.
     fn paths_agree<L: Layout>() {
@@ -560,7 +856,14 @@ mod tests {
         let uv: Vec<[f32; 2]> = (0..19).map(|k| [k as f32 * 0.173 - 1.1, 0.9 - k as f32 * 0.061]).collect();
         let modes = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge];
         for (wrap_u, wrap_v) in modes.iter().flat_map(|&u| modes.iter().map(move |&v| (u, v))) {
-            for (s, lod) in [(Sampler::BILINEAR, 0.0), (Sampler::TRILINEAR, 1.3)] {
+            let gpu8 = |s: Sampler| s.with_precision(crate::Precision::Gpu8);
+            for (s, lod) in [
+                (Sampler::BILINEAR, 0.0),
+                (Sampler::TRILINEAR, 1.3),
+                (gpu8(Sampler::BILINEAR), 0.0),
+                (gpu8(Sampler::TRILINEAR), 1.3),
+                (gpu8(Sampler::TRILINEAR), 0.998),
+            ] {
                 let s = s.with_wrap(wrap_u, wrap_v).with_offset([1, -2]);
                 let (mut fast, mut safe) = (vec![[0.0; 4]; uv.len()], vec![[1.0; 4]; uv.len()]);
                 s.sample_batch_at_lod(t, &uv, lod, &mut fast).unwrap();

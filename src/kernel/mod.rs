@@ -524,6 +524,38 @@ fn lod_runs<T: Texel, L: Layout>(
     }
 }
 
+/// Which arithmetic a uniform batch blends its taps with: the `f32`
+/// kernels' (`taps::bilinear4`) or GPU precision's integers (`crate::gpu8`,
+/// spec section 7a); `hw_gather` runs either, on the same index math and
+/// fetch.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Blend {
+    F32,
+    Gpu8,
+}
+
+/// The uniform batch's samples that the hardware fetch (`hw_gather`) takes,
+/// filtered; returns the rest of `uv` and `out` for the safe path (all of
+/// them where the module is not compiled or does not apply).
+#[inline]
+fn hardware_prefix<'u, 'o, T: Texel, L: Layout>(
+    blend: Blend,
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    plan: &LanePlan,
+    uv: &'u [[f32; 2]],
+    out: &'o mut [[f32; 4]],
+) -> (&'u [[f32; 2]], &'o mut [[f32; 4]]) {
+    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+    if plan.border.is_none() && !plan.all_nearest {
+        let second = plan.second.as_ref().map(|(levels, weights)| (levels, weights.to_array()[0]));
+        let done = hw_gather::uniform_bilinear::<T, L>(blend, s, t.texels(), &plan.first, second, uv, out);
+        return (uv.get(done..).unwrap_or(&[]), out.get_mut(done..).unwrap_or(&mut []));
+    }
+    let _ = (blend, s, t, plan);
+    (uv, out)
+}
+
 /// Samples from a run this long with one LOD take the uniform loop.
 const UNIFORM_RUN: usize = 16;
 
@@ -538,14 +570,7 @@ fn uniform_choice_batch<T: Texel, L: Layout>(
     bounds: Bounds,
 ) {
     let plan = LanePlan::uniform(s, t, choice);
-    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
-    let (uv, out) = if plan.border.is_none() && !plan.all_nearest {
-        let second = plan.second.as_ref().map(|(levels, weights)| (levels, weights.to_array()[0]));
-        let done = hw_gather::uniform_bilinear::<T, L>(t.texels(), &plan.first, second, s.wrap(), s.offset(), uv, out);
-        (uv.get(done..).unwrap_or(&[]), out.get_mut(done..).unwrap_or(&mut []))
-    } else {
-        (uv, out)
-    };
+    let (uv, out) = hardware_prefix(Blend::F32, s, t, &plan, uv, out);
     let batch = match (plan.border.is_some(), plan.all_nearest) {
         (false, false) => uniform_batch::<T, L, false, false>,
         (false, true) => uniform_batch::<T, L, false, true>,

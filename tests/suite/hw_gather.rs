@@ -1,7 +1,8 @@
 //! The hardware texel fetch (AVX2 gathers, `kernel::hw_gather`) against the
 //! safe path, bit for bit, through every public entry point that reaches
 //! it: batches at one LOD, per-sample LODs (runs of one LOD), derivatives
-//! (one-tap stretches), quads and array layers. Where the CPU or the build
+//! (one-tap stretches), quads and array layers, at both precisions
+//! (`f32` and `Precision::Gpu8`). Where the CPU or the build
 //! has no AVX2, both sides are the safe path and the checks still run;
 //! `the_hardware_path_is_taken_where_the_cpu_has_it` says which.
 
@@ -97,11 +98,15 @@ proptest! {
         w in dimension(), h in dimension(), seed in any::<u64>(),
         choice in 0u32..48, wrap_u in 0usize..5, wrap_v in 0usize..5, aniso in prop::sample::select(vec![1.0f32, 4.0, 16.0]),
         offset in [-8i32..=7, -8i32..=7], bgra in any::<bool>(), layout in 0u32..3,
-        queries in queries_strategy(), lod in lod_value(),
+        queries in queries_strategy(), lod in lod_value(), gpu8 in any::<bool>(),
     ) {
         // Every filter, mip mode and anisotropy (EWA too): anisotropic
         // derivative batches reach the loop through their one-tap stretches.
-        let s = sampler_from(choice, wrap_u, wrap_v, [0.25, 0.5, 0.75, 1.0], aniso).with_offset(offset);
+        // Both precisions: GPU precision's batches reach it too.
+        let precision = if gpu8 { Precision::Gpu8 } else { Precision::F32 };
+        let s = sampler_from(choice, wrap_u, wrap_v, [0.25, 0.5, 0.75, 1.0], aniso)
+            .with_offset(offset)
+            .with_precision(precision);
         match (bgra, layout) {
             (false, 0) => entry_points_agree::<Rgba8, Linear>(w, h, seed, s, &queries, lod)?,
             (false, 1) => entry_points_agree::<Rgba8, Tiled>(w, h, seed, s, &queries, lod)?,
@@ -133,13 +138,16 @@ fn hw_gather_equals_the_safe_path_on_large_textures() {
             .collect();
         for wrap_u in [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge] {
             for wrap_v in [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge] {
-                for (s, lod) in [
-                    (Sampler::BILINEAR, 0.0),
-                    (Sampler::TRILINEAR, 0.0),
-                    (Sampler::TRILINEAR, 2.3),
-                    (Sampler::TRILINEAR, 5.5),
+                for (s, lod, precision) in [
+                    (Sampler::BILINEAR, 0.0, Precision::F32),
+                    (Sampler::TRILINEAR, 0.0, Precision::F32),
+                    (Sampler::TRILINEAR, 2.3, Precision::F32),
+                    (Sampler::TRILINEAR, 5.5, Precision::F32),
+                    (Sampler::BILINEAR, 0.0, Precision::Gpu8),
+                    (Sampler::TRILINEAR, 2.3, Precision::Gpu8),
+                    (Sampler::TRILINEAR, 5.5, Precision::Gpu8),
                 ] {
-                    let s = s.with_wrap(wrap_u, wrap_v);
+                    let s = s.with_wrap(wrap_u, wrap_v).with_precision(precision);
                     let what = format!("{w}x{h} {s:?} at {lod}");
                     both_paths(uv.len(), &format!("linear {what}"), |out| {
                         s.sample_batch_at_lod(&linear, &uv, lod, out)
