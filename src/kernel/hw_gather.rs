@@ -24,8 +24,8 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(unsafe_code)]
 
-use super::Blend;
 use super::lanes::LevelLanes;
+use super::{Blend, Weights};
 use crate::gpu8;
 use crate::layout::Layout;
 use crate::sampler::Sampler;
@@ -88,6 +88,10 @@ struct Axis8 {
     size_f: __m256,
     last_f: __m256,
     inv_size: __m256,
+    /// Whether the size is a power of two: the periodic modes' remainders
+    /// are then a mask of the two's complement index (the same integers as
+    /// `rem_euclid`'s, for every index), 1 instruction instead of 13.
+    power_of_two: bool,
 }
 
 /// The level `levels` reads (every lane reads the one of lane 0) within
@@ -99,8 +103,10 @@ fn level8<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<L
     let len = i32::try_from(words.len()).ok().filter(|&n| n > 0)?;
     let axis = |a: &super::lanes::Axis4| {
         let lane0 = |x: wide::f32x4| x.to_array()[0];
+        let size = a.size.to_array()[0];
         Axis8 {
-            size: splat_i(a.size.to_array()[0]),
+            size: splat_i(size),
+            power_of_two: size > 0 && size & (size - 1) == 0,
             size_f: splat_f(lane0(a.size_f)),
             last_f: splat_f(lane0(a.last_f)),
             inv_size: splat_f(lane0(a.inv_size)),
@@ -174,6 +180,15 @@ pub fn active() -> bool {
     available()
 }
 
+/// Whether batches of `s` on `T` can take this path: the format, no
+/// border, and the CPU (the checks of [`uniform_bilinear`] that do not
+/// depend on the levels).
+#[inline]
+pub(crate) fn applies<T: Texel>(s: &Sampler) -> bool {
+    let (u, v) = s.wrap();
+    channels_of::<T>().is_some() && u != Wrap::ClampToBorder && v != Wrap::ClampToBorder && available()
+}
+
 /// The uniform batch of bilinear samples on `first` (blended towards
 /// `second` by its weight) in AVX2, eight samples at a time; how many of
 /// `out`'s samples it filled (a multiple of 8; 0 where the path does not
@@ -183,7 +198,7 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     s: &Sampler,
     texels: &[T],
     first: &LevelLanes,
-    second: Option<(&LevelLanes, f32)>,
+    second: Option<(&LevelLanes, Weights<'_>)>,
     uv: &[[f32; 2]],
     out: &mut [[f32; 4]],
 ) -> usize {
@@ -192,10 +207,10 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let Some(channels) = channels_of::<T>() else {
         return 0;
     };
-    let (wrap, offset) = (s.wrap(), s.offset());
-    if wrap.0 == Wrap::ClampToBorder || wrap.1 == Wrap::ClampToBorder || !available() {
+    if !applies::<T>(s) {
         return 0;
     }
+    let (wrap, offset) = (s.wrap(), s.offset());
     // Four bytes a texel (checked: `Rgba8` and `Bgra8` are `[u8; 4]`).
     let Ok(words) = bytemuck::try_cast_slice::<T, [u8; 4]>(texels) else {
         return 0;
@@ -204,13 +219,19 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
         return 0;
     };
     let second = match second {
-        Some((levels, weight)) => match level8::<L>(words, levels) {
-            Some(level) => Some((level, weight)),
+        // GPU precision blends levels with one weight for the batch here.
+        Some((_, Weights::PerSample(_))) if blend == Blend::Gpu8 => return 0,
+        Some((levels, weights)) => match level8::<L>(words, levels) {
+            Some(level) => Some((level, weights)),
             None => return 0,
         },
         None => None,
     };
-    let count = uv.len().min(out.len()) / 8 * 8;
+    let mut count = uv.len().min(out.len());
+    if let Some((_, Weights::PerSample(weights))) = second {
+        count = count.min(weights.len());
+    }
+    let count = count / 8 * 8;
     let job = Job { first, second, wrap, offset, channels };
     let (uv, out) = (&uv[..count], &mut out[..count]);
     // SAFETY (every arm): `available()` returned true: the build enables
@@ -228,7 +249,7 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
 /// One uniform batch's fixed state.
 struct Job<'a> {
     first: Level8<'a>,
-    second: Option<(Level8<'a>, f32)>,
+    second: Option<(Level8<'a>, Weights<'a>)>,
     wrap: (Wrap, Wrap),
     offset: [i32; 2],
     channels: Channels,
@@ -281,11 +302,14 @@ impl Job<'_> {
     fn run<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
         let (pairs, _) = uv.as_chunks::<8>();
         let (results, _) = out.as_chunks_mut::<8>();
-        let weight = self.second.map(|(_, w)| _mm256_set1_ps(w));
-        for (pairs, results) in pairs.iter().zip(results) {
+        for (chunk, (pairs, results)) in pairs.iter().zip(results).enumerate() {
             let (u, v) = coordinates(pairs);
             let mut raw = self.level::<WU, WV>(&self.first, u, v);
-            if let (Some((next, _)), Some(weight)) = (&self.second, weight) {
+            if let Some((next, weights)) = &self.second {
+                let weight = match weights {
+                    Weights::Uniform(w) => _mm256_set1_ps(*w),
+                    Weights::PerSample(all) => lanes_in_order(all, chunk),
+                };
                 let second = self.level::<WU, WV>(next, u, v);
                 for c in 0..4 {
                     raw[c] = mul_add(weight, _mm256_sub_ps(second[c], raw[c]), raw[c]);
@@ -302,8 +326,12 @@ impl Job<'_> {
     fn run_gpu8<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
         let (pairs, _) = uv.as_chunks::<8>();
         let (results, _) = out.as_chunks_mut::<8>();
-        // At most 2^16: the cast is exact.
-        let lod_weight = self.second.map(|(_, w)| _mm256_set1_epi32(gpu8::lod_weight(w) as i32));
+        // At most 2^16: the cast is exact. (`uniform_bilinear` sends GPU
+        // precision here with one weight for the batch only.)
+        let lod_weight = match self.second {
+            Some((_, Weights::Uniform(w))) => Some(_mm256_set1_epi32(gpu8::lod_weight(w) as i32)),
+            _ => None,
+        };
         for (pairs, results) in pairs.iter().zip(results) {
             let (u, v) = coordinates(pairs);
             // SAFETY (both calls): this function enables AVX2, and is only
@@ -523,6 +551,19 @@ fn coordinates(pairs: &[[f32; 2]; 8]) -> (__m256, __m256) {
     (_mm256_shuffle_ps::<0b10_00_10_00>(low, high), _mm256_shuffle_ps::<0b11_01_11_01>(low, high))
 }
 
+/// The 8 values `all[8 chunk..]` in the lanes' order of [`coordinates`]
+/// (`all` holds at least that many: the batch is cut to its length).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn lanes_in_order(all: &[f32], chunk: usize) -> __m256 {
+    let mut eight = [0.0f32; 8];
+    if let Some(values) = all.get(chunk * 8..chunk * 8 + 8) {
+        eight.copy_from_slice(values);
+    }
+    let order = _mm256_setr_epi32(0, 1, 4, 5, 2, 3, 6, 7);
+    _mm256_permutevar8x32_ps(bytemuck::cast(eight), order)
+}
+
 /// `gpu8::weights8`: fractions in `[0, 1]` as 8-bit weights (`0..=256`),
 /// rounded by adding and taking away 2^23 (`gpu8::round_small4`).
 #[inline]
@@ -690,6 +731,27 @@ fn rem_euclid(i: Tap8, n: __m256i, inv_n: __m256) -> __m256i {
     _mm256_sub_epi32(r, _mm256_andnot_si256(_mm256_cmpgt_epi32(n, r), n))
 }
 
+/// `tap mod size` (`Repeat`).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn repeat(tap: Tap8, axis: &Axis8) -> __m256i {
+    if axis.power_of_two {
+        return _mm256_and_si256(tap.int, _mm256_sub_epi32(axis.size, _mm256_set1_epi32(1)));
+    }
+    rem_euclid(tap, axis.size, axis.inv_size)
+}
+
+/// `tap mod 2 size` (`MirroredRepeat`'s period, before the fold).
+#[inline]
+#[target_feature(enable = "avx2")]
+fn mirror_period(tap: Tap8, axis: &Axis8) -> __m256i {
+    let period = _mm256_add_epi32(axis.size, axis.size);
+    if axis.power_of_two {
+        return _mm256_and_si256(tap.int, _mm256_sub_epi32(period, _mm256_set1_epi32(1)));
+    }
+    rem_euclid(tap, period, _mm256_mul_ps(axis.inv_size, _mm256_set1_ps(0.5)))
+}
+
 /// `lanes::next_mod`: `r + 1`, wrapped back to 0 at `n`.
 #[inline]
 #[target_feature(enable = "avx2")]
@@ -720,11 +782,8 @@ fn clamp_to_edge(tap: Tap8, axis: &Axis8) -> __m256i {
 #[target_feature(enable = "avx2")]
 fn wrap(mode: Wrap, tap: Tap8, axis: &Axis8) -> __m256i {
     match mode {
-        Wrap::Repeat => rem_euclid(tap, axis.size, axis.inv_size),
-        Wrap::MirroredRepeat => fold(
-            rem_euclid(tap, _mm256_add_epi32(axis.size, axis.size), _mm256_mul_ps(axis.inv_size, _mm256_set1_ps(0.5))),
-            axis.size,
-        ),
+        Wrap::Repeat => repeat(tap, axis),
+        Wrap::MirroredRepeat => fold(mirror_period(tap, axis), axis.size),
         // ClampToBorder never reaches this path (`uniform_bilinear`).
         Wrap::ClampToEdge | Wrap::ClampToBorder => clamp_to_edge(tap, axis),
         Wrap::MirrorClampToEdge => {
@@ -741,12 +800,12 @@ fn wrap(mode: Wrap, tap: Tap8, axis: &Axis8) -> __m256i {
 fn wrap_pair(mode: Wrap, tap: Tap8, axis: &Axis8) -> [__m256i; 2] {
     match mode {
         Wrap::Repeat => {
-            let first = rem_euclid(tap, axis.size, axis.inv_size);
+            let first = repeat(tap, axis);
             [first, next_mod(first, axis.size)]
         }
         Wrap::MirroredRepeat => {
             let period = _mm256_add_epi32(axis.size, axis.size);
-            let first = rem_euclid(tap, period, _mm256_mul_ps(axis.inv_size, _mm256_set1_ps(0.5)));
+            let first = mirror_period(tap, axis);
             [fold(first, axis.size), fold(next_mod(first, period), axis.size)]
         }
         _ => [wrap(mode, tap, axis), wrap(mode, tap.next(), axis)],
@@ -836,8 +895,7 @@ mod tests {
     /// bilinear and trilinear, `f32` and GPU precision: bit for bit. Small enough for Miri
     /// (`cargo +nightly miri test --lib hw_gather` with `-C target-feature=+avx2`),
     /// which checks the gathers' reads against the borrowed slice.
-    fn paths_agree<L: Layout>() {
-        let (w, h) = (20, 12);
+    fn paths_agree<L: Layout>(w: u32, h: u32) {
         let base: Vec<Rgba8> =
             (0..w * h).map(|k| Rgba8([k as u8, (k * 7) as u8, (k * 13) as u8, 255 - k as u8])).collect();
         let mut storage = vec![Rgba8::default(); crate::Geometry::new::<L>(w, h).unwrap().len()];
@@ -870,14 +928,23 @@ mod tests {
                 super::with_safe_path(|| s.sample_batch_at_lod(t, &uv, lod, &mut safe)).unwrap();
                 let bits = |x: &[[f32; 4]]| x.iter().map(|p| p.map(f32::to_bits)).collect::<Vec<_>>();
                 assert_eq!(bits(&fast), bits(&safe), "{s:?} at {lod}");
+                // A LOD a sample on one level pair: a weight a lane.
+                let lods: Vec<f32> = (0..uv.len()).map(|k| lod + k as f32 * 0.01).collect();
+                s.sample_lod_batch(t, &uv, &lods, &mut fast).unwrap();
+                super::with_safe_path(|| s.sample_lod_batch(t, &uv, &lods, &mut safe)).unwrap();
+                assert_eq!(bits(&fast), bits(&safe), "{s:?} from {lod}, a LOD a sample");
             }
         }
     }
 
     #[test]
     fn the_hardware_path_equals_the_safe_path() {
-        paths_agree::<Tiled>();
-        paths_agree::<Linear>();
-        paths_agree::<crate::TiledN<2>>();
+        // Sizes that are not powers of two (remainders through a
+        // reciprocal) and that are (masks).
+        for (w, h) in [(20, 12), (16, 8)] {
+            paths_agree::<Tiled>(w, h);
+            paths_agree::<Linear>(w, h);
+            paths_agree::<crate::TiledN<2>>(w, h);
+        }
     }
 }

@@ -461,6 +461,18 @@ trait RunFilter {
     fn run(&mut self, uv: &[[f32; 2]], choice: &LevelChoice, out: &mut [[f32; 4]]);
     /// Four samples at a lane plan, finished.
     fn chunk(&mut self, plan: &LanePlan, u: f32x4, v: f32x4) -> [[f32; 4]; 4];
+    /// Samples from the start of `uv` whose LODs (`choice` of `lods`)
+    /// read one level pair, filtered at once where a faster loop takes
+    /// them; how many (0: none, the caller goes on four at a time).
+    fn stretch(
+        &mut self,
+        _uv: &[[f32; 2]],
+        _lods: &[f32],
+        _choice: &dyn Fn(f32) -> LevelChoice,
+        _out: &mut [[f32; 4]],
+    ) -> usize {
+        0
+    }
 }
 
 /// The `f32` kernels as a [`RunFilter`].
@@ -479,6 +491,67 @@ impl<T: Texel, L: Layout> RunFilter for F32Runs<'_, '_, '_, T, L> {
     fn chunk(&mut self, plan: &LanePlan, u: f32x4, v: f32x4) -> [[f32; 4]; 4] {
         bytemuck::cast(finish4::<T>(filter4(self.s, self.t, plan, u, v), self.bounds))
     }
+    #[inline]
+    fn stretch(
+        &mut self,
+        uv: &[[f32; 2]],
+        lods: &[f32],
+        choice: &dyn Fn(f32) -> LevelChoice,
+        out: &mut [[f32; 4]],
+    ) -> usize {
+        one_level_stretch(self.s, self.t, uv, lods, choice, out)
+    }
+}
+
+/// The most samples [`one_level_stretch`] takes at once (their weights on
+/// the stack).
+const STRETCH: usize = 64;
+
+/// The whole chunks of 8 samples from the start of `uv` (at most
+/// [`STRETCH`]) whose LODs all read one level with the linear filter, and
+/// the next level by a weight each: filtered by the hardware loop, which
+/// blends with a weight a lane. A row of a perspective view keeps its level
+/// for many pixels while its LOD changes at every one, so runs of one LOD
+/// are rare there but these stretches are not. How many it took (0 where
+/// the hardware loop does not apply).
+#[inline]
+fn one_level_stretch<T: Texel, L: Layout>(
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    uv: &[[f32; 2]],
+    lods: &[f32],
+    choice: &dyn Fn(f32) -> LevelChoice,
+    out: &mut [[f32; 4]],
+) -> usize {
+    let n = uv.len().min(lods.len()).min(out.len()).min(STRETCH) / 8 * 8;
+    if n == 0 || !hardware_applies::<T>(s) {
+        return 0;
+    }
+    let first = choice(lods[0]);
+    if first.filter != Filter::Linear {
+        return 0;
+    }
+    let mut weights = [0.0f32; STRETCH];
+    let mut same = 0;
+    for (weight, &lod) in weights.iter_mut().zip(&lods[..n]) {
+        let c = choice(lod);
+        if c.level != first.level || c.filter != first.filter {
+            break;
+        }
+        *weight = c.next_weight;
+        same += 1;
+    }
+    let n = same / 8 * 8;
+    let Some(weights) = weights.get(..n) else {
+        return 0;
+    };
+    // A level pair when any sample blends (its weight above 0 means the
+    // next level exists).
+    let blends = weights.iter().any(|&w| w != 0.0);
+    let pair = LevelChoice { next_weight: if blends { 1.0 } else { 0.0 }, ..first };
+    let plan = LanePlan::uniform(s, t, &pair);
+    let (uv, out) = (&uv[..n], &mut out[..n]);
+    hardware(Blend::F32, s, t, &plan, Some(Weights::PerSample(weights)), uv, out)
 }
 
 /// Samples with a LOD each: runs of one LOD (a constant-LOD draw, a row of
@@ -501,6 +574,8 @@ fn lod_runs<T: Texel, L: Layout>(
     };
     let mut cache = LanePlanCache::default();
     let mut start = 0;
+    // Where to try `filter.stretch` again after it took nothing.
+    let mut retry = 0;
     while start < out.len() {
         let first = lods.get(start).map_or(0, |l| l.to_bits());
         let run = lods.get(start..).unwrap_or(&[]).iter().take_while(|l| l.to_bits() == first).count();
@@ -512,6 +587,19 @@ fn lod_runs<T: Texel, L: Layout>(
             }
             start += run;
             continue;
+        }
+        if start >= retry {
+            let taken = filter.stretch(
+                uv.get(start..).unwrap_or(&[]),
+                lods.get(start..).unwrap_or(&[]),
+                &choice,
+                out.get_mut(start..).unwrap_or(&mut []),
+            );
+            if taken > 0 {
+                start += taken;
+                continue;
+            }
+            retry = start + 16;
         }
         let end = (start + 4).min(out.len());
         let (us, vs) = pairs4(uv, start);
@@ -534,9 +622,55 @@ pub(crate) enum Blend {
     Gpu8,
 }
 
-/// The uniform batch's samples that the hardware fetch (`hw_gather`) takes,
-/// filtered; returns the rest of `uv` and `out` for the safe path (all of
-/// them where the module is not compiled or does not apply).
+/// The weights towards the second level of a batch on one level pair: one
+/// for the batch, or one a sample (lanes whose weight is 0 read the first
+/// level alone, exactly: `w (b - a) + a` is `a` there).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Weights<'w> {
+    Uniform(f32),
+    PerSample(&'w [f32]),
+}
+
+/// Whether the hardware loop (`hw_gather`) can take `s`'s batches on `T`
+/// at all (the format, the wrap modes, the CPU), before any per-sample work.
+#[inline]
+fn hardware_applies<T: Texel>(s: &Sampler) -> bool {
+    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+    return hw_gather::applies::<T>(s);
+    #[cfg(not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))))]
+    {
+        let _ = s;
+        false
+    }
+}
+
+/// The hardware loop on `plan`'s levels (its second level blended by
+/// `weights`, or by the plan's one weight when `None`); how many of the
+/// samples it filtered, from the start (0 where it does not apply).
+#[inline]
+fn hardware<T: Texel, L: Layout>(
+    blend: Blend,
+    s: &Sampler,
+    t: &Texture<'_, T, L>,
+    plan: &LanePlan,
+    weights: Option<Weights<'_>>,
+    uv: &[[f32; 2]],
+    out: &mut [[f32; 4]],
+) -> usize {
+    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
+    if plan.border.is_none() && !plan.all_nearest {
+        let second = plan
+            .second
+            .as_ref()
+            .map(|(levels, uniform)| (levels, weights.unwrap_or(Weights::Uniform(uniform.to_array()[0]))));
+        return hw_gather::uniform_bilinear::<T, L>(blend, s, t.texels(), &plan.first, second, uv, out);
+    }
+    let _ = (blend, s, t, plan, weights, uv, out);
+    0
+}
+
+/// The uniform batch's samples that the hardware loop takes, filtered;
+/// returns the rest of `uv` and `out` for the safe path.
 #[inline]
 fn hardware_prefix<'u, 'o, T: Texel, L: Layout>(
     blend: Blend,
@@ -546,14 +680,8 @@ fn hardware_prefix<'u, 'o, T: Texel, L: Layout>(
     uv: &'u [[f32; 2]],
     out: &'o mut [[f32; 4]],
 ) -> (&'u [[f32; 2]], &'o mut [[f32; 4]]) {
-    #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
-    if plan.border.is_none() && !plan.all_nearest {
-        let second = plan.second.as_ref().map(|(levels, weights)| (levels, weights.to_array()[0]));
-        let done = hw_gather::uniform_bilinear::<T, L>(blend, s, t.texels(), &plan.first, second, uv, out);
-        return (uv.get(done..).unwrap_or(&[]), out.get_mut(done..).unwrap_or(&mut []));
-    }
-    let _ = (blend, s, t, plan);
-    (uv, out)
+    let done = hardware(blend, s, t, plan, None, uv, out);
+    (uv.get(done..).unwrap_or(&[]), out.get_mut(done..).unwrap_or(&mut []))
 }
 
 /// Samples from a run this long with one LOD take the uniform loop.

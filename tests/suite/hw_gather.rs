@@ -73,7 +73,22 @@ fn entry_points_agree<T: TestTexel, L: Layout>(
     // queries' own LODs.
     let runs: Vec<f32> = lods.iter().enumerate().map(|(k, &l)| if k / 20 % 2 == 0 { lod } else { l }).collect();
     both_paths(n, &name("sample_lod_batch, runs"), |out| s.sample_lod_batch(&t, &uv, &runs, out))?;
+    // LODs that change at every sample but stay on one level pair for
+    // stretches (a perspective row): the loop with a weight a lane. Whole
+    // levels among them blend with weight 0.
+    let base = lod.clamp(-2.0, 12.0).floor();
+    let one_level: Vec<f32> = (0..n)
+        .map(|k| if k % 5 == 0 { base + (k / 24) as f32 } else { base + (k / 24) as f32 + (k % 24) as f32 / 25.0 })
+        .collect();
+    both_paths(n, &name("sample_lod_batch, one level pair"), |out| s.sample_lod_batch(&t, &uv, &one_level, out))?;
     both_paths(n, &name("sample_grad_batch"), |out| s.sample_grad_batch(&t, &uv, &ddx, &ddy, out))?;
+    // Derivatives that grow smoothly along the batch (a ground plane's row).
+    let scale = 1.0 / (w.max(h) as f32);
+    let smooth_dx: Vec<[f32; 2]> = (0..n).map(|k| [scale * (1.0 + k as f32 * 0.05), 0.0]).collect();
+    let smooth_dy: Vec<[f32; 2]> = (0..n).map(|k| [0.0, scale * (1.0 + k as f32 * 0.05)]).collect();
+    both_paths(n, &name("sample_grad_batch, smooth derivatives"), |out| {
+        s.sample_grad_batch(&t, &uv, &smooth_dx, &smooth_dy, out)
+    })?;
     // One derivative pair for every sample: one-tap stretches.
     let (dx, dy) = (vec![ddx[0]; n], vec![ddy[0]; n]);
     both_paths(n, &name("sample_grad_batch, shared derivatives"), |out| s.sample_grad_batch(&t, &uv, &dx, &dy, out))?;
@@ -155,6 +170,17 @@ fn hw_gather_equals_the_safe_path_on_large_textures() {
                     .unwrap();
                     both_paths(uv.len(), &format!("tiled {what}"), |out| s.sample_batch_at_lod(&tiled, &uv, lod, out))
                         .unwrap();
+                    // A LOD a sample, on one level pair for stretches of 40.
+                    let lods: Vec<f32> =
+                        (0..uv.len()).map(|k| lod + (k / 40 % 3) as f32 + (k % 40) as f32 / 41.0).collect();
+                    both_paths(uv.len(), &format!("linear {what}, LOD a sample"), |out| {
+                        s.sample_lod_batch(&linear, &uv, &lods, out)
+                    })
+                    .unwrap();
+                    both_paths(uv.len(), &format!("tiled {what}, LOD a sample"), |out| {
+                        s.sample_lod_batch(&tiled, &uv, &lods, out)
+                    })
+                    .unwrap();
                 }
             }
         }
