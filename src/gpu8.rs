@@ -21,7 +21,9 @@
 //!
 //! The functions here are the mode's definition and its one-sample path;
 //! the kernels' batches (`kernel::gpu8_lanes`) compute the coordinates and
-//! taps four at a time and call the same blends, bit for bit the same.
+//! taps four at a time and call the same blends, and the AVX2 loop
+//! (`kernel::hw_gather`) does the same integer steps eight samples at a
+//! time in 16-bit lanes: both bit for bit the same.
 //!
 //! Coordinates, wraps, LODs and plans are the reference's, so only the
 //! weights and the rounding differ. Rounding the bilinear weights moves each

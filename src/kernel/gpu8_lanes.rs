@@ -1,8 +1,9 @@
 //! GPU precision (spec section 7a) four samples at a time: the lane-wise
 //! index math of the `f32` kernels (`taps`: the same coordinates, wraps and
 //! layout offsets, bit for bit), then `crate::gpu8`'s integer rule per
-//! sample, RGBA in one register. The tests hold every batch to `gpu8`'s
-//! one-sample path bit for bit.
+//! sample, RGBA in one register. Bilinear and trilinear stretches on 8-bit
+//! RGBA go to `hw_gather` first where the CPU has AVX2 (`hardware_prefix`).
+//! The tests hold every batch to `gpu8`'s one-sample path bit for bit.
 
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;

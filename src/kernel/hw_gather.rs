@@ -1,8 +1,12 @@
 //! The texel fetch at hardware speed: bilinear (and trilinear at one level
-//! choice) on 8-bit RGBA textures, eight samples at a time with AVX2
-//! gathers, for the batch loop whose samples share one level choice
+//! pair) on 8-bit RGBA textures, eight samples at a time with AVX2
+//! gathers, for the batch loops whose eight samples read one level pair
 //! ([`super::uniform_choice_batch`]: one LOD for the batch, runs of one LOD,
-//! quads, one-tap derivative stretches).
+//! quads, one-tap derivative stretches; and stretches of a LOD a sample,
+//! where the level weight is a lane). Both precisions: `f32` blends in
+//! float lanes, [`crate::gpu8`]'s integer rule in 16-bit lanes (the same
+//! footprints and fetch). Each pair of wrap modes is its own loop, and
+//! power-of-two sizes wrap by a mask instead of a remainder.
 //!
 //! The only module of the crate with `unsafe`, for the two things safe
 //! Rust cannot do: issue a hardware gather (it takes a raw pointer) and call

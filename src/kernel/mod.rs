@@ -36,10 +36,12 @@
 //!
 //! Texel fetch here is one scalar load per texel (`wide` has no gather).
 //! The one exception is `hw_gather`: on x86-64 with AVX2 (detected at run
-//! time with `std`, or enabled at compile time), the uniform loop's
-//! bilinear and trilinear samples on `Rgba8` / `Bgra8` run eight at a time,
-//! index math in 256-bit lanes and taps read with hardware gathers (the
-//! crate's one `unsafe` module); it equals this path bit for bit. Blends use
+//! time with `std`, or enabled at compile time), bilinear and trilinear
+//! samples on `Rgba8` / `Bgra8` run eight at a time wherever eight in a row
+//! read one level pair (the uniform loop, and stretches of per-sample LODs
+//! found by `RunFilter::stretch`), in both precisions, index math in
+//! 256-bit lanes and taps read with hardware gathers (the crate's one
+//! `unsafe` module); it equals this path bit for bit. Blends use
 //! `mul_add`, which fuses under `+fma`; the property tests hold every path to
 //! the reference within 1e-5 (spec section 8, item 8).
 
