@@ -192,14 +192,19 @@ impl LevelChoice {
                 // as floor(lambda) + (fraction > 0.5) so that no addition rounds
                 // (lambda + 0.5 rounds to the tie a lambda one step above it);
                 // 0 < lambda <= MAX_LOD keeps the cast exact.
-                let whole = libm::floorf(lambda);
-                let level = whole as usize + usize::from(lambda - whole > 0.5);
+                // The cast truncates: floor for lambda > 0 (a batch with a LOD a
+                // sample makes this choice per sample; libm's floorf is a call
+                // without SSE4.1). Above the integer range it saturates, and
+                // the level is `last` either way.
+                let whole = lambda as usize;
+                let level = whole.saturating_add(usize::from(lambda - whole as f32 > 0.5));
                 one(filter, level.min(last))
             }
             MipMode::Linear => {
                 let d = lambda.min(last as f32);
-                let base = libm::floorf(d);
-                let level = base as usize; // 0 <= base <= last
+                // 0 < d <= last: the truncating cast is floor, and exact back.
+                let level = d as usize;
+                let base = level as f32;
                 if level >= last { one(filter, last) } else { LevelChoice { filter, level, next_weight: d - base } }
             }
         }

@@ -470,7 +470,7 @@ trait RunFilter {
         &mut self,
         _uv: &[[f32; 2]],
         _lods: &[f32],
-        _choice: &dyn Fn(f32) -> LevelChoice,
+        _choice: &impl Fn(f32) -> LevelChoice,
         _out: &mut [[f32; 4]],
     ) -> usize {
         0
@@ -498,7 +498,7 @@ impl<T: Texel, L: Layout> RunFilter for F32Runs<'_, '_, '_, T, L> {
         &mut self,
         uv: &[[f32; 2]],
         lods: &[f32],
-        choice: &dyn Fn(f32) -> LevelChoice,
+        choice: &impl Fn(f32) -> LevelChoice,
         out: &mut [[f32; 4]],
     ) -> usize {
         one_level_stretch(self.s, self.t, uv, lods, choice, out)
@@ -507,7 +507,7 @@ impl<T: Texel, L: Layout> RunFilter for F32Runs<'_, '_, '_, T, L> {
 
 /// The most samples [`one_level_stretch`] takes at once (their weights on
 /// the stack).
-const STRETCH: usize = 64;
+const STRETCH: usize = 256;
 
 /// The whole chunks of 8 samples from the start of `uv` (at most
 /// [`STRETCH`]) whose LODs all read one level with the linear filter, and
@@ -522,7 +522,7 @@ fn one_level_stretch<T: Texel, L: Layout>(
     t: &Texture<'_, T, L>,
     uv: &[[f32; 2]],
     lods: &[f32],
-    choice: &dyn Fn(f32) -> LevelChoice,
+    choice: &impl Fn(f32) -> LevelChoice,
     out: &mut [[f32; 4]],
 ) -> usize {
     let n = uv.len().min(lods.len()).min(out.len()).min(STRETCH) / 8 * 8;
