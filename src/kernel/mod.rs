@@ -627,6 +627,8 @@ pub(crate) enum Blend {
 /// The weights towards the second level of a batch on one level pair: one
 /// for the batch, or one a sample (lanes whose weight is 0 read the first
 /// level alone, exactly: `w (b - a) + a` is `a` there).
+// Read by `hw_gather` alone: dead in builds without it.
+#[cfg_attr(not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))), allow(dead_code))]
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Weights<'w> {
     Uniform(f32),
@@ -641,7 +643,7 @@ fn hardware_applies<T: Texel>(s: &Sampler) -> bool {
     return hw_gather::applies::<T>(s);
     #[cfg(not(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2"))))]
     {
-        let _ = s;
+        let _ = (s, core::marker::PhantomData::<T>);
         false
     }
 }
