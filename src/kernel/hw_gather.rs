@@ -58,23 +58,35 @@ fn channels_of<T: Texel>() -> Option<Channels> {
     }
 }
 
-/// One level as every lane reads it: the splatted constants of the safe
-/// path's `LevelLanes` (the same values, not recomputed) and the storage
-/// from the level's first texel on.
+/// One level of a batch as the safe path's `LevelLanes` holds it (lane
+/// 0's values, not recomputed), and the storage from the level's first
+/// texel on: scalars, so that a batch's set-up copies a few words (the
+/// AVX2 loop splats them once, [`Level8::splat`]; a rasteriser's spans of
+/// 16 samples paid a fifth of their time for set-up while these were
+/// vectors built and copied outside it).
 #[derive(Clone, Copy)]
-struct Level8<'a> {
+struct Level<'a> {
     /// The level's texels on (byte-aligned: a texture may start anywhere).
     words: &'a [[u8; 4]],
-    /// The words' count as a lane, for the bounds mask (at most 2^31).
-    len: __m256i,
-    columns: Axis8,
-    rows: Axis8,
-    pitch: __m256i,
+    /// `words.len()`, at most `i32::MAX` (gathers take signed indices).
+    len: i32,
+    columns: Axis,
+    rows: Axis,
+    pitch: i32,
     /// Log2 of the tile edge; 0 for row-major levels.
     tile_log2: i32,
     /// Whether taps are read with hardware gathers (levels up to
     /// [`GATHER_TEXELS`]) or eight scalar loads (larger ones).
     gathers: bool,
+}
+
+/// `lanes::Axis4`'s values (lane 0).
+#[derive(Clone, Copy)]
+struct Axis {
+    size: i32,
+    size_f: f32,
+    last_f: f32,
+    inv_size: f32,
 }
 
 /// The largest level (in texels) read with gathers. Measured on Zen 3
@@ -85,7 +97,20 @@ struct Level8<'a> {
 /// 512x512 level the two were even, so it takes the scalar loads.
 const GATHER_TEXELS: u32 = 1 << 17;
 
-/// `lanes::Axis4`'s values for eight lanes.
+/// A [`Level`] in every lane, as the AVX2 loop reads it.
+#[derive(Clone, Copy)]
+struct Level8<'a> {
+    words: &'a [[u8; 4]],
+    /// The words' count, for the bounds mask.
+    len: __m256i,
+    columns: Axis8,
+    rows: Axis8,
+    pitch: __m256i,
+    tile_log2: i32,
+    gathers: bool,
+}
+
+/// An [`Axis`] in every lane.
 #[derive(Clone, Copy)]
 struct Axis8 {
     size: __m256i,
@@ -98,46 +123,55 @@ struct Axis8 {
     power_of_two: bool,
 }
 
+impl<'a> Level8<'a> {
+    /// `level`'s values splatted, once a batch (called from the loops).
+    #[target_feature(enable = "avx2")]
+    fn splat(level: &Level<'a>) -> Self {
+        let axis = |a: &Axis| Axis8 {
+            size: _mm256_set1_epi32(a.size),
+            size_f: _mm256_set1_ps(a.size_f),
+            last_f: _mm256_set1_ps(a.last_f),
+            inv_size: _mm256_set1_ps(a.inv_size),
+            power_of_two: a.size > 0 && a.size & (a.size - 1) == 0,
+        };
+        Level8 {
+            words: level.words,
+            len: _mm256_set1_epi32(level.len),
+            columns: axis(&level.columns),
+            rows: axis(&level.rows),
+            pitch: _mm256_set1_epi32(level.pitch),
+            tile_log2: level.tile_log2,
+            gathers: level.gathers,
+        }
+    }
+}
+
 /// The level `levels` reads (every lane reads the one of lane 0) within
 /// `texels`, or `None` where this path does not apply.
-fn level8<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<Level8<'a>> {
+fn level_of<'a, L: Layout>(texels: &'a [[u8; 4]], levels: &LevelLanes) -> Option<Level<'a>> {
     let words = texels.get(levels.offset[0]..)?;
     // Gathers take signed 32-bit indices; a level past 2^31 texels (8 GiB)
     // stays on the safe path.
     let len = i32::try_from(words.len()).ok().filter(|&n| n > 0)?;
-    let axis = |a: &super::lanes::Axis4| {
-        let lane0 = |x: wide::f32x4| x.to_array()[0];
-        let size = a.size.to_array()[0];
-        Axis8 {
-            size: splat_i(size),
-            power_of_two: size > 0 && size & (size - 1) == 0,
-            size_f: splat_f(lane0(a.size_f)),
-            last_f: splat_f(lane0(a.last_f)),
-            inv_size: splat_f(lane0(a.inv_size)),
-        }
+    let lane0 = |x: wide::f32x4| x.to_array()[0];
+    let axis = |a: &super::lanes::Axis4| Axis {
+        size: a.size.to_array()[0],
+        size_f: lane0(a.size_f),
+        last_f: lane0(a.last_f),
+        inv_size: lane0(a.inv_size),
     };
+    let (columns, rows) = (axis(&levels.columns), axis(&levels.rows));
     let row_major = levels.row_major.to_array()[0] != 0;
-    Some(Level8 {
+    Some(Level {
         words,
-        len: splat_i(len),
-        columns: axis(&levels.columns),
-        rows: axis(&levels.rows),
-        pitch: splat_i(levels.pitch.to_array()[0]),
+        len,
+        columns,
+        rows,
+        pitch: levels.pitch.to_array()[0],
         tile_log2: if row_major { 0 } else { L::TILE_LOG2 as i32 },
-        gathers: u64::from(levels.columns.size.to_array()[0].unsigned_abs())
-            * u64::from(levels.rows.size.to_array()[0].unsigned_abs())
+        gathers: u64::from(columns.size.unsigned_abs()) * u64::from(rows.size.unsigned_abs())
             <= u64::from(GATHER_TEXELS),
     })
-}
-
-/// `x` in every lane (a value move: no instruction set needed).
-fn splat_i(x: i32) -> __m256i {
-    bytemuck::cast([x; 8])
-}
-
-/// `x` in every lane.
-fn splat_f(x: f32) -> __m256 {
-    bytemuck::cast([x; 8])
 }
 
 /// Whether the AVX2 path runs: at compile time when the build enables AVX2;
@@ -219,13 +253,13 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     let Ok(words) = bytemuck::try_cast_slice::<T, [u8; 4]>(texels) else {
         return 0;
     };
-    let Some(first) = level8::<L>(words, first) else {
+    let Some(first) = level_of::<L>(words, first) else {
         return 0;
     };
     let second = match second {
         // GPU precision blends levels with one weight for the batch here.
         Some((_, Weights::PerSample(_))) if blend == Blend::Gpu8 => return 0,
-        Some((levels, weights)) => match level8::<L>(words, levels) {
+        Some((levels, weights)) => match level_of::<L>(words, levels) {
             Some(level) => Some((level, weights)),
             None => return 0,
         },
@@ -252,8 +286,8 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
 
 /// One uniform batch's fixed state.
 struct Job<'a> {
-    first: Level8<'a>,
-    second: Option<(Level8<'a>, Weights<'a>)>,
+    first: Level<'a>,
+    second: Option<(Level<'a>, Weights<'a>)>,
     wrap: (Wrap, Wrap),
     offset: [i32; 2],
     channels: Channels,
@@ -306,10 +340,12 @@ impl Job<'_> {
     fn run<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {
         let (pairs, _) = uv.as_chunks::<8>();
         let (results, _) = out.as_chunks_mut::<8>();
+        let first = Level8::splat(&self.first);
+        let second = self.second.as_ref().map(|(level, weights)| (Level8::splat(level), weights));
         for (chunk, (pairs, results)) in pairs.iter().zip(results).enumerate() {
             let (u, v) = coordinates(pairs);
-            let mut raw = self.level::<WU, WV>(&self.first, u, v);
-            if let Some((next, weights)) = &self.second {
+            let mut raw = self.level::<WU, WV>(&first, u, v);
+            if let Some((next, weights)) = &second {
                 let weight = match weights {
                     Weights::Uniform(w) => _mm256_set1_ps(*w),
                     Weights::PerSample(all) => lanes_in_order(all, chunk),
@@ -336,12 +372,14 @@ impl Job<'_> {
             Some((_, Weights::Uniform(w))) => Some(_mm256_set1_epi32(gpu8::lod_weight(w) as i32)),
             _ => None,
         };
+        let first = Level8::splat(&self.first);
+        let second = self.second.as_ref().map(|(level, _)| Level8::splat(level));
         for (pairs, results) in pairs.iter().zip(results) {
             let (u, v) = coordinates(pairs);
             // SAFETY (both calls): this function enables AVX2, and is only
             // called on a CPU with it (its `target_feature` contract).
-            let mut values = unsafe { self.gpu8_level::<WU, WV>(&self.first, u, v) };
-            if let (Some((next, _)), Some(f)) = (&self.second, lod_weight) {
+            let mut values = unsafe { self.gpu8_level::<WU, WV>(&first, u, v) };
+            if let (Some(next), Some(f)) = (&second, lod_weight) {
                 let second = unsafe { self.gpu8_level::<WU, WV>(next, u, v) };
                 for k in 0..4 {
                     values[k] = blend_levels(values[k], second[k], f);
