@@ -241,10 +241,14 @@ pub(crate) fn uniform_bilinear<T: Texel, L: Layout>(
     out: &mut [[f32; 4]],
 ) -> usize {
     // The format first: a constant per instantiation, so the other
-    // formats' batches pay nothing here.
+    // formats' batches pay nothing here; then a whole chunk, so that a
+    // quad (four samples) pays no set-up for nothing.
     let Some(channels) = channels_of::<T>() else {
         return 0;
     };
+    if uv.len().min(out.len()) < 8 {
+        return 0;
+    }
     if !applies::<T>(s) {
         return 0;
     }
