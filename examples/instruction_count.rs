@@ -14,6 +14,8 @@
 //! 0 of a 128x128x64 volume on a slanted slice. Running it for two
 //! N and dividing the difference by the difference of N gives instructions per
 //! sample without the set-up (`scripts/instruction-counts` does exactly that).
+//! `SPAN=N` in the environment calls the 2D batches on spans of N samples
+//! instead of rows of 1024 (a rasteriser's short spans: the fixed cost of a call).
 
 use mipfilter::{BuildOptions, CubeTexture, Rgba8, Sampler, Texture, TextureArray, Tiled, Volume, Wrap};
 
@@ -179,8 +181,11 @@ fn main() {
         println!("{filter} {n} samples, checksum {checksum}");
         return;
     }
-    for start in (0..n).step_by(1024) {
-        let r = start..(start + 1024).min(n);
+    // SPAN=N in the environment: batches of N samples (a rasteriser's
+    // spans) instead of rows of 1024, for the 2D paths below.
+    let span = std::env::var("SPAN").ok().and_then(|s| s.parse().ok()).filter(|&s: &usize| s > 0).unwrap_or(1024);
+    for start in (0..n).step_by(span) {
+        let r = start..(start + span).min(n);
         if filter == "bilinear-single" {
             for k in r.clone() {
                 out[k] = sampler.sample(&texture, u[k], v[k]);
