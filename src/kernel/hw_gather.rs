@@ -62,7 +62,7 @@ fn channels_of<T: Texel>() -> Option<Channels> {
 /// 0's values, not recomputed), and the storage from the level's first
 /// texel on: scalars, so that a batch's set-up copies a few words (the
 /// AVX2 loop splats them once, [`Level8::splat`]; a rasteriser's spans of
-/// 16 samples paid a fifth of their time for set-up while these were
+/// 16 samples paid a quarter of their time for set-up while these were
 /// vectors built and copied outside it).
 #[derive(Clone, Copy)]
 struct Level<'a> {
