@@ -938,9 +938,10 @@ mod tests {
     use alloc::vec::Vec;
 
     /// Both paths on one small texture, every wrap mode without a border,
-    /// bilinear and trilinear, `f32` and GPU precision: bit for bit. Small enough for Miri
-    /// (`cargo +nightly miri test --lib hw_gather` with `-C target-feature=+avx2`),
-    /// which checks the gathers' reads against the borrowed slice.
+    /// bilinear and trilinear, `f32` and GPU precision: bit for bit. Under
+    /// Miri (`cargo +nightly miri test --lib hw_gather` with `-C
+    /// target-feature=+avx2`), which checks the gathers' reads against the
+    /// borrowed slice, a subset of the samplers.
     fn paths_agree<L: Layout>(w: u32, h: u32) {
         let base: Vec<Rgba8> =
             (0..w * h).map(|k| Rgba8([k as u8, (k * 7) as u8, (k * 13) as u8, 255 - k as u8])).collect();
@@ -961,13 +962,17 @@ mod tests {
         let modes = [Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::MirrorClampToEdge];
         for (wrap_u, wrap_v) in modes.iter().flat_map(|&u| modes.iter().map(move |&v| (u, v))) {
             let gpu8 = |s: Sampler| s.with_precision(crate::Precision::Gpu8);
-            for (s, lod) in [
+            let samplers = [
                 (Sampler::BILINEAR, 0.0),
+                (gpu8(Sampler::TRILINEAR), 1.3),
                 (Sampler::TRILINEAR, 1.3),
                 (gpu8(Sampler::BILINEAR), 0.0),
-                (gpu8(Sampler::TRILINEAR), 1.3),
                 (gpu8(Sampler::TRILINEAR), 0.998),
-            ] {
+            ];
+            // Under Miri (about 10^4 times slower) the first two: both
+            // loops, one and two levels, every read the others make.
+            let samplers = if cfg!(miri) { &samplers[..2] } else { &samplers[..] };
+            for &(s, lod) in samplers {
                 let s = s.with_wrap(wrap_u, wrap_v).with_offset([1, -2]);
                 let (mut fast, mut safe) = (vec![[0.0; 4]; uv.len()], vec![[1.0; 4]; uv.len()]);
                 s.sample_batch_at_lod(t, &uv, lod, &mut fast).unwrap();
