@@ -581,7 +581,11 @@ fn sample_with<T: UnitTexel, L: Layout>(
             x.clamp(-16_777_216.0, 16_777_216.0)
         };
         let (x, y) = (position(q.u, level0.width), position(q.v, level0.height));
-        let near = |c: f64| (c - c.round()).abs() < 1e-3;
+        // Within rounding: the sampler's f32 `u w - 0.5` is off the exact
+        // value by up to about 2^-23 |c| (two roundings), which at a
+        // million texels is 1/16 texel (found by the fuzzer at y = -2^20 -
+        // 1/16, where f32 rounds to -2^20 and the floor moves a row).
+        let near = |c: f64| (c - c.round()).abs() < 1e-3f64.max(c.abs() / 4_194_304.0);
         // Past 2^22 texels the sampler's f32 texel space (u w - 0.5) no
         // longer holds the half texel, so its footprint is not this exact
         // one (such queries are still held to the reference above).
