@@ -52,12 +52,8 @@ fn main() {
             for (name, f) in &workloads {
                 let (mut ratios, mut hw, mut safe) = (vec![], vec![], vec![]);
                 for _ in 0..21 {
-                    let start = Instant::now();
-                    rows(&mut out, f);
-                    let h = start.elapsed().as_secs_f64();
-                    let start = Instant::now();
-                    __testing::with_safe_path(|| rows(&mut out, f));
-                    let s = start.elapsed().as_secs_f64();
+                    let h = seconds(|| rows(&mut out, f));
+                    let s = seconds(|| __testing::with_safe_path(|| rows(&mut out, f)));
                     ratios.push(s / h);
                     hw.push(h);
                     safe.push(s);
@@ -95,23 +91,16 @@ fn main() {
             for (name, f32_work, gpu8_work) in &pairs {
                 let (mut over_f32, mut over_safe, mut times) = (vec![], vec![], vec![]);
                 for _ in 0..21 {
-                    let start = Instant::now();
-                    rows(&mut out, f32_work);
-                    let f = start.elapsed().as_secs_f64();
-                    let start = Instant::now();
-                    rows(&mut out, gpu8_work);
-                    let g = start.elapsed().as_secs_f64();
-                    let start = Instant::now();
-                    __testing::with_safe_path(|| rows(&mut out, gpu8_work));
-                    let gs = start.elapsed().as_secs_f64();
+                    let f = seconds(|| rows(&mut out, f32_work));
+                    let g = seconds(|| rows(&mut out, gpu8_work));
+                    let gs = seconds(|| __testing::with_safe_path(|| rows(&mut out, gpu8_work)));
                     over_f32.push(f / g);
                     over_safe.push(gs / g);
-                    times.push((g, f, gs));
+                    times.push(g);
                 }
-                for v in [&mut over_f32, &mut over_safe] {
+                for v in [&mut over_f32, &mut over_safe, &mut times] {
                     v.sort_by(f64::total_cmp);
                 }
-                times.sort_by(|a, b| a.0.total_cmp(&b.0));
                 println!(
                     "{size}x{size} {}, {name}, Gpu8: f32 / Gpu8 {:.2}x (quartiles {:.2}-{:.2}), Gpu8 safe / hardware {:.2}x; Gpu8 {:.2} ms",
                     pattern.name,
@@ -119,10 +108,17 @@ fn main() {
                     over_f32[5],
                     over_f32[15],
                     over_safe[10],
-                    times[10].0 * 1e3
+                    times[10] * 1e3
                 );
                 std::hint::black_box(&out);
             }
         }
     }
+}
+
+/// The wall time of `f`, in seconds.
+fn seconds(f: impl FnOnce()) -> f64 {
+    let start = Instant::now();
+    f();
+    start.elapsed().as_secs_f64()
 }

@@ -543,8 +543,10 @@ fn one_level_stretch<T: Texel, L: Layout>(
         *weight = c.next_weight;
         same += 1;
     }
+    // Under one chunk: nothing for the hardware loop, so no plan either
+    // (a miss comes back every 16 samples on mixed stretches).
     let n = same / 8 * 8;
-    let Some(weights) = weights.get(..n) else {
+    let Some(weights) = weights.get(..n).filter(|w| !w.is_empty()) else {
         return 0;
     };
     // A level pair when any sample blends (its weight above 0 means the
