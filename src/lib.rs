@@ -114,55 +114,42 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
-pub mod area;
-mod array;
-mod average;
-mod box_filter;
-mod build;
-mod cube;
+// The stages, top to bottom: each module reads only the stages below it
+// (README, "How the code is laid out").
 mod error;
-mod formats;
-mod gpu8;
-mod half;
-#[cfg(feature = "image")]
-mod image_interop;
-mod kernel;
-mod layout;
-pub mod lod;
-mod lod_math;
-#[cfg(feature = "alloc")]
-mod owned;
-pub mod reference;
-mod sample;
-mod sample_array;
-mod sample_cube;
-mod sample_volume;
-mod sampler;
-pub mod srgb;
-mod texel;
-mod texture;
-mod volume;
-pub mod wrap;
+mod format; // texel formats: decode, encode, how each averages
+mod kernel; // the fast paths
+mod mipgen; // mip generation's arithmetic
+pub mod reference; // the executable spec
+mod sample; // the public operations, as methods of `Sampler`
+mod sampler; // settings, wrap modes, level of detail, cube-map rules
+mod storage; // layouts, the texture kinds, owned forms, the chain walk
 
-pub use array::{MAX_LAYERS, TextureArray, layer_index};
-pub use average::AlphaMode;
-pub use build::BuildOptions;
-pub use cube::{CubeCoords, CubeFace, CubeTexture, cube_coords, cube_derivative, cube_texel_across_edge};
 pub use error::Error;
-pub use formats::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
-pub use half::Rgba16F;
-#[cfg(feature = "image")]
-pub use image_interop::ImageTexture;
-pub use layout::{Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size};
-#[cfg(feature = "alloc")]
-pub use owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray};
+pub use format::half::Rgba16F;
+pub use format::packed::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
+pub use format::srgb;
+pub use format::texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
+pub use mipgen::area;
+pub use mipgen::average::AlphaMode;
+pub use sampler::cube::CubeCoords;
+pub use sampler::cube::{cube_coords, cube_derivative, cube_texel_across_edge};
 pub use sampler::{
     Anisotropy, CompareOp, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
 };
-pub use texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
-pub use texture::{AsTexture, Chain, Texture};
-pub use volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
-pub use wrap::Wrap;
+pub use sampler::{lod, wrap, wrap::Wrap};
+pub use storage::array::{MAX_LAYERS, TextureArray, layer_index};
+pub use storage::build::BuildOptions;
+pub use storage::cube::{CubeFace, CubeTexture};
+#[cfg(feature = "image")]
+pub use storage::image_interop::ImageTexture;
+pub use storage::layout::{
+    Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size,
+};
+#[cfg(feature = "alloc")]
+pub use storage::owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray};
+pub use storage::texture::{AsTexture, Chain, Texture};
+pub use storage::volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
 
 /// Not part of the API: switches for the test suite, which holds the
 /// hardware texel fetch (AVX2, `kernel::hw_gather`) to the safe path bit

@@ -8,12 +8,12 @@ use super::LanePlan;
 use super::lanes::{LevelLanes, deinterleave};
 use super::taps::{OneLevel, Source, border_of, footprint4, nearest_tap4, texel_offsets4};
 use super::{lanes_of, pairs4, store4};
-use crate::layout::Layout;
-use crate::lod::LevelChoice;
+use crate::format::texel::Texel;
 use crate::reference::compare_reference;
+use crate::sampler::lod::LevelChoice;
 use crate::sampler::{CompareOp, Sampler};
-use crate::texel::Texel;
-use crate::texture::Texture;
+use crate::storage::layout::Layout;
+use crate::storage::texture::Texture;
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 

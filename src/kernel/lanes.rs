@@ -1,11 +1,11 @@
 //! Lane-wise building blocks of the SIMD data path: floor, texel space, wrap
 //! modes and per-lane level parameters. Each one computes, per lane, exactly
-//! what its scalar counterpart in `wrap.rs` / `reference` computes (the same
+//! what its scalar counterpart in `sampler/wrap.rs` / `reference` computes (the same
 //! IEEE operations in the same order), so coordinates and tap indices are
 //! bit-identical to the reference; only blending may round differently.
 
-use crate::layout::{Geometry, Level};
-use crate::wrap::{COORD_LIMIT, Wrap};
+use crate::sampler::wrap::{COORD_LIMIT, Wrap};
+use crate::storage::layout::{Geometry, Level};
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 

@@ -1,7 +1,7 @@
 //! The fast paths behind [`Sampler`]'s entry points, built on `wide`.
 //!
 //! Every decision (the LOD, the level choice, the anisotropic plan) is the
-//! reference's: one sample uses the scalar functions of `lod.rs`; a batch
+//! reference's: one sample uses the scalar functions of `sampler/lod.rs`; a batch
 //! with derivatives computes four LODs or plans at once (`plan`), with the
 //! lane instance of the same LOD math (`lod_math`). The data path is
 //! vectorised:
@@ -31,7 +31,7 @@
 //!   steps; in a derivative batch, the taps of four samples are packed four
 //!   to a step whichever sample they belong to;
 //! * GPU precision (`gpu8_lanes`): the same lane-wise index math, then the
-//!   integer rule of `crate::gpu8` per sample, RGBA in one register;
+//!   integer rule of `crate::kernel::gpu8` per sample, RGBA in one register;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
 //! Texel fetch here is one scalar load per texel (`wide` has no gather).
@@ -46,6 +46,7 @@
 //! the reference within 1e-5 (spec section 8, item 8).
 
 mod direct;
+pub(crate) mod gpu8;
 mod gpu8_lanes;
 #[cfg(all(target_arch = "x86_64", any(feature = "std", target_feature = "avx2")))]
 pub(crate) mod hw_gather;
@@ -57,13 +58,12 @@ mod volume;
 
 pub(crate) use direct::{Gathered, compare_batch, fetch_batch, gather_batch};
 
-use crate::gpu8;
-use crate::layout::Layout;
-use crate::lod::{AnisotropicPlan, Footprint, LevelChoice, anisotropic_plan, isotropic_lambda, tap_fraction};
+use crate::format::texel::Texel;
 use crate::reference;
+use crate::sampler::lod::{AnisotropicPlan, Footprint, LevelChoice, anisotropic_plan, isotropic_lambda, tap_fraction};
 use crate::sampler::{Anisotropy, Filter, Sampler};
-use crate::texel::Texel;
-use crate::texture::Texture;
+use crate::storage::layout::Layout;
+use crate::storage::texture::Texture;
 use lanes::{LevelLanes, deinterleave};
 use plan::{Footprints4, anisotropic_plans, derivatives4, footprints4, isotropic_lambdas, plans_of_lanes};
 use single::filter_level1;
@@ -617,7 +617,7 @@ fn lod_runs<T: Texel, L: Layout>(
 }
 
 /// Which arithmetic a uniform batch blends its taps with: the `f32`
-/// kernels' (`taps::bilinear4`) or GPU precision's integers (`crate::gpu8`,
+/// kernels' (`taps::bilinear4`) or GPU precision's integers (`crate::kernel::gpu8`,
 /// spec section 7a); `hw_gather` runs either, on the same index math and
 /// fetch.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

@@ -1,11 +1,11 @@
 //! The LODs and anisotropic plans of four samples at once (spec sections 5
 //! and 7): `lod_math`'s arithmetic on four lanes, the same operations as
-//! the scalar instance `lod.rs` runs, so tap counts, LODs and axes are the
+//! the scalar instance `sampler/lod.rs` runs, so tap counts, LODs and axes are the
 //! reference's bit for bit.
 
-use crate::lod::{AnisotropicPlan, plan_of_lanes};
-use crate::lod_math::{self, Plan};
 use crate::sampler::Sampler;
+use crate::sampler::lod::{AnisotropicPlan, plan_of_lanes};
+use crate::sampler::lod_math::{self, Plan};
 use wide::f32x4;
 
 /// Four derivative vectors as lanes: `(du, dv)`.
@@ -110,7 +110,7 @@ pub(crate) fn plans_of_lanes(plans: &Plan<f32x4>, ddx: [[f32; 2]; 4], ddy: [[f32
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lod::anisotropic_plan;
+    use crate::sampler::lod::anisotropic_plan;
     use crate::sampler::{Anisotropy, MipMode};
 
     /// Every lane equals the scalar plan, over derivatives that are zero,

@@ -3,11 +3,11 @@
 
 use super::lanes::floor_to_int1;
 use super::taps::border_of;
-use crate::layout::{Layout, Linear};
+use crate::format::texel::Texel;
+use crate::sampler::wrap::texel_space;
 use crate::sampler::{Filter, Sampler};
-use crate::texel::Texel;
-use crate::texture::Texture;
-use crate::wrap::texel_space;
+use crate::storage::layout::{Layout, Linear};
+use crate::storage::texture::Texture;
 use wide::f32x4;
 
 /// The texel at layout offsets `column + row` of a level (`texels` starts

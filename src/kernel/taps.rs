@@ -7,11 +7,11 @@
 //! clamps the 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
 use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
-use crate::layout::sealed::LayoutLanes as _;
-use crate::layout::{Layout, Linear};
+use crate::format::texel::Texel;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::wrap::Wrap;
+use crate::sampler::wrap::Wrap;
+use crate::storage::layout::sealed::LayoutLanes as _;
+use crate::storage::layout::{Layout, Linear};
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 

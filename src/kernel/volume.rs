@@ -11,12 +11,12 @@ use super::taps::{
     Bounds, Footprint4, LaneLevels, OneLevel, Raw4, Source, blend_footprint4, border_of, finish4, footprint4, nearest4,
     raw_border,
 };
-use crate::layout::Layout;
-use crate::lod::LevelChoice;
+use crate::format::texel::Texel;
+use crate::sampler::lod::LevelChoice;
+use crate::sampler::wrap::Wrap;
 use crate::sampler::{Filter, Sampler};
-use crate::texel::Texel;
-use crate::volume::{Volume, VolumeLevel};
-use crate::wrap::Wrap;
+use crate::storage::layout::Layout;
+use crate::storage::volume::{Volume, VolumeLevel};
 use bytemuck::cast;
 use wide::{f32x4, i32x4};
 

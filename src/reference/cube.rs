@@ -3,10 +3,11 @@
 //! through [`CubeFaceSource`], whose texels cross the face's edges.
 
 use super::{Source, sample_grad, sample_lod, source};
-use crate::cube::{CubeFace, CubeTexture, cube_coords, cube_derivative, cube_texel_across_edge};
-use crate::layout::{Geometry, Layout, Level};
+use crate::format::texel::Texel;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
+use crate::sampler::cube::{cube_coords, cube_derivative, cube_texel_across_edge};
+use crate::storage::cube::{CubeFace, CubeTexture};
+use crate::storage::layout::{Geometry, Layout, Level};
 
 /// One face of a cube (cube 0 of a [`CubeTexture`]) as the reference's
 /// filters read it: texels inside the face are the face's; a texel outside

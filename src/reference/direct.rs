@@ -3,11 +3,11 @@
 //! bilinear footprint.
 
 use super::{Source, wrapped_texel};
-use crate::layout::Layout;
+use crate::format::texel::Texel;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::texture::Texture;
-use crate::wrap::texel_space;
+use crate::sampler::wrap::texel_space;
+use crate::storage::layout::Layout;
+use crate::storage::texture::Texture;
 
 /// Texel fetch (Vulkan `OpImageFetch`, GLSL `texelFetch`): texel `(x, y)`
 /// of `level`, moved by the sampler's constant offset, decoded; no filter,

@@ -4,9 +4,9 @@
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
 
 use super::{Source, bilinear, clamp_keeping_nan, height_of, lerp4, width_of, wrapped_texel};
-use crate::lod::LevelChoice;
 use crate::sampler::Sampler;
-use crate::wrap::texel_space;
+use crate::sampler::lod::LevelChoice;
+use crate::sampler::wrap::texel_space;
 
 /// Entries of the Gaussian weight table.
 const WEIGHT_TABLE_LEN: usize = 128;
@@ -18,11 +18,11 @@ const GAUSSIAN_ALPHA: f64 = 2.0;
 /// the ellipse, 0 at its edge.
 static WEIGHTS: [f32; WEIGHT_TABLE_LEN] = {
     let mut table = [0.0f32; WEIGHT_TABLE_LEN];
-    let edge = crate::srgb::exp(-GAUSSIAN_ALPHA);
+    let edge = crate::format::srgb::exp(-GAUSSIAN_ALPHA);
     let mut i = 0;
     while i < WEIGHT_TABLE_LEN {
         let r2 = i as f64 / (WEIGHT_TABLE_LEN - 1) as f64;
-        table[i] = (crate::srgb::exp(-GAUSSIAN_ALPHA * r2) - edge) as f32;
+        table[i] = (crate::format::srgb::exp(-GAUSSIAN_ALPHA * r2) - edge) as f32;
         i += 1;
     }
     table
@@ -97,7 +97,7 @@ pub fn ewa<S: Source + ?Sized>(
         // of the major axis, magnification for a point).
         let isotropic = sampler.with_max_anisotropy(1.0);
         let (w, h, count) = (width_of(texture), height_of(texture), texture.geometry().level_count());
-        let plan = crate::lod::anisotropic_plan(&isotropic, ddx, ddy, w, h, count);
+        let plan = crate::sampler::lod::anisotropic_plan(&isotropic, ddx, ddy, w, h, count);
         return super::sample_at_lambda(sampler, texture, u, v, plan.lambda);
     };
     let max_aniso = sampler.max_anisotropy();
@@ -106,7 +106,7 @@ pub fn ewa<S: Source + ?Sized>(
         minor = [minor[0] * scale, minor[1] * scale];
         minor_len *= scale;
     }
-    let lambda = sampler.clamp_lambda(crate::lod::log2(minor_len));
+    let lambda = sampler.clamp_lambda(crate::sampler::lod::log2(minor_len));
     if lambda <= 0.0 {
         // Magnification: the mag filter on level 0, as for every filter.
         return super::sample_at_lambda(sampler, texture, u, v, lambda);

@@ -41,14 +41,14 @@ fn height_of<S: Source + ?Sized>(texture: &S) -> u32 {
 }
 pub use ewa::ewa;
 
-use crate::build::BuildOptions;
 use crate::error::Error;
-use crate::layout::{Geometry, Layout, Level};
-use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
+use crate::format::texel::Texel;
+use crate::sampler::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
+use crate::sampler::wrap::texel_space;
 use crate::sampler::{Anisotropy, CompareOp, Filter, Sampler};
-use crate::texel::Texel;
-use crate::texture::Texture;
-use crate::wrap::texel_space;
+use crate::storage::build::BuildOptions;
+use crate::storage::layout::{Geometry, Layout, Level};
+use crate::storage::texture::Texture;
 
 /// Texel `(i, j)` of `level`, moved by the sampler's constant offset, after
 /// wrapping (spec section 2): the border colour where `ClampToBorder` sends
@@ -294,7 +294,7 @@ pub fn bilinear_texel_space<S: Source + ?Sized>(
     y: f32,
 ) -> [f32; 4] {
     let level = texture.geometry().level_clamped(level);
-    let limit = crate::wrap::COORD_LIMIT;
+    let limit = crate::sampler::wrap::COORD_LIMIT;
     let x = if x.is_nan() { 0.0 } else { x.max(-limit).min(limit) };
     let y = if y.is_nan() { 0.0 } else { y.max(-limit).min(limit) };
     let (x0, y0) = (libm::floorf(x), libm::floorf(y));
@@ -495,6 +495,6 @@ pub fn generate_levels<T: Texel, L: Layout>(
     if storage.len() < geometry.len() {
         return Err(Error::StorageTooShort { needed: geometry.len(), got: storage.len() });
     }
-    crate::build::generate_chain_scalar::<T, L>(storage, geometry.levels(), options);
+    crate::storage::build::generate_chain_scalar::<T, L>(storage, geometry.levels(), options);
     Ok(())
 }

@@ -3,13 +3,13 @@
 //! wrapped on its own, and the isotropic LOD of three-component derivatives.
 
 use super::lerp4;
-use crate::layout::Layout;
-use crate::lod::LevelChoice;
-use crate::lod_math::isotropic_lambda;
+use crate::format::texel::Texel;
+use crate::sampler::lod::LevelChoice;
+use crate::sampler::lod_math::isotropic_lambda;
+use crate::sampler::wrap::texel_space;
 use crate::sampler::{Filter, Sampler};
-use crate::texel::Texel;
-use crate::volume::Volume;
-use crate::wrap::texel_space;
+use crate::storage::layout::Layout;
+use crate::storage::volume::Volume;
 
 /// Texel `(i, j, k)` of `level`, moved by the sampler's offsets, each axis
 /// wrapped by its mode (`u`, `v`, then [`Sampler::wrap_w`]); the border

@@ -11,6 +11,7 @@
 mod common;
 
 mod bad_input;
+mod code_stages;
 mod custom_format;
 mod depth_compare;
 mod direct_reads;

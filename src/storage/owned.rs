@@ -3,13 +3,13 @@
 //! the same [`Sampler`](crate::Sampler) entry points as the borrowed
 //! [`Texture`] (both are [`AsTexture`]).
 
-use crate::array::{ArrayShape, TextureArray};
-use crate::build::{BuildOptions, build_chain, generate_chain};
-use crate::cube::{CubeFace, CubeTexture, cube_shape};
 use crate::error::Error;
-use crate::layout::{Geometry, Layout, Tiled};
-use crate::texel::Texel;
-use crate::texture::{AsTexture, Chain, Texture, check_base, sealed, summary};
+use crate::format::texel::Texel;
+use crate::storage::array::{ArrayShape, TextureArray};
+use crate::storage::build::{BuildOptions, build_chain, generate_chain};
+use crate::storage::cube::{CubeFace, CubeTexture, cube_shape};
+use crate::storage::layout::{Geometry, Layout, Tiled};
+use crate::storage::texture::{AsTexture, Chain, Texture, check_base, sealed, summary};
 use alloc::vec::Vec;
 
 /// A texture and all its mip levels in storage it owns.

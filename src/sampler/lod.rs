@@ -2,7 +2,7 @@
 //! with the guards that keep degenerate input defined. The arithmetic is
 //! `lod_math`'s, shared with the kernels' lanes.
 
-use crate::lod_math;
+use crate::sampler::lod_math;
 use crate::sampler::{Filter, MipMode, Sampler};
 
 /// The crate's own `log2` (spec section 5), used for every LOD: exponent bits

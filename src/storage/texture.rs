@@ -1,9 +1,9 @@
 //! `Texture`: a borrowed buffer holding a whole mip chain, plus its geometry.
 
-use crate::build::{BuildOptions, build_chain, generate_chain};
 use crate::error::Error;
-use crate::layout::{Geometry, Layout, Level, Tiled};
-use crate::texel::Texel;
+use crate::format::texel::Texel;
+use crate::storage::build::{BuildOptions, build_chain, generate_chain};
+use crate::storage::layout::{Geometry, Layout, Level, Tiled};
 use core::marker::PhantomData;
 
 /// A texture and all its mip levels, in one buffer the caller owns.
@@ -344,7 +344,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32) -> usize {
-        crate::layout::len_or_zero(crate::layout::chain_len(width, height, L::TILE_LOG2))
+        crate::storage::layout::len_or_zero(crate::storage::layout::chain_len(width, height, L::TILE_LOG2))
     }
 
     /// Geometry checked against a storage length.

@@ -6,15 +6,16 @@
 //! relatives). Batches send each run of consecutive samples on one face
 //! through the 2D batch kernels.
 
-use crate::cube::{CubeCoords, CubeTexture, cube_coords, cube_coords4, cube_derivative};
 use crate::error::Error;
-use crate::layout::{Geometry, Layout};
-use crate::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan};
+use crate::format::texel::Texel;
 use crate::reference;
-use crate::sample::check_batch;
+use crate::sample::texture::check_batch;
+use crate::sampler::cube::{CubeCoords, cube_coords, cube_coords4, cube_derivative};
+use crate::sampler::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan};
+use crate::sampler::wrap::Wrap;
 use crate::sampler::{Anisotropy, Filter, Precision, Sampler};
-use crate::texel::Texel;
-use crate::wrap::Wrap;
+use crate::storage::cube::CubeTexture;
+use crate::storage::layout::{Geometry, Layout};
 
 /// Samples a batch holds on its stack between kernel calls.
 const RUN: usize = 64;
@@ -378,7 +379,7 @@ impl FaceRun {
         if n == 0 {
             return Ok(());
         }
-        let face = cube.face_of_first(crate::cube::CubeFace::ALL[self.face]);
+        let face = cube.face_of_first(crate::storage::cube::CubeFace::ALL[self.face]);
         let (uv, result) = (&self.uv[..n], &mut self.result[..n]);
         match lods {
             CubeLods::Uniform(lod) => sampler.sample_batch_at_lod(&face, uv, lod, result)?,

@@ -1,10 +1,10 @@
 //! Level averaging: the exact area average of spec section 4 in each
 //! format's own precision (integers rounded once, ties to even, for 8-bit
 //! channels; a fixed order of `f32` operations otherwise), and the alpha
-//! modes. The formats in `texel.rs` call these from `Texel::area_average`;
+//! modes. The formats in `format/` call these from `Texel::area_average`;
 //! nothing here knows the `Texel` trait (data flows from here to there).
 
-use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
+use crate::mipgen::area::{AreaTaps, AxisWeights, div_round_ties_even};
 
 /// How colour and alpha are averaged when mip levels are generated.
 ///

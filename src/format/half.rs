@@ -3,9 +3,9 @@
 //! and the level average round once, to nearest with ties to even, through
 //! one rounding function on an exact ratio of integers.
 
-use crate::area::{AreaTaps, AxisWeights};
-use crate::average::AlphaMode;
-use crate::texel::Texel;
+use crate::format::texel::Texel;
+use crate::mipgen::area::{AreaTaps, AxisWeights};
+use crate::mipgen::average::AlphaMode;
 use bytemuck::{Pod, Zeroable};
 use wide::{f32x4, i32x4, i32x8, u16x8};
 

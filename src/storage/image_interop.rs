@@ -3,11 +3,11 @@
 //! `OwnedTexture<Rgba8>` (linear) or an `OwnedTexture<Rgba8Srgb>` (sRGB),
 //! as the caller names it; no conversion guesses.
 
-use crate::build::BuildOptions;
 use crate::error::Error;
-use crate::layout::Layout;
-use crate::owned::OwnedTexture;
-use crate::texel::{R8, Rgba8, Rgba8Srgb, Rgba32F};
+use crate::format::texel::{R8, Rgba8, Rgba8Srgb, Rgba32F};
+use crate::storage::build::BuildOptions;
+use crate::storage::layout::Layout;
+use crate::storage::owned::OwnedTexture;
 use image::{GrayImage, ImageBuffer, Rgba32FImage, RgbaImage};
 
 macro_rules! image_conversions {

@@ -3,13 +3,13 @@
 //! through the 2D batch on that layer (one-sample entry points need nothing
 //! of their own: [`TextureArray::layer_at`] hands any of them the layer).
 
-use crate::array::{TextureArray, layer_index};
 use crate::error::Error;
-use crate::layout::Layout;
-use crate::sample::check_batch;
+use crate::format::texel::Texel;
+use crate::sample::texture::check_batch;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::texture::Texture;
+use crate::storage::array::{TextureArray, layer_index};
+use crate::storage::layout::Layout;
+use crate::storage::texture::Texture;
 use core::ops::Range;
 
 /// `run(layer, samples)` for each maximal run of consecutive samples whose

@@ -4,13 +4,13 @@
 //! and isotropically (Vulkan has no anisotropy for them).
 
 use crate::error::Error;
+use crate::format::texel::Texel;
 use crate::kernel::sample_volume_batch;
-use crate::layout::Layout;
 use crate::reference::volume_lambda;
-use crate::sample::check_batch;
+use crate::sample::texture::check_batch;
 use crate::sampler::Sampler;
-use crate::texel::Texel;
-use crate::volume::Volume;
+use crate::storage::layout::Layout;
+use crate::storage::volume::Volume;
 
 impl Sampler {
     /// Filter a 3D texture at `uvw` (texel `(i, j, k)` centred at

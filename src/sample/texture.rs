@@ -1,12 +1,12 @@
-//! The public sampling entry points, as methods of [`Sampler`]: above the
-//! kernels and the reference they call (the settings live in `sampler.rs`,
-//! below both).
+//! The 2D entry points, as methods of [`Sampler`] (above the kernels and the
+//! reference they call; the settings live in `sampler/settings.rs`, below
+//! both), and the batch-argument checks every kind's entry points share.
 
 use crate::error::Error;
 use crate::kernel::{Gathered, Lods};
 use crate::reference;
 use crate::sampler::Sampler;
-use crate::texture::AsTexture;
+use crate::storage::texture::AsTexture;
 
 /// Batch lengths: every input as long as `uv`, the output at least as long.
 pub(crate) fn check_batch(expected: usize, others: &[usize], out: usize) -> Result<(), Error> {

@@ -1,11 +1,11 @@
 //! Mip generation: each level from the one above with the exact area filter
 //! (spec section 4), written straight into the layout.
 
-use crate::area::AreaTaps;
-use crate::area::AxisWeights;
-use crate::average::AlphaMode;
-use crate::layout::{Geometry, Layout, Level, tiled_level_len};
-use crate::texel::Texel;
+use crate::format::texel::Texel;
+use crate::mipgen::area::AreaTaps;
+use crate::mipgen::area::AxisWeights;
+use crate::mipgen::average::AlphaMode;
+use crate::storage::layout::{Geometry, Layout, Level, tiled_level_len};
 
 /// Options for generating mip levels.
 ///

@@ -1,16 +1,16 @@
 //! Texel formats: how a stored texel decodes to linear RGBA `f32` and
-//! encodes back; the averaging of mip levels is in `average.rs`.
+//! encodes back; the averaging of mip levels is in `mipgen/average.rs`.
 //!
 //! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
 //! `[r, 0, 0, 1]`.
 
-use crate::area::{AreaTaps, AxisWeights, div_round_ties_even};
-use crate::average::{
+use crate::format::srgb;
+use crate::mipgen::area::{AreaTaps, AxisWeights, div_round_ties_even};
+use crate::mipgen::average::{
     AlphaMode, area_average_codes, average_linear, volume_average_codes, volume_average_linear, weighted_mean_f32,
     weighted_sum_u64,
 };
-use crate::box_filter;
-use crate::srgb;
+use crate::mipgen::box_filter;
 use bytemuck::{Pod, Zeroable};
 use core::fmt::Debug;
 use wide::{f32x4, i16x8, i32x4, u8x16};
@@ -360,9 +360,7 @@ impl Texel for Rgba8Srgb {
     }
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         match alpha {
-            AlphaMode::Premultiplied => {
-                box_filter::rgba8_srgb(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst))
-            }
+            AlphaMode::Premultiplied => srgb::box_2x2_rgba8(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst)),
             AlphaMode::Straight => box_2x2_by_area_average(src, dst, alpha),
         }
     }

@@ -140,18 +140,3 @@ pub(crate) fn r32f(src: &[f32], dst: &mut [f32]) {
         *slot = value;
     }
 }
-
-/// RGBA8 sRGB, premultiplied: colour decoded to linear light by table,
-/// averaged as `((a + b) + (c + d)) / 4`, encoded back to the nearest byte;
-/// alpha (linear) averaged exactly, ties to even.
-pub(crate) fn rgba8_srgb(src: &[[u8; 4]], dst: &mut [[u8; 4]]) {
-    use crate::srgb::{decode, encode};
-    for (out, group) in dst.iter_mut().zip(src.chunks_exact(4)) {
-        let [a, b, c, d] = [group[0], group[1], group[2], group[3]];
-        let colour = |k: usize| encode(((decode(a[k]) + decode(b[k])) + (decode(c[k]) + decode(d[k]))) / 4.0);
-        let alpha_sum = u32::from(a[3]) + u32::from(b[3]) + u32::from(c[3]) + u32::from(d[3]);
-        // Ties to even: (s + 1 + bit2(s)) / 4, at most 255.
-        let alpha = ((alpha_sum + 1 + ((alpha_sum >> 2) & 1)) >> 2) as u8;
-        *out = [colour(0), colour(1), colour(2), alpha];
-    }
-}

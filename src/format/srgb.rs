@@ -193,6 +193,22 @@ pub fn encode(linear: f32) -> u8 {
     byte + u8::from(ENCODE_THRESHOLDS[usize::from(byte)].to_bits() <= bits)
 }
 
+/// The 2x2 box of mip generation (spec section 4) on RGBA8 sRGB,
+/// premultiplied: colour decoded to linear light by table, averaged as
+/// `((a + b) + (c + d)) / 4`, encoded back to the nearest byte; alpha
+/// (linear) averaged exactly, ties to even. Here, beside the tables it
+/// reads, so that `mipgen/` needs nothing from the formats.
+pub(crate) fn box_2x2_rgba8(src: &[[u8; 4]], dst: &mut [[u8; 4]]) {
+    for (out, group) in dst.iter_mut().zip(src.chunks_exact(4)) {
+        let [a, b, c, d] = [group[0], group[1], group[2], group[3]];
+        let colour = |k: usize| encode(((decode(a[k]) + decode(b[k])) + (decode(c[k]) + decode(d[k]))) / 4.0);
+        let alpha_sum = u32::from(a[3]) + u32::from(b[3]) + u32::from(c[3]) + u32::from(d[3]);
+        // Ties to even: (s + 1 + bit2(s)) / 4, at most 255.
+        let alpha = ((alpha_sum + 1 + ((alpha_sum >> 2) & 1)) >> 2) as u8;
+        *out = [colour(0), colour(1), colour(2), alpha];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

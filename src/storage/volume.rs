@@ -3,13 +3,13 @@
 //! like the 2D level of its size (so [`Tiled`] volumes are tiled slice by
 //! slice), and the exact area average of eight to twenty-seven texels.
 
-use crate::area::AxisWeights;
-use crate::average::AlphaMode;
-use crate::build::BuildOptions;
 use crate::error::Error;
-use crate::layout::{Layout, Level, Tiled, level_storage};
-use crate::texel::Texel;
-use crate::texture::check_stacked_base;
+use crate::format::texel::Texel;
+use crate::mipgen::area::AxisWeights;
+use crate::mipgen::average::AlphaMode;
+use crate::storage::build::BuildOptions;
+use crate::storage::layout::{Layout, Level, Tiled, level_storage};
+use crate::storage::texture::check_stacked_base;
 use core::marker::PhantomData;
 
 /// The largest width, height or depth of a 3D texture (Vulkan's
@@ -52,8 +52,8 @@ impl VolumeLevel {
 /// Size of level `level` of a `width x height x depth` volume: each axis
 /// halved `level` times, at least 1.
 const fn volume_level_size(size: [u32; 3], level: usize) -> [u32; 3] {
-    let (w, h) = crate::layout::level_size(size[0], size[1], level);
-    let (d, _) = crate::layout::level_size(size[2], 1, level);
+    let (w, h) = crate::storage::layout::level_size(size[0], size[1], level);
+    let (d, _) = crate::storage::layout::level_size(size[2], 1, level);
     [w, h, d]
 }
 

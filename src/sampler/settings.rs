@@ -1,9 +1,9 @@
 //! `Sampler`: a small `Copy` description of how to filter. The settings only:
-//! the sampling entry points are in `sample.rs`, above the kernels, so that
+//! the sampling entry points are in `sample/`, above the kernels, so that
 //! the level-of-detail code below them can read these settings.
 
-use crate::lod_math::LodRange;
-use crate::wrap::Wrap;
+use crate::sampler::lod_math::LodRange;
+use crate::sampler::wrap::Wrap;
 use wide::f32x4;
 
 /// Filter within one level.

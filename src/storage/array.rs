@@ -4,11 +4,11 @@
 //! coordinate's rule ([`layer_index`]) and the batches whose samples pick
 //! their own layers.
 
-use crate::build::BuildOptions;
 use crate::error::Error;
-use crate::layout::{Geometry, Layout, Tiled};
-use crate::texel::Texel;
-use crate::texture::{Chain, Texture, check_stacked_base, summary};
+use crate::format::texel::Texel;
+use crate::storage::build::BuildOptions;
+use crate::storage::layout::{Geometry, Layout, Tiled};
+use crate::storage::texture::{Chain, Texture, check_stacked_base, summary};
 
 /// The most layers an array holds (Vulkan's `maxImageArrayLayers` minimum).
 pub const MAX_LAYERS: u32 = 2048;
@@ -376,7 +376,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// Texel `(x, y)` (in range) of `level` of layer `layer`; zero past the
     /// buffer's end (never a panic).
     #[inline]
-    pub(crate) fn texel_of_layer(&self, layer: u32, level: &crate::layout::Level, x: u32, y: u32) -> T {
+    pub(crate) fn texel_of_layer(&self, layer: u32, level: &crate::storage::layout::Level, x: u32, y: u32) -> T {
         let index = (layer as usize).saturating_mul(self.layer_len()).saturating_add(L::texel_index(level, x, y));
         self.texels.get(index).copied().unwrap_or_else(T::zeroed)
     }

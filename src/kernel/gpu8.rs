@@ -34,12 +34,12 @@
 //! bits: codes are at most 4095, a level's value at most `4095 * 2^16`, and
 //! 16 of them less than 2^32. EWA stays `f32`.
 
-use crate::layout::Layout;
-use crate::lod::{LevelChoice, anisotropic_plan, tap_fraction};
+use crate::format::texel::Texel;
+use crate::sampler::lod::{LevelChoice, anisotropic_plan, tap_fraction};
+use crate::sampler::wrap::texel_space;
 use crate::sampler::{Anisotropy, Filter, Precision, Sampler};
-use crate::texel::Texel;
-use crate::texture::Texture;
-use crate::wrap::texel_space;
+use crate::storage::layout::Layout;
+use crate::storage::texture::Texture;
 use bytemuck::cast;
 use wide::{f32x4, i16x8, i32x4, u32x4};
 

@@ -8,9 +8,9 @@
 //! Missing channels read as Vulkan substitutes them: green and blue 0,
 //! alpha 1.
 
-use crate::area::{AreaTaps, AxisWeights};
-use crate::average::{AlphaMode, area_average_codes};
-use crate::texel::{Texel, unorm_from_f32, unorm_to_f32};
+use crate::format::texel::{Texel, unorm_from_f32, unorm_to_f32};
+use crate::mipgen::area::{AreaTaps, AxisWeights};
+use crate::mipgen::average::{AlphaMode, area_average_codes};
 use bytemuck::{Pod, Zeroable};
 use wide::{i32x4, u32x4};
 
