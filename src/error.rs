@@ -71,6 +71,14 @@ pub enum Error {
         /// How many levels the texture has.
         levels: usize,
     },
+    /// A texture asked to hold `levels` mip levels where its size allows
+    /// from 1 to `max` (the full chain, [`level_count`](crate::level_count)).
+    LevelCount {
+        /// The level count asked for.
+        levels: usize,
+        /// The full chain's level count for the size.
+        max: usize,
+    },
     /// The input slices of a batch call have different lengths.
     LengthMismatch {
         /// Length of the `uv` slice, which the others must match.
@@ -143,6 +151,9 @@ impl fmt::Display for Error {
             }
             Error::LevelOutOfRange { level, levels } => {
                 write!(f, "level {level} asked for, the texture has {levels}")
+            }
+            Error::LevelCount { levels, max } => {
+                write!(f, "{levels} mip levels asked for, this size has 1 to {max}")
             }
             Error::LengthMismatch { expected, got } => {
                 write!(f, "batch inputs differ in length: {got} where {expected} was expected")

@@ -52,7 +52,7 @@
 //!
 //! Nothing reachable through the public API panics. Construction reports a typed
 //! [`Error`]; sampling has a defined, finite result for every input (docs/spec.md
-//! section 8, item 10). Each row has a test in `tests/suite/bad_input.rs` (the owning-texture and chain rows in `tests/suite/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/suite/direct_reads.rs`, the depth rows in `tests/suite/depth_compare.rs`, the array, cube-map and 3D rows in `tests/suite/texture_kinds.rs`).
+//! section 8, item 10). Each row has a test in `tests/suite/bad_input.rs` (the owning-texture and chain rows in `tests/suite/owned.rs`, the `image` row in `tests/image_interop.rs`, the fetch, gather and offset rows in `tests/suite/direct_reads.rs`, the depth rows in `tests/suite/depth_compare.rs`, the level-count rows in `tests/suite/partial_chains.rs`, the array, cube-map and 3D rows in `tests/suite/texture_kinds.rs`).
 //!
 //! | input | what it gets |
 //! |---|---|
@@ -60,6 +60,8 @@
 //! | width or height > `MAX_DIMENSION` (65536) | `Error::TooLarge { width, height, max }`; `required_len` returns 0 |
 //! | a chain that does not fit `usize` (32-bit targets only) | `Error::SizeOverflow { width, height }` |
 //! | storage shorter than `required_len` | `Error::StorageTooShort { needed, got }` |
+//! | a level count (`BuildOptions::level_count`, `from_partial_levels`) of 0 or more than the size's full chain | `Error::LevelCount { levels, max }` (the size is checked first); `required_len_partial` returns 0 |
+//! | partial-chain storage shorter than `required_len_partial` | `Error::StorageTooShort { needed, got }` |
 //! | row stride < width | `Error::StrideTooSmall { stride, width }` |
 //! | base image shorter than `stride * (height - 1) + width` | `Error::BaseTooShort { needed, got }` |
 //! | `read_level` of a level that does not exist / into a short slice | `Error::LevelOutOfRange { level, levels }` / `Error::OutputTooShort { needed, got }` |

@@ -67,7 +67,8 @@ fn exercise<T: Texel>(base: &[T], storage: &mut [T], scratch: &mut [T], out: &mu
     sum += Sampler::TRILINEAR.sample(&wrapped, 0.5, 0.5)[0];
     scratch.copy_from_slice(storage);
     let regenerated =
-        Texture::<T>::generate_in_place(scratch, w, h, BuildOptions { alpha: AlphaMode::Straight }).expect("valid");
+        Texture::<T>::generate_in_place(scratch, w, h, BuildOptions::default().with_alpha(AlphaMode::Straight))
+            .expect("valid");
     sum += Sampler::TRILINEAR.sample_lod(&regenerated, 0.5, 0.5, 2.0)[0];
     reference::generate_levels::<T, Tiled>(scratch, w, h, BuildOptions::default()).expect("valid");
     sum

@@ -25,13 +25,19 @@ struct ConstructionInput {
     storage_delta: i16,
     straight_alpha: bool,
     level: u8,
+    /// 0: the full chain; `n > 0`: `n - 1` folded into `0..=full + 1`, so
+    /// that 0 and one past the full chain (errors) come up too.
+    level_count: u8,
     texel_bytes: Vec<u8>,
 }
 
-/// What a constructor must answer, computed independently of the crate's code.
+/// What a constructor must answer, computed independently of the crate's
+/// code: the size, then the level count asked for (`None`: the full
+/// chain), then the storage, the stride and the base.
 fn expected_error(
     w: u32,
     h: u32,
+    levels: Option<usize>,
     needed: Option<usize>,
     storage: usize,
     base: Option<(usize, usize)>,
@@ -41,6 +47,10 @@ fn expected_error(
     }
     if w > MAX_DIMENSION || h > MAX_DIMENSION {
         return Some(Error::TooLarge { width: w, height: h, max: MAX_DIMENSION });
+    }
+    let full = full_level_count(w, h);
+    if let Some(levels) = levels.filter(|&n| n == 0 || n > full) {
+        return Some(Error::LevelCount { levels, max: full });
     }
     let needed = needed?;
     if storage < needed {
@@ -76,10 +86,20 @@ fn level_len(lw: u64, lh: u64, k: u32, tile: u64) -> u64 {
     if k == 0 { tiled } else { tiled.min(lw * lh) }
 }
 
+/// `floor(log2(max(w, h))) + 1`.
+fn full_level_count(w: u32, h: u32) -> usize {
+    (32 - w.max(h).leading_zeros()) as usize
+}
+
 /// The chain's texel count (level k is max(1, w >> k) x max(1, h >> k)).
 fn chain_len(w: u32, h: u32, tile: u64) -> usize {
-    let levels = 32 - w.max(h).leading_zeros();
-    (0..levels).map(|k| level_len(u64::from((w >> k).max(1)), u64::from((h >> k).max(1)), k, tile)).sum::<u64>()
+    prefix_len(w, h, tile, full_level_count(w, h))
+}
+
+/// The texel count of the chain's first `levels` levels (stored level 0
+/// first, spec section 4).
+fn prefix_len(w: u32, h: u32, tile: u64, levels: usize) -> usize {
+    (0..levels as u32).map(|k| level_len(u64::from((w >> k).max(1)), u64::from((h >> k).max(1)), k, tile)).sum::<u64>()
         as usize
 }
 
@@ -111,7 +131,11 @@ fn texels_from<T: Texel>(bytes: &[u8], len: usize) -> Vec<T> {
 
 fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     let (w, h) = if input.raw_sizes { (input.width, input.height) } else { (input.width % 130, input.height % 130) };
-    let needed = (w > 0 && h > 0 && w <= MAX_DIMENSION && h <= MAX_DIMENSION).then(|| chain_len(w, h, tile));
+    let size_ok = w > 0 && h > 0 && w <= MAX_DIMENSION && h <= MAX_DIMENSION;
+    let full = if size_ok { full_level_count(w, h) } else { 0 };
+    let levels = (input.level_count > 0).then(|| usize::from(input.level_count - 1) % (full + 2));
+    let in_range = levels.is_none_or(|n| (1..=full).contains(&n));
+    let needed = (size_ok && in_range).then(|| prefix_len(w, h, tile, levels.unwrap_or(full)));
     let stride = (i64::from(w) + i64::from(input.stride_delta)).max(0) as usize;
     let base_len = if h == 0 || w > 4096 || h > 4096 {
         0
@@ -123,12 +147,14 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         (needed.unwrap_or(16) as i64 + i64::from(input.storage_delta)).clamp(0, STORAGE_CAP as i64) as usize;
     let base: Vec<T> = texels_from(&input.texel_bytes, base_len);
     let mut storage: Vec<T> = vec![T::zeroed(); storage_len];
-    let options =
-        BuildOptions { alpha: if input.straight_alpha { AlphaMode::Straight } else { AlphaMode::Premultiplied } };
-    let expected = expected_error(w, h, needed, storage_len, Some((stride, base_len)));
+    let alpha = if input.straight_alpha { AlphaMode::Straight } else { AlphaMode::Premultiplied };
+    let options = BuildOptions { alpha, level_count: levels };
+    let expected = expected_error(w, h, levels, needed, storage_len, Some((stride, base_len)));
     // required_len agrees with the formula.
     let required = if L::TILE_LOG2 == 0 { Linear::required_len(w, h) } else { Tiled::required_len(w, h) };
-    assert_eq!(required, needed.unwrap_or(0), "required_len");
+    assert_eq!(required, if size_ok { chain_len(w, h, tile) } else { 0 }, "required_len");
+    let partial = Texture::<T, L>::required_len_partial(w, h, levels.unwrap_or(full));
+    assert_eq!(partial, needed.unwrap_or(0), "required_len_partial");
     let built =
         Texture::<T, L>::build_with_layout(&base, w, h, stride, &mut storage, options).map(|t| t.texels().to_vec());
     match (&built, expected) {
@@ -136,9 +162,13 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
         (Ok(_), None) => {}
         (got, want) => panic!("build gave {:?}, expected {want:?}", got.as_ref().map(|_| "Ok")),
     }
-    // Wrapping existing levels: only the size and the storage length matter.
-    let wrap_expected = expected_error(w, h, needed, storage_len, None);
-    let wrapped = Texture::<T, L>::from_levels_with_layout(&storage, w, h).map(|_| ());
+    // Wrapping existing levels: only the size, the level count and the
+    // storage length matter.
+    let wrap_expected = expected_error(w, h, levels, needed, storage_len, None);
+    let wrapped = match levels {
+        None => Texture::<T, L>::from_levels_with_layout(&storage, w, h).map(|_| ()),
+        Some(n) => Texture::<T, L>::from_partial_levels_with_layout(&storage, w, h, n).map(|_| ()),
+    };
     assert_eq!(wrapped.err(), wrap_expected, "from_levels");
     let mut again = storage.clone();
     let in_place =
@@ -147,7 +177,18 @@ fn construct<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     if let (Ok(built), Ok(regenerated)) = (&built, &in_place) {
         // Generating again from the same level 0 reproduces the chain.
         assert!(bytemuck::cast_slice::<T, u8>(built) == bytemuck::cast_slice::<T, u8>(regenerated));
-        let texture = Texture::<T, L>::from_levels_with_layout(built, w, h).expect("valid chain");
+        let texture =
+            Texture::<T, L>::from_partial_levels_with_layout(built, w, h, levels.unwrap_or(full)).expect("valid chain");
+        assert_eq!(texture.level_count(), levels.unwrap_or(full));
+        if levels.is_some() {
+            // A partial chain is the full chain's first levels.
+            let mut whole = vec![T::zeroed(); chain_len(w, h, tile)];
+            let options = BuildOptions { level_count: None, ..options };
+            let whole = Texture::<T, L>::build_with_layout(&base, w, h, stride, &mut whole, options).expect("valid");
+            let prefix = needed.unwrap_or(0);
+            let (part, whole) = (&built[..prefix], &whole.texels()[..prefix]);
+            assert!(bytemuck::cast_slice::<T, u8>(part) == bytemuck::cast_slice::<T, u8>(whole));
+        }
         let level = usize::from(input.level) % (texture.level_count() + 1);
         let (lw, lh) = level_size(w, h, level);
         let mut out = vec![T::zeroed(); (lw * lh) as usize];
@@ -196,7 +237,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     let base: Vec<T> = texels_from(&input.texel_bytes, base_len);
     let mut storage: Vec<T> = vec![T::zeroed(); storage_len];
     let expected = if !size_ok {
-        expected_error(w, h, None, 0, None)
+        expected_error(w, h, None, None, 0, None)
     } else if layers == 0 || layers > MAX_LAYERS {
         Some(Error::LayerCount { layers, max: MAX_LAYERS })
     } else if storage_len < needed.unwrap_or(0) {
@@ -231,7 +272,7 @@ fn construct_kinds<T: Texel, L: Layout>(input: &ConstructionInput, tile: u64) {
     let cube = CubeTexture::<T, L>::from_levels_with_layout(&storage, w, cubes).map(|c| c.cubes());
     let square_ok = w > 0 && w <= MAX_DIMENSION;
     let wanted = if !square_ok {
-        expected_error(w, w, None, 0, None)
+        expected_error(w, w, None, None, 0, None)
     } else if cubes == 0 || cubes.saturating_mul(6) > MAX_LAYERS {
         Some(Error::LayerCount { layers: cubes.saturating_mul(6), max: MAX_LAYERS })
     } else {

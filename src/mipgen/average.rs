@@ -10,7 +10,7 @@ use crate::mipgen::area::{AreaTaps, AxisWeights, div_round_ties_even};
 ///
 /// ```
 /// use mipfilter::{AlphaMode, BuildOptions};
-/// let options = BuildOptions { alpha: AlphaMode::Straight };
+/// let options = BuildOptions::default().with_alpha(AlphaMode::Straight);
 /// assert_ne!(options, BuildOptions::default());
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

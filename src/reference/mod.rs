@@ -491,7 +491,9 @@ pub fn generate_levels<T: Texel, L: Layout>(
     height: u32,
     options: BuildOptions,
 ) -> Result<(), Error> {
-    let geometry = Geometry::new::<L>(width, height)?;
+    // The size is checked first (a rejected size has no levels to count).
+    let levels = options.level_count.unwrap_or(crate::storage::layout::level_count(width, height));
+    let geometry = Geometry::with_level_count::<L>(width, height, levels)?;
     if storage.len() < geometry.len() {
         return Err(Error::StorageTooShort { needed: geometry.len(), got: storage.len() });
     }

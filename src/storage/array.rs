@@ -7,7 +7,7 @@
 use crate::error::Error;
 use crate::format::texel::Texel;
 use crate::storage::build::BuildOptions;
-use crate::storage::layout::{Geometry, Layout, Tiled};
+use crate::storage::layout::{Geometry, Layout, Tiled, level_count};
 use crate::storage::texture::{Chain, Texture, check_stacked_base, summary};
 
 /// The most layers an array holds (Vulkan's `maxImageArrayLayers` minimum).
@@ -101,8 +101,11 @@ pub(crate) struct ArrayShape<T: Texel, L: Layout> {
 }
 
 impl<T: Texel, L: Layout> ArrayShape<T, L> {
-    pub(crate) fn new(width: u32, height: u32, layers: u32) -> Result<Self, Error> {
-        let chain = Chain::<T, L>::new_with_layout(width, height)?;
+    /// The shape of `layers` chains of their first `levels` levels (`None`:
+    /// the full chain); the size is checked first, then the level count,
+    /// then the layer count.
+    pub(crate) fn new(width: u32, height: u32, layers: u32, levels: Option<usize>) -> Result<Self, Error> {
+        let chain = Chain::<T, L>::of_levels(width, height, levels)?;
         check_layers(layers)?;
         let len = array_len(chain.required_len(), layers, width, height)?;
         Ok(ArrayShape { chain, layers, len })
@@ -212,6 +215,25 @@ impl<'a, T: Texel> TextureArray<'a, T> {
     pub fn from_levels(storage: &'a [T], width: u32, height: u32, layers: u32) -> Result<Self, Error> {
         Self::from_levels_with_layout(storage, width, height, layers)
     }
+
+    /// [`TextureArray::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, TextureArray};
+    /// let texels = [[R8(10); 256], [R8(20); 256]].concat(); // two 16x16 layers, level 0 alone
+    /// let array = TextureArray::from_partial_levels(&texels, 16, 16, 2, 1)?;
+    /// assert_eq!(array.layer(1).unwrap().texel(0, 3, 3), Some(R8(20)));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels(
+        storage: &'a [T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        Self::from_partial_levels_with_layout(storage, width, height, layers, levels)
+    }
 }
 
 impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
@@ -225,10 +247,23 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32, layers: u32) -> usize {
+        Self::required_len_partial(width, height, layers, level_count(width, height))
+    }
+
+    /// Texels an array of `layers` chains of their first `levels` levels
+    /// needs (0 for a size, layer count or level count the crate rejects).
+    ///
+    /// ```
+    /// use mipfilter::{R8, TextureArray, Linear};
+    /// assert_eq!(TextureArray::<R8, Linear>::required_len_partial(4, 4, 3, 1), 3 * 16);
+    /// assert_eq!(TextureArray::<R8, Linear>::required_len_partial(4, 4, 3, 0), 0);
+    /// ```
+    #[must_use]
+    pub const fn required_len_partial(width: u32, height: u32, layers: u32, levels: usize) -> usize {
         if layers == 0 || layers > MAX_LAYERS {
             return 0;
         }
-        match Texture::<T, L>::required_len(width, height).checked_mul(layers as usize) {
+        match Texture::<T, L>::required_len_partial(width, height, levels).checked_mul(layers as usize) {
             Some(len) => len,
             None => 0,
         }
@@ -255,7 +290,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
         storage: &'a mut [T],
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let shape = ArrayShape::<T, L>::new(width, height, layers)?;
+        let shape = ArrayShape::<T, L>::new(width, height, layers, options.level_count)?;
         shape.build(base, stride, storage, options)?;
         Ok(shape.view(storage))
     }
@@ -270,7 +305,7 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
         layers: u32,
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let shape = ArrayShape::<T, L>::new(width, height, layers)?;
+        let shape = ArrayShape::<T, L>::new(width, height, layers, options.level_count)?;
         shape.generate(storage, options)?;
         Ok(shape.view(storage))
     }
@@ -285,7 +320,32 @@ impl<'a, T: Texel, L: Layout> TextureArray<'a, T, L> {
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32, layers: u32) -> Result<Self, Error> {
-        let shape = ArrayShape::<T, L>::new(width, height, layers)?;
+        let shape = ArrayShape::<T, L>::new(width, height, layers, None)?;
+        shape.check_storage(storage.len())?;
+        Ok(shape.view(storage))
+    }
+
+    /// Wrap a buffer that holds the first `levels` levels of every layer's
+    /// chain (a partial chain, Vulkan's `mipLevels`; layer `k` at texel
+    /// `k * layer_len()`): from 1 to the full chain, else
+    /// [`Error::LevelCount`]; the storage needs
+    /// [`TextureArray::required_len_partial`] texels.
+    ///
+    /// ```
+    /// use mipfilter::{R8, TextureArray, Linear};
+    /// let texels = [[R8(10); 4], [R8(20); 4]].concat(); // two 2x2 layers, level 0 alone
+    /// let array = TextureArray::<R8, Linear>::from_partial_levels_with_layout(&texels, 2, 2, 2, 1)?;
+    /// assert_eq!((array.level_count(), array.layer(1).unwrap().texel(0, 1, 1)), (1, Some(R8(20))));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels_with_layout(
+        storage: &'a [T],
+        width: u32,
+        height: u32,
+        layers: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        let shape = ArrayShape::<T, L>::new(width, height, layers, Some(levels))?;
         shape.check_storage(storage.len())?;
         Ok(shape.view(storage))
     }

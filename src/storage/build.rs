@@ -7,16 +7,62 @@ use crate::mipgen::area::AxisWeights;
 use crate::mipgen::average::AlphaMode;
 use crate::storage::layout::{Geometry, Layout, Level, tiled_level_len};
 
-/// Options for generating mip levels.
+/// Options for generating mip levels: how alpha takes part in averaging,
+/// and how many levels the texture holds.
 ///
 /// ```
 /// use mipfilter::{AlphaMode, BuildOptions};
 /// assert_eq!(BuildOptions::default().alpha, AlphaMode::Premultiplied);
+/// assert_eq!(BuildOptions::default().level_count, None); // the full chain
+/// let options = BuildOptions::default().with_alpha(AlphaMode::Straight).with_level_count(1);
+/// assert_eq!((options.alpha, options.level_count), (AlphaMode::Straight, Some(1)));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct BuildOptions {
     /// How alpha takes part in averaging.
     pub alpha: AlphaMode,
+    /// How many levels the texture holds, level 0 first (Vulkan's
+    /// `mipLevels`): `None` for the full chain down to 1x1 (the default),
+    /// `Some(1)` for level 0 alone. The constructors that make a texture's
+    /// shape from these options (`build`, `generate_in_place`, the owning
+    /// textures' `new`, `image` conversions) reject 0 or more than the full
+    /// chain with [`Error::LevelCount`](crate::Error::LevelCount) and need
+    /// storage for these levels only (`required_len_partial`). [`Chain`](crate::Chain),
+    /// which has its shape already, uses its own level count.
+    pub level_count: Option<usize>,
+}
+
+impl BuildOptions {
+    /// These options with alpha averaged as `alpha`.
+    ///
+    /// ```
+    /// use mipfilter::{AlphaMode, BuildOptions};
+    /// assert_eq!(BuildOptions::default().with_alpha(AlphaMode::Straight).alpha, AlphaMode::Straight);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn with_alpha(self, alpha: AlphaMode) -> Self {
+        BuildOptions { alpha, ..self }
+    }
+
+    /// These options building the first `levels` levels only (see
+    /// [`BuildOptions::level_count`]).
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, R8, Texture};
+    /// // A shadow map or a UI image: level 0 alone, no storage for the rest.
+    /// let mut storage = vec![R8(0); Texture::<R8>::required_len_partial(64, 64, 1)];
+    /// assert_eq!(storage.len(), 64 * 64);
+    /// let options = BuildOptions::default().with_level_count(1);
+    /// let texture = Texture::build(&[R8(9); 64 * 64], 64, 64, 64, &mut storage, options)?;
+    /// assert_eq!(texture.level_count(), 1);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn with_level_count(self, levels: usize) -> Self {
+        BuildOptions { level_count: Some(levels), ..self }
+    }
 }
 
 /// Generate `dst` from `src`, both in layout `L`. `src` texels are read from

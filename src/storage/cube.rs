@@ -7,7 +7,7 @@ use crate::error::Error;
 use crate::format::texel::Texel;
 use crate::storage::array::{ArrayShape, TextureArray, layer_index};
 use crate::storage::build::BuildOptions;
-use crate::storage::layout::{Geometry, Layout, Tiled};
+use crate::storage::layout::{Geometry, Layout, Tiled, level_count};
 use crate::storage::texture::{Texture, summary};
 
 /// A cube-map face, in Vulkan's layer order.
@@ -86,14 +86,20 @@ impl<T: Texel, L: Layout> core::fmt::Debug for CubeTexture<'_, T, L> {
     }
 }
 
-/// The array shape of `cubes` cubes of `size x size` faces, checked.
-pub(crate) fn cube_shape<T: Texel, L: Layout>(width: u32, height: u32, cubes: u32) -> Result<ArrayShape<T, L>, Error> {
+/// The array shape of `cubes` cubes of `size x size` faces of their first
+/// `levels` levels (`None`: the full chain), checked.
+pub(crate) fn cube_shape<T: Texel, L: Layout>(
+    width: u32,
+    height: u32,
+    cubes: u32,
+    levels: Option<usize>,
+) -> Result<ArrayShape<T, L>, Error> {
     if width != height {
         return Err(Error::NotSquare { width, height });
     }
     // The size is checked before the count (ArrayShape::new's order); a
     // count past u32 saturates, which the layer check rejects.
-    ArrayShape::new(width, height, cubes.saturating_mul(6))
+    ArrayShape::new(width, height, cubes.saturating_mul(6), levels)
 }
 
 impl<'a, T: Texel> CubeTexture<'a, T> {
@@ -150,6 +156,21 @@ impl<'a, T: Texel> CubeTexture<'a, T> {
     pub fn from_levels(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
         Self::from_levels_with_layout(storage, size, cubes)
     }
+
+    /// [`CubeTexture::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{CubeTexture, R8, Sampler};
+    /// // One cube of 16x16 faces without mips (a point light's shadow map).
+    /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 256]).collect();
+    /// let cube = CubeTexture::from_partial_levels(&faces, 16, 1, 1)?;
+    /// assert_eq!(cube.level_count(), 1);
+    /// assert_eq!(Sampler::TRILINEAR.sample_cube_lod(&cube, [0.0, 0.0, -1.0], 2.0)[0], 200.0 / 255.0);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels(storage: &'a [T], size: u32, cubes: u32, levels: usize) -> Result<Self, Error> {
+        Self::from_partial_levels_with_layout(storage, size, cubes, levels)
+    }
 }
 
 impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
@@ -162,8 +183,20 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len(size: u32, cubes: u32) -> usize {
+        Self::required_len_partial(size, cubes, level_count(size, size))
+    }
+
+    /// Texels `cubes` cubes of `size x size` faces of their first `levels`
+    /// levels need (0 for a size, count or level count the crate rejects).
+    ///
+    /// ```
+    /// use mipfilter::{CubeTexture, R8, Linear};
+    /// assert_eq!(CubeTexture::<R8, Linear>::required_len_partial(2, 1, 1), 6 * 4);
+    /// ```
+    #[must_use]
+    pub const fn required_len_partial(size: u32, cubes: u32, levels: usize) -> usize {
         match cubes.checked_mul(6) {
-            Some(layers) => TextureArray::<T, L>::required_len(size, size, layers),
+            Some(layers) => TextureArray::<T, L>::required_len_partial(size, size, layers, levels),
             None => 0,
         }
     }
@@ -210,14 +243,36 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
         storage: &'a mut [T],
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let shape = cube_shape::<T, L>(width, height, cubes)?;
+        let shape = cube_shape::<T, L>(width, height, cubes, options.level_count)?;
         shape.build(base, stride, storage, options)?;
         Ok(CubeTexture { array: shape.view(storage) })
     }
 
     /// Wrap a buffer that already holds every level of every face, in layout `L`.
     pub fn from_levels_with_layout(storage: &'a [T], size: u32, cubes: u32) -> Result<Self, Error> {
-        let shape = cube_shape::<T, L>(size, size, cubes)?;
+        let shape = cube_shape::<T, L>(size, size, cubes, None)?;
+        shape.check_storage(storage.len())?;
+        Ok(CubeTexture { array: shape.view(storage) })
+    }
+
+    /// Wrap a buffer that holds the first `levels` levels of every face's
+    /// chain, in layout `L` (a partial chain, Vulkan's `mipLevels`): from 1
+    /// to the full chain, else [`Error::LevelCount`]; the storage needs
+    /// [`CubeTexture::required_len_partial`] texels.
+    ///
+    /// ```
+    /// use mipfilter::{CubeTexture, Error, R8, Linear};
+    /// let faces = [R8(0); 6 * 4]; // 2x2 faces: at most 2 levels
+    /// let bad = CubeTexture::<R8, Linear>::from_partial_levels_with_layout(&faces, 2, 1, 3);
+    /// assert_eq!(bad.err(), Some(Error::LevelCount { levels: 3, max: 2 }));
+    /// ```
+    pub fn from_partial_levels_with_layout(
+        storage: &'a [T],
+        size: u32,
+        cubes: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        let shape = cube_shape::<T, L>(size, size, cubes, Some(levels))?;
         shape.check_storage(storage.len())?;
         Ok(CubeTexture { array: shape.view(storage) })
     }

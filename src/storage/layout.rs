@@ -231,12 +231,29 @@ pub(crate) const fn check_size(width: u32, height: u32) -> Result<(), Error> {
 
 /// Texels the whole chain needs in a layout with tiles of `2^tile_log2`.
 pub(crate) const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Error> {
+    prefix_len(width, height, tile_log2, level_count(width, height))
+}
+
+/// `levels` itself if a `width x height` chain can hold that many levels
+/// (1 to the full chain; the size already checked).
+pub(crate) const fn check_level_count(width: u32, height: u32, levels: usize) -> Result<usize, Error> {
+    let max = level_count(width, height);
+    if levels == 0 || levels > max { Err(Error::LevelCount { levels, max }) } else { Ok(levels) }
+}
+
+/// Texels the first `levels` levels of the chain need (a partial chain,
+/// Vulkan's `mipLevels`: the levels are stored level 0 first, so they are a
+/// prefix of the full chain's storage).
+pub(crate) const fn prefix_len(width: u32, height: u32, tile_log2: u32, levels: usize) -> Result<usize, Error> {
     if let Err(e) = check_size(width, height) {
         return Err(e);
     }
+    let count = match check_level_count(width, height, levels) {
+        Ok(count) => count,
+        Err(e) => return Err(e),
+    };
     let mut total = 0u64;
     let mut level = 0;
-    let count = level_count(width, height);
     while level < count {
         let (w, h) = level_size(width, height, level);
         total += level_storage(w, h, level, tile_log2).0;
@@ -413,19 +430,34 @@ pub struct Geometry {
 impl Geometry {
     /// The chain of a `width x height` base in layout `L`.
     pub fn new<L: Layout>(width: u32, height: u32) -> Result<Self, Error> {
-        let len = chain_len(width, height, L::TILE_LOG2)?;
-        let count = level_count(width, height);
-        let mut levels = [Level::default(); MAX_LEVELS];
+        Self::with_level_count::<L>(width, height, level_count(width, height))
+    }
+
+    /// The first `levels` levels of that chain (a partial chain, Vulkan's
+    /// `mipLevels`): from 1 (level 0 alone) to the full chain's
+    /// [`level_count`], else [`Error::LevelCount`]. Its levels sit where
+    /// the full chain's do, so its storage is a prefix of the full chain's.
+    ///
+    /// ```
+    /// use mipfilter::{Error, Geometry, Linear};
+    /// let one = Geometry::with_level_count::<Linear>(8, 8, 1)?;
+    /// assert_eq!((one.level_count(), one.len()), (1, 64));
+    /// assert_eq!(Geometry::with_level_count::<Linear>(8, 8, 5), Err(Error::LevelCount { levels: 5, max: 4 }));
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn with_level_count<L: Layout>(width: u32, height: u32, levels: usize) -> Result<Self, Error> {
+        let len = prefix_len(width, height, L::TILE_LOG2, levels)?;
+        let mut geometry = Geometry { levels: [Level::default(); MAX_LEVELS], count: levels, len };
         let mut offset = 0usize;
-        for (k, slot) in levels.iter_mut().enumerate().take(count) {
+        for (k, slot) in geometry.levels.iter_mut().enumerate().take(levels) {
             let (w, h) = level_size(width, height, k);
             let (stored, row_major) = level_storage(w, h, k, L::TILE_LOG2);
             let pitch = if row_major { w } else { L::pitch(w) };
             *slot = Level { width: w, height: h, offset, pitch, row_major };
-            // Fits: the sum of all levels is `len`, which fits usize.
+            // Fits: the sum of these levels is `len`, which fits usize.
             offset += stored as usize;
         }
-        Ok(Geometry { levels, count, len })
+        Ok(geometry)
     }
 
     /// Number of levels.

@@ -91,7 +91,7 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
         stride: usize,
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let chain = Chain::<T, L>::new_with_layout(width, height)?;
+        let chain = Chain::<T, L>::of_levels(width, height, options.level_count)?;
         check_base(base, width, height, stride)?;
         let mut texels = allocate::<T>(chain.required_len())?;
         build_chain::<T, L>(base, stride, &mut texels, chain.geometry(), options);
@@ -285,7 +285,7 @@ impl<T: Texel, L: Layout> OwnedTextureArray<T, L> {
         stride: usize,
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let shape = ArrayShape::<T, L>::new(width, height, layers)?;
+        let shape = ArrayShape::<T, L>::new(width, height, layers, options.level_count)?;
         shape.check_base(base, stride)?;
         let mut texels = allocate::<T>(shape.len)?;
         shape.build(base, stride, &mut texels, options)?;
@@ -385,7 +385,7 @@ impl<T: Texel, L: Layout> OwnedCubeTexture<T, L> {
         stride: usize,
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let shape = cube_shape::<T, L>(size, size, cubes)?;
+        let shape = cube_shape::<T, L>(size, size, cubes, options.level_count)?;
         shape.check_base(base, stride)?;
         let mut texels = allocate::<T>(shape.len)?;
         shape.build(base, stride, &mut texels, options)?;

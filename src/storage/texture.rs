@@ -208,6 +208,33 @@ impl<T: Texel, L: Layout> Chain<T, L> {
         Ok(Chain { geometry: Geometry::new::<L>(width, height)?, marker: PhantomData })
     }
 
+    /// This chain cut to its first `levels` levels (a partial chain,
+    /// Vulkan's `mipLevels`): from 1 to [`Geometry::level_count`], else
+    /// [`Error::LevelCount`]. [`Chain::build`] and [`Chain::generate`]
+    /// then write these levels only, whatever the options' level count.
+    ///
+    /// ```
+    /// use mipfilter::{Chain, Linear, R8};
+    /// let chain = Chain::<R8, Linear>::new_with_layout(4, 4)?.with_level_count(2)?;
+    /// assert_eq!((chain.geometry().level_count(), chain.required_len()), (2, 16 + 4));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn with_level_count(self, levels: usize) -> Result<Self, Error> {
+        let level0 = self.geometry.level_clamped(0);
+        let geometry = Geometry::with_level_count::<L>(level0.width, level0.height, levels)?;
+        Ok(Chain { geometry, marker: PhantomData })
+    }
+
+    /// The chain of its first `levels` levels (`None`: all); the size is
+    /// checked before the level count.
+    pub(crate) fn of_levels(width: u32, height: u32, levels: Option<usize>) -> Result<Self, Error> {
+        let full = Self::new_with_layout(width, height)?;
+        match levels {
+            Some(levels) => full.with_level_count(levels),
+            None => Ok(full),
+        }
+    }
+
     /// Texels the storage needs.
     #[inline]
     #[must_use]
@@ -330,6 +357,21 @@ impl<'a, T: Texel> Texture<'a, T> {
     pub fn from_levels(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
         Self::from_levels_with_layout(storage, width, height)
     }
+
+    /// [`Texture::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, Sampler, Texture};
+    /// // A 16x16 shadow-map-like image without mips: level 0 alone.
+    /// let level0 = vec![R8(51); 16 * 16];
+    /// let texture = Texture::from_partial_levels(&level0, 16, 16, 1)?;
+    /// // A LOD past the last level reads the last level.
+    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.3, 0.6, 3.0)[0], 0.2);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels(storage: &'a [T], width: u32, height: u32, levels: usize) -> Result<Self, Error> {
+        Self::from_partial_levels_with_layout(storage, width, height, levels)
+    }
 }
 
 impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
@@ -347,9 +389,28 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
         crate::storage::layout::len_or_zero(crate::storage::layout::chain_len(width, height, L::TILE_LOG2))
     }
 
-    /// Geometry checked against a storage length.
-    fn geometry_for(width: u32, height: u32, storage_len: usize) -> Result<Geometry, Error> {
-        let geometry = Geometry::new::<L>(width, height)?;
+    /// Texels the first `levels` levels of a `width x height` chain need (0
+    /// for a size or a level count the crate rejects): the storage of a
+    /// texture built with [`BuildOptions::with_level_count`] or wrapped by
+    /// [`Texture::from_partial_levels`].
+    ///
+    /// ```
+    /// use mipfilter::{Linear, R8, Texture};
+    /// assert_eq!(Texture::<R8, Linear>::required_len_partial(4, 4, 1), 16);
+    /// assert_eq!(Texture::<R8, Linear>::required_len_partial(4, 4, 3), Texture::<R8, Linear>::required_len(4, 4));
+    /// assert_eq!(Texture::<R8, Linear>::required_len_partial(4, 4, 4), 0); // a 4x4 chain has 3 levels
+    /// ```
+    #[must_use]
+    pub const fn required_len_partial(width: u32, height: u32, levels: usize) -> usize {
+        crate::storage::layout::len_or_zero(crate::storage::layout::prefix_len(width, height, L::TILE_LOG2, levels))
+    }
+
+    /// Geometry of the first `levels` levels (`None`: all), checked against
+    /// a storage length.
+    fn geometry_for(width: u32, height: u32, levels: Option<usize>, storage_len: usize) -> Result<Geometry, Error> {
+        // The size is checked first (a rejected size has no levels to count).
+        let levels = levels.unwrap_or(crate::storage::layout::level_count(width, height));
+        let geometry = Geometry::with_level_count::<L>(width, height, levels)?;
         if storage_len < geometry.len() {
             return Err(Error::StorageTooShort { needed: geometry.len(), got: storage_len });
         }
@@ -378,7 +439,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
         storage: &'a mut [T],
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let geometry = Self::geometry_for(width, height, storage.len())?;
+        let geometry = Self::geometry_for(width, height, options.level_count, storage.len())?;
         check_base(base, width, height, stride)?;
         build_chain::<T, L>(base, stride, storage, &geometry, options);
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
@@ -404,7 +465,7 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
         height: u32,
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let geometry = Self::geometry_for(width, height, storage.len())?;
+        let geometry = Self::geometry_for(width, height, options.level_count, storage.len())?;
         generate_chain::<T, L>(storage, geometry.levels(), options);
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
     }
@@ -419,7 +480,31 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// assert_eq!(texture.texel(1, 0, 0), Some(R8(25)));
     /// ```
     pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32) -> Result<Self, Error> {
-        let geometry = Self::geometry_for(width, height, storage.len())?;
+        let geometry = Self::geometry_for(width, height, None, storage.len())?;
+        Ok(Texture { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Wrap a buffer that holds the first `levels` levels of the chain in
+    /// layout `L` (a partial chain, Vulkan's `mipLevels`; 1 for level 0
+    /// alone): from 1 to [`level_count`](crate::level_count)`(width, height)`,
+    /// else [`Error::LevelCount`]; the storage needs
+    /// [`Texture::required_len_partial`] texels. Sampling never reads past
+    /// the last level: LODs beyond it read it, as for a full chain.
+    ///
+    /// ```
+    /// use mipfilter::{R8, Texture, Linear};
+    /// let level0 = [R8(10), R8(20), R8(30), R8(40)];
+    /// let texture = Texture::<R8, Linear>::from_partial_levels_with_layout(&level0, 2, 2, 1)?;
+    /// assert_eq!((texture.level_count(), texture.texel(1, 0, 0)), (1, None));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels_with_layout(
+        storage: &'a [T],
+        width: u32,
+        height: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        let geometry = Self::geometry_for(width, height, Some(levels), storage.len())?;
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
     }
 

@@ -79,15 +79,30 @@ const fn check_volume_size(width: u32, height: u32, depth: u32) -> Result<(), Er
     Ok(())
 }
 
-/// Texels a volume chain needs in a layout with tiles of `2^tile_log2`.
-const fn volume_len(width: u32, height: u32, depth: u32, tile_log2: u32) -> Result<usize, Error> {
+/// Texels the first `levels` levels of a volume chain need (`None`: all)
+/// in a layout with tiles of `2^tile_log2`; the size is checked first.
+const fn volume_len(
+    width: u32,
+    height: u32,
+    depth: u32,
+    tile_log2: u32,
+    levels: Option<usize>,
+) -> Result<usize, Error> {
     if let Err(e) = check_volume_size(width, height, depth) {
         return Err(e);
     }
     let size = [width, height, depth];
+    let max = volume_level_count(size);
+    let count = match levels {
+        Some(levels) => levels,
+        None => max,
+    };
+    if count == 0 || count > max {
+        return Err(Error::LevelCount { levels: count, max });
+    }
     let mut total = 0u64;
     let mut level = 0;
-    while level < volume_level_count(size) {
+    while level < count {
         let [w, h, d] = volume_level_size(size, level);
         total += level_storage(w, h, level, tile_log2).0 * d as u64;
         level += 1;
@@ -113,9 +128,29 @@ pub struct VolumeGeometry {
 impl VolumeGeometry {
     /// The chain of a `width x height x depth` volume in layout `L`.
     pub fn new<L: Layout>(width: u32, height: u32, depth: u32) -> Result<Self, Error> {
-        let len = volume_len(width, height, depth, L::TILE_LOG2)?;
+        Self::partial::<L>(width, height, depth, None)
+    }
+
+    /// The first `levels` levels of that chain (a partial chain, Vulkan's
+    /// `mipLevels`): from 1 to the full chain's `floor(log2(max(w, h, d))) + 1`,
+    /// else [`Error::LevelCount`].
+    ///
+    /// ```
+    /// use mipfilter::{Error, VolumeGeometry, Linear};
+    /// let g = VolumeGeometry::with_level_count::<Linear>(4, 4, 4, 2)?;
+    /// assert_eq!((g.level_count(), g.len()), (2, 64 + 8));
+    /// assert!(matches!(VolumeGeometry::with_level_count::<Linear>(4, 4, 4, 0), Err(Error::LevelCount { max: 3, .. })));
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn with_level_count<L: Layout>(width: u32, height: u32, depth: u32, levels: usize) -> Result<Self, Error> {
+        Self::partial::<L>(width, height, depth, Some(levels))
+    }
+
+    fn partial<L: Layout>(width: u32, height: u32, depth: u32, levels: Option<usize>) -> Result<Self, Error> {
+        let len = volume_len(width, height, depth, L::TILE_LOG2, levels)?;
         let size = [width, height, depth];
-        let count = volume_level_count(size);
+        // volume_len checked the count.
+        let count = levels.unwrap_or(volume_level_count(size));
         let mut levels = [VolumeLevel::default(); MAX_VOLUME_LEVELS];
         let mut offset = 0usize;
         for (k, slot) in levels.iter_mut().enumerate().take(count) {
@@ -267,6 +302,25 @@ impl<'a, T: Texel> Volume<'a, T> {
     pub fn from_levels(storage: &'a [T], width: u32, height: u32, depth: u32) -> Result<Self, Error> {
         Self::from_levels_with_layout(storage, width, height, depth)
     }
+
+    /// [`Volume::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{R8, Volume};
+    /// let texels = vec![R8(3); Volume::<R8>::required_len_partial(16, 16, 4, 2)];
+    /// let volume = Volume::from_partial_levels(&texels, 16, 16, 4, 2)?;
+    /// assert_eq!(volume.level_count(), 2);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels(
+        storage: &'a [T],
+        width: u32,
+        height: u32,
+        depth: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        Self::from_partial_levels_with_layout(storage, width, height, depth, levels)
+    }
 }
 
 impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
@@ -280,14 +334,36 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32, depth: u32) -> usize {
-        match volume_len(width, height, depth, L::TILE_LOG2) {
+        match volume_len(width, height, depth, L::TILE_LOG2, None) {
             Ok(len) => len,
             Err(_) => 0,
         }
     }
 
-    fn geometry_for(width: u32, height: u32, depth: u32, storage_len: usize) -> Result<VolumeGeometry, Error> {
-        let geometry = VolumeGeometry::new::<L>(width, height, depth)?;
+    /// Texels the first `levels` levels of a `width x height x depth`
+    /// volume chain need (0 for a size or a level count the crate rejects).
+    ///
+    /// ```
+    /// use mipfilter::{R8, Volume, Linear};
+    /// assert_eq!(Volume::<R8, Linear>::required_len_partial(2, 2, 2, 1), 8);
+    /// assert_eq!(Volume::<R8, Linear>::required_len_partial(2, 2, 2, 3), 0);
+    /// ```
+    #[must_use]
+    pub const fn required_len_partial(width: u32, height: u32, depth: u32, levels: usize) -> usize {
+        match volume_len(width, height, depth, L::TILE_LOG2, Some(levels)) {
+            Ok(len) => len,
+            Err(_) => 0,
+        }
+    }
+
+    fn geometry_for(
+        width: u32,
+        height: u32,
+        depth: u32,
+        levels: Option<usize>,
+        storage_len: usize,
+    ) -> Result<VolumeGeometry, Error> {
+        let geometry = VolumeGeometry::partial::<L>(width, height, depth, levels)?;
         if storage_len < geometry.len() {
             return Err(Error::StorageTooShort { needed: geometry.len(), got: storage_len });
         }
@@ -314,7 +390,7 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
         storage: &'a mut [T],
         options: BuildOptions,
     ) -> Result<Self, Error> {
-        let geometry = Self::geometry_for(width, height, depth, storage.len())?;
+        let geometry = Self::geometry_for(width, height, depth, options.level_count, storage.len())?;
         let slice = check_stacked_base(base, width, height, depth, stride)?;
         let level0 = geometry.level_clamped(0);
         for z in 0..depth {
@@ -331,7 +407,30 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
 
     /// Wrap a buffer that already holds every level, in layout `L`.
     pub fn from_levels_with_layout(storage: &'a [T], width: u32, height: u32, depth: u32) -> Result<Self, Error> {
-        let geometry = Self::geometry_for(width, height, depth, storage.len())?;
+        let geometry = Self::geometry_for(width, height, depth, None, storage.len())?;
+        Ok(Volume { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Wrap a buffer that holds the first `levels` levels of the chain, in
+    /// layout `L` (a partial chain, Vulkan's `mipLevels`): from 1 to the
+    /// full chain, else [`Error::LevelCount`]; the storage needs
+    /// [`Volume::required_len_partial`] texels.
+    ///
+    /// ```
+    /// use mipfilter::{R8, Volume, Linear};
+    /// let texels = [R8(4); 8]; // 2x2x2, level 0 alone
+    /// let volume = Volume::<R8, Linear>::from_partial_levels_with_layout(&texels, 2, 2, 2, 1)?;
+    /// assert_eq!((volume.level_count(), volume.texel(1, 0, 0, 0)), (1, None));
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    pub fn from_partial_levels_with_layout(
+        storage: &'a [T],
+        width: u32,
+        height: u32,
+        depth: u32,
+        levels: usize,
+    ) -> Result<Self, Error> {
+        let geometry = Self::geometry_for(width, height, depth, Some(levels), storage.len())?;
         Ok(Volume { texels: storage, geometry, layout: PhantomData })
     }
 

@@ -25,6 +25,7 @@ mod mip_generation;
 mod nonfinite_texels;
 mod oracles;
 mod owned;
+mod partial_chains;
 mod properties;
 mod texture_kinds;
 mod worked_examples;

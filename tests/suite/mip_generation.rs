@@ -171,7 +171,7 @@ type LevelCheck<T> = fn(&[(u64, T)], u64, T, AlphaMode) -> Result<(), String>;
 /// mean), floats within 1e-6 relative; straight alpha too.
 fn chain_is_the_exact_area_average<T: TestTexel, L: Layout>(w: u32, h: u32, alpha: AlphaMode, check: LevelCheck<T>) {
     let mut owned = Owned::<T>::random::<L>(w, h, u64::from(w * 1000 + h));
-    let t = owned.build::<L>(BuildOptions { alpha });
+    let t = owned.build::<L>(BuildOptions::default().with_alpha(alpha));
     for (k, level) in t.geometry().levels().iter().enumerate().skip(1) {
         for y in 0..level.height {
             for x in 0..level.width {
@@ -384,7 +384,7 @@ mod fast_generation {
         alpha: AlphaMode,
     ) -> Result<(), TestCaseError> {
         let mut owned = Owned::<T>::random::<L>(w, h, seed);
-        let options = BuildOptions { alpha };
+        let options = BuildOptions::default().with_alpha(alpha);
         // Level 0 placed by the layout's index, independently of the build.
         let geometry = Geometry::new::<L>(w, h).unwrap();
         let mut scalar = vec![T::default(); geometry.len()];

@@ -192,7 +192,7 @@ fn straight_alpha_averages_colour_weighted_by_alpha() {
     // Opaque red beside transparent green: straight alpha keeps the colour red.
     let base = vec![Rgba8([255, 0, 0, 255]), Rgba8([0, 255, 0, 0])];
     let mut owned = Owned::from_base::<Linear>(base.clone(), 2, 1);
-    let straight = owned.build::<Linear>(BuildOptions { alpha: AlphaMode::Straight });
+    let straight = owned.build::<Linear>(BuildOptions::default().with_alpha(AlphaMode::Straight));
     assert_eq!(straight.texel(1, 0, 0), Some(Rgba8([255, 0, 0, 128])));
     let mut owned = Owned::from_base::<Linear>(base, 2, 1);
     let premultiplied = owned.build::<Linear>(BuildOptions::default());
