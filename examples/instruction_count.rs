@@ -78,8 +78,10 @@ fn main() {
             v[i] = focal / below * repeat;
             ddx[i] = [repeat / below, 0.0];
             ddy[i] = [-side / (below * below) * repeat, -focal / (below * below) * repeat];
-            lod[i] =
-                mipfilter::lod::isotropic_lambda(&sampler, mipfilter::lod::Footprint::new(ddx[i], ddy[i], SIZE, SIZE));
+            lod[i] = mipfilter::__testing::lod::isotropic_lambda(
+                &sampler,
+                mipfilter::__testing::lod::Footprint::new(ddx[i], ddy[i], SIZE, SIZE),
+            );
         }
     }
     let uv: Vec<[f32; 2]> = u.iter().zip(&v).map(|(&u, &v)| [u, v]).collect();

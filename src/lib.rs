@@ -132,14 +132,13 @@ pub use format::half::Rgba16F;
 pub use format::packed::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
 pub use format::srgb;
 pub use format::texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
-pub use mipgen::area;
 pub use mipgen::average::AlphaMode;
 pub use sampler::cube::CubeCoords;
 pub use sampler::cube::{cube_coords, cube_derivative, cube_texel_across_edge};
+pub use sampler::wrap::Wrap;
 pub use sampler::{
     Anisotropy, CompareOp, Filter, MAX_BORDER, MAX_LOD, MAX_TEXEL_OFFSET, MIN_TEXEL_OFFSET, MipMode, Precision, Sampler,
 };
-pub use sampler::{lod, wrap, wrap::Wrap};
 pub use storage::array::{MAX_LAYERS, TextureArray, layer_index};
 pub use storage::build::BuildOptions;
 pub use storage::cube::{CubeFace, CubeTexture};
@@ -153,7 +152,9 @@ pub use storage::owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray};
 pub use storage::texture::{AsTexture, Chain, Texture};
 pub use storage::volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
 
-/// Not part of the API: switches for the test suite, which holds the
+/// Not part of the API: what the test suite reaches inside for (the LOD
+/// math, wrap rules and area weights it checks against its own oracle,
+/// the LOD clamp), and the switches by which it holds the
 /// hardware texel fetch (AVX2, `kernel::hw_gather`) to the safe path bit
 /// for bit through the public entry points.
 #[doc(hidden)]
@@ -162,6 +163,24 @@ pub mod __testing {
     pub use crate::kernel::hw_gather::active as hw_gather_active;
     #[cfg(all(target_arch = "x86_64", feature = "std"))]
     pub use crate::kernel::hw_gather::with_safe_path;
+
+    pub use crate::mipgen::area;
+    pub use crate::sampler::{lod, wrap};
+
+    /// [`Sampler`](crate::Sampler)'s LOD clamp (spec section 5):
+    /// `clamp(lambda + bias, min_lod, max_lod)`, a NaN lambda as +infinity.
+    ///
+    /// ```
+    /// use mipfilter::{Sampler, __testing::clamp_lambda};
+    /// let s = Sampler::TRILINEAR.with_lod_bias(1.0).with_lod_range(0.0, 4.0);
+    /// assert_eq!(clamp_lambda(&s, 2.0), 3.0);
+    /// assert_eq!(clamp_lambda(&s, f32::NAN), 4.0);
+    /// assert_eq!(clamp_lambda(&s, f32::NEG_INFINITY), 0.0);
+    /// ```
+    #[must_use]
+    pub fn clamp_lambda(sampler: &crate::Sampler, lambda: f32) -> f32 {
+        sampler.clamp_lambda(lambda)
+    }
 
     /// Whether batches on this thread take the hardware path where it
     /// applies (never: this build has none).

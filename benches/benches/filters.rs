@@ -7,6 +7,7 @@ mod common;
 
 use common::{Pattern, SCREEN, criterion, noise};
 use criterion::{BenchmarkGroup, Throughput, measurement::WallTime};
+use mipfilter::__testing::lod;
 use mipfilter::*;
 use std::hint::black_box;
 

@@ -1,6 +1,7 @@
 //! Tap statistics of the benchmark patterns: `cargo run --release -p mipfilter-benches --features pattern-stats --example pattern_stats`.
 #[path = "../benches/common/mod.rs"]
 mod common;
+use mipfilter::__testing::lod;
 use mipfilter::*;
 fn main() {
     for p in [common::Pattern::ground_plane(1024), common::Pattern::grazing(1024)] {

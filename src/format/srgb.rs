@@ -74,24 +74,13 @@ const fn build_encode_thresholds() -> [f32; 256] {
     table
 }
 
-/// Linear value of each sRGB-encoded byte.
-///
-/// ```
-/// assert_eq!(mipfilter::srgb::DECODE[0], 0.0);
-/// assert_eq!(mipfilter::srgb::DECODE[255], 1.0);
-/// assert!((mipfilter::srgb::DECODE[188] - 0.5029).abs() < 1e-4);
-/// ```
-pub static DECODE: [f32; 256] = build_decode_table();
+/// Linear value of each sRGB-encoded byte (`DECODE[188]` is 0.5029, the
+/// unit tests check it).
+pub(crate) static DECODE: [f32; 256] = build_decode_table();
 
 /// Linear value of each sRGB-encoded byte as a 12-bit code (`0..=4095`,
 /// rounded to nearest): the table of GPU precision (spec section 7a).
-///
-/// ```
-/// assert_eq!(mipfilter::srgb::DECODE_12[0], 0);
-/// assert_eq!(mipfilter::srgb::DECODE_12[255], 4095);
-/// assert_eq!(mipfilter::srgb::DECODE_12[188], 2059); // 0.502886 * 4095 = 2059.32
-/// ```
-pub static DECODE_12: [u16; 256] = {
+pub(crate) static DECODE_12: [u16; 256] = {
     let mut table = [0u16; 256];
     let mut i = 0;
     while i < 256 {
@@ -103,7 +92,7 @@ pub static DECODE_12: [u16; 256] = {
 };
 
 /// Decision thresholds of [`encode`], in linear light.
-pub static ENCODE_THRESHOLDS: [f32; 256] = ENCODE_THRESHOLDS_TABLE;
+pub(crate) static ENCODE_THRESHOLDS: [f32; 256] = ENCODE_THRESHOLDS_TABLE;
 
 /// The thresholds as a constant, for the `const fn` search that builds the
 /// bucket table.
@@ -212,6 +201,15 @@ pub(crate) fn box_2x2_rgba8(src: &[[u8; 4]], dst: &mut [[u8; 4]]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_tables_hold_the_transfer_at_its_ends_and_middle() {
+        // sRGB 188/255 = 0.737255 decodes to ((0.737255 + 0.055) / 1.055)^2.4 = 0.502886.
+        assert_eq!((DECODE[0], DECODE[255]), (0.0, 1.0));
+        assert!((DECODE[188] - 0.502_886).abs() < 1e-6);
+        // 0.502886 * 4095 = 2059.32.
+        assert_eq!((DECODE_12[0], DECODE_12[255], DECODE_12[188]), (0, 4095, 2059));
+    }
 
     /// The bucket lookup equals the threshold search: every bucket's first,
     /// second and last values, the thresholds and their neighbours, a stride

@@ -155,7 +155,11 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
 
     /// The area-weighted average of `taps` (spec section 4): weight
     /// `wx.weights[i] * wy.weights[j]` for `taps[j][i]`, divided by
-    /// `wx.total * wy.total`.
+    /// `wx.total * wy.total`. A hook of the built-in formats, like the other
+    /// hidden ones: its argument types are the crate's own (not nameable
+    /// outside it), so a user's format keeps this default, which averages
+    /// through [`Texel::to_linear`] and [`Texel::from_linear`].
+    #[doc(hidden)]
     #[must_use]
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
         let linear = taps.map(|row| row.map(Texel::to_linear));

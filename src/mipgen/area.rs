@@ -12,7 +12,7 @@
 /// starting at `first`, with integer weights summing to `total`.
 ///
 /// ```
-/// use mipfilter::area::AxisWeights;
+/// use mipfilter::__testing::area::AxisWeights;
 /// // A 5-texel row shrinks to 2: texel 0 covers source [0, 2.5).
 /// let w = AxisWeights::new(5, 2, 0);
 /// assert_eq!((w.first, w.weights, w.len, w.total), (0, [2, 2, 1], 3, 5));
@@ -35,7 +35,7 @@ impl AxisWeights {
     /// pass `i < dst_len`.
     ///
     /// ```
-    /// let w = mipfilter::area::AxisWeights::new(4, 2, 1);
+    /// let w = mipfilter::__testing::area::AxisWeights::new(4, 2, 1);
     /// assert_eq!((w.first, w.weights, w.total), (2, [1, 1, 0], 2));
     /// ```
     #[inline]
@@ -59,7 +59,7 @@ impl AxisWeights {
 /// (no panic: it is only reachable with hand-made weights).
 ///
 /// ```
-/// use mipfilter::area::div_round_ties_even;
+/// use mipfilter::__testing::area::div_round_ties_even;
 /// assert_eq!(div_round_ties_even(10, 4), 2); // 2.5 -> 2
 /// assert_eq!(div_round_ties_even(14, 4), 4); // 3.5 -> 4
 /// assert_eq!(div_round_ties_even(11, 4), 3); // 2.75 -> 3

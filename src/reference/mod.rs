@@ -405,6 +405,8 @@ pub fn sample<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32
 /// The anisotropic filter of spec section 7 for a plan: `N` taps at the
 /// plan's lambda along its major axis, averaged with weights `1/N`, the result
 /// kept inside the taps' range.
+/// Hidden from the docs: its plan is the crate's own LOD type (the suite
+/// reaches both through `__testing`); [`sample_grad`] is the public form.
 ///
 /// ```
 /// # use mipfilter::*;
@@ -412,11 +414,12 @@ pub fn sample<S: Source + ?Sized>(sampler: &Sampler, texture: &S, u: f32, v: f32
 /// # let mut storage = [R32F(0.0); Linear::required_len(2, 2)];
 /// # let t = Texture::<R32F, Linear>::build_with_layout(&base, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
 /// let s = Sampler::anisotropic(16.0);
-/// let plan = lod::anisotropic_plan(&s, [0.5, 0.0], [0.0, 0.25], 2, 2, 2);
+/// let plan = __testing::lod::anisotropic_plan(&s, [0.5, 0.0], [0.0, 0.25], 2, 2, 2);
 /// assert_eq!(plan.taps, 2);
 /// let c = reference::anisotropic_taps(&s, &t, 0.5, 0.5, &plan);
 /// assert!(c[0] >= 0.0 && c[0] <= 3.0);
 /// ```
+#[doc(hidden)]
 #[must_use]
 pub fn anisotropic_taps<S: Source + ?Sized>(
     sampler: &Sampler,

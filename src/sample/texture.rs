@@ -529,19 +529,4 @@ impl Sampler {
             Ok(())
         })
     }
-
-    /// The scalar reference of [`Sampler::sample_lod`] (slow; the spec).
-    ///
-    /// ```
-    /// # use mipfilter::{BuildOptions, R32F, Sampler, Texture, Tiled};
-    /// # let base = [R32F(0.0), R32F(10.0)];
-    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
-    /// # let texture = Texture::<R32F>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
-    /// let s = Sampler::TRILINEAR;
-    /// assert_eq!(s.reference_lod(&texture, 0.3, 0.5, 0.4), s.sample_lod(&texture, 0.3, 0.5, 0.4));
-    /// ```
-    #[must_use]
-    pub fn reference_lod(&self, texture: &impl AsTexture, u: f32, v: f32, lod: f32) -> [f32; 4] {
-        texture.with_texture(|texture| reference::sample_lod(self, texture, u, v, lod))
-    }
 }

@@ -13,7 +13,7 @@ use crate::sampler::{Filter, MipMode, Sampler};
 /// `log2(0) = -inf`, `log2(inf) = inf`; NaN or a negative input gives NaN.
 ///
 /// ```
-/// use mipfilter::lod::log2;
+/// use mipfilter::__testing::lod::log2;
 /// assert_eq!(log2(8.0), 3.0);
 /// assert_eq!(log2(0.25), -2.0);
 /// assert!((log2(10.0) - 10f32.log2()).abs() < 1.0 / 4096.0);
@@ -39,7 +39,7 @@ pub struct Footprint {
 /// What the anisotropic filter does for one sample (spec section 7).
 ///
 /// ```
-/// use mipfilter::{Sampler, lod::anisotropic_plan};
+/// use mipfilter::{Sampler, __testing::lod::anisotropic_plan};
 /// // A footprint 4 texels long and 1 across, 8x allowed: 4 taps at lambda 0.
 /// let plan = anisotropic_plan(&Sampler::anisotropic(8.0), [4.0 / 64.0, 0.0], [0.0, 1.0 / 64.0], 64, 64, 7);
 /// assert_eq!(plan.taps, 4);
@@ -63,7 +63,7 @@ impl Footprint {
     /// infinity: that reads the coarsest level, like an infinite one.
     ///
     /// ```
-    /// use mipfilter::lod::Footprint;
+    /// use mipfilter::__testing::lod::Footprint;
     /// let f = Footprint::new([3.0 / 16.0, 4.0 / 16.0], [0.0, 0.0], 16, 16);
     /// assert_eq!((f.rho_x_squared, f.rho_y_squared), (25.0, 0.0));
     /// ```
@@ -91,7 +91,7 @@ impl Footprint {
 /// footprint that is not finite.
 ///
 /// ```
-/// use mipfilter::{Sampler, lod::{Footprint, isotropic_lambda}};
+/// use mipfilter::{Sampler, __testing::lod::{Footprint, isotropic_lambda}};
 /// let f = Footprint { rho_x_squared: 16.0, rho_y_squared: 1.0 };
 /// assert_eq!(isotropic_lambda(&Sampler::TRILINEAR, f), 2.0);
 /// ```
@@ -145,8 +145,8 @@ pub(crate) fn plan_of_lanes(plan: &lod_math::Plan<f32>, ddx: [f32; 2], ddy: [f32
 /// `(k + 0.5) / n - 0.5`.
 ///
 /// ```
-/// assert_eq!(mipfilter::lod::tap_fraction(0, 4), -0.375);
-/// assert_eq!(mipfilter::lod::tap_fraction(3, 4), 0.375);
+/// assert_eq!(mipfilter::__testing::lod::tap_fraction(0, 4), -0.375);
+/// assert_eq!(mipfilter::__testing::lod::tap_fraction(3, 4), 0.375);
 /// ```
 #[inline]
 #[must_use]
@@ -157,7 +157,7 @@ pub fn tap_fraction(k: u32, n: u32) -> f32 {
 /// Which level(s) a clamped lambda reads, and with which filter.
 ///
 /// ```
-/// use mipfilter::{Filter, Sampler, lod::LevelChoice};
+/// use mipfilter::{Filter, Sampler, __testing::lod::LevelChoice};
 /// let c = LevelChoice::new(&Sampler::TRILINEAR, 1.25, 5);
 /// assert_eq!((c.filter, c.level, c.next_weight), (Filter::Linear, 1, 0.25));
 /// let c = LevelChoice::new(&Sampler::TRILINEAR, 9.0, 5); // past the last level

@@ -696,17 +696,11 @@ impl Sampler {
     }
 
     /// spec section 5: `clamp(lambda + bias, min_lod, max_lod)`; a NaN lambda
-    /// reads as +infinity (the coarsest allowed level).
-    ///
-    /// ```
-    /// let s = mipfilter::Sampler::TRILINEAR.with_lod_bias(1.0).with_lod_range(0.0, 4.0);
-    /// assert_eq!(s.clamp_lambda(2.0), 3.0);
-    /// assert_eq!(s.clamp_lambda(f32::NAN), 4.0);
-    /// assert_eq!(s.clamp_lambda(f32::NEG_INFINITY), 0.0);
-    /// ```
+    /// reads as +infinity (the coarsest allowed level). The suite reaches it
+    /// through `__testing::clamp_lambda`.
     #[inline]
     #[must_use]
-    pub fn clamp_lambda(&self, lambda: f32) -> f32 {
+    pub(crate) fn clamp_lambda(&self, lambda: f32) -> f32 {
         self.lod_range().clamp(lambda)
     }
 

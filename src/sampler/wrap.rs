@@ -77,10 +77,10 @@ impl Wrap {
 /// NaN read as 0 and the result clamped to `±COORD_LIMIT`.
 ///
 /// ```
-/// use mipfilter::wrap::texel_space;
+/// use mipfilter::__testing::wrap::texel_space;
 /// assert_eq!(texel_space(0.5, 4, 0.5), 1.5);
 /// assert_eq!(texel_space(f32::NAN, 4, 0.5), -0.5);
-/// assert_eq!(texel_space(f32::INFINITY, 4, 0.5), mipfilter::wrap::COORD_LIMIT);
+/// assert_eq!(texel_space(f32::INFINITY, 4, 0.5), mipfilter::__testing::wrap::COORD_LIMIT);
 /// ```
 #[inline]
 #[must_use]

@@ -2,6 +2,7 @@
 //! every construction error, and what every degenerate sampling input gets.
 
 use crate::common::*;
+use mipfilter::__testing::{lod, wrap};
 use mipfilter::*;
 
 fn texture_4x4() -> Owned<R32F> {

@@ -1,7 +1,7 @@
 //! The crate's `log2` (spec section 5) against `f64::log2`: exact at every
 //! power of two, monotone, within 2^-12 everywhere else.
 
-use mipfilter::lod::log2;
+use mipfilter::__testing::lod::log2;
 
 const BOUND: f64 = 1.0 / 4096.0;
 

@@ -9,6 +9,7 @@
 use crate::common::oracle::{Answer, Oracle, expected_layer};
 use crate::common::strategies::*;
 use crate::common::*;
+use mipfilter::__testing::lod;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
@@ -218,7 +219,7 @@ proptest! {
         let base = vec![R8(9); w as usize];
         let t = Texture::<R8, Linear>::build_with_layout(&base, w, 1, w as usize, &mut storage, BuildOptions::default()).unwrap();
         let oracle = Oracle::new(&t, &s);
-        let clamped = s.clamp_lambda(lambda);
+        let clamped = mipfilter::__testing::clamp_lambda(&s, lambda);
         let want = oracle.clamp_lambda(f64::from(lambda));
         prop_assert!(f64::from(clamped) == want || (f64::from(clamped) - want).abs() <= 1e-6 * want.abs(), "{} vs {}", clamped, want);
         let got = lod::LevelChoice::new(&s, clamped, levels);

@@ -5,6 +5,7 @@
 
 use crate::common::strategies::*;
 use crate::common::*;
+use mipfilter::__testing::lod;
 use mipfilter::*;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

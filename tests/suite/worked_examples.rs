@@ -2,6 +2,7 @@
 //! computed by hand.
 
 use crate::common::*;
+use mipfilter::__testing::lod;
 use mipfilter::*;
 
 #[test]
