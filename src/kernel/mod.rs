@@ -375,9 +375,10 @@ pub(crate) fn sample_batch<T: Texel, L: Layout>(
         Lods::Gradients(ddx, ddy) if s.anisotropy() == Anisotropy::Footprint => {
             gradient_blocks(s, t, uv, ddx, ddy, out, bounds);
         }
+        // The other method, EWA.
         Lods::Gradients(ddx, ddy) => by_chunks::<T>(out, bounds, |start| {
             let (us, vs) = coordinates(start);
-            grad4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
+            ewa4(s, t, us, vs, lanes_of(ddx, start, [0.0; 2]), lanes_of(ddy, start, [0.0; 2]))
         }),
     }
 }
@@ -800,10 +801,10 @@ fn by_chunks<T: Texel>(out: &mut [[f32; 4]], bounds: Bounds, mut chunk: impl FnM
     }
 }
 
-/// Four samples with derivatives: their four plans at once; if every sample
-/// is one tap, one 4-wide filter call, else their taps streamed four to a
-/// call (`tap_stream4`). EWA samples run the scalar reference.
-fn grad4<T: Texel, L: Layout>(
+/// Four EWA samples with derivatives, each through the scalar reference
+/// (EWA has no kernel yet; Vulkan-style footprints go through
+/// [`gradient_blocks`]), back in raw units for the batch's finish.
+fn ewa4<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
     u: f32x4,
@@ -812,21 +813,12 @@ fn grad4<T: Texel, L: Layout>(
     ddy: [[f32; 2]; 4],
 ) -> Raw4 {
     let (ua, va) = (u.to_array(), v.to_array());
-    if s.anisotropy() == Anisotropy::Ewa {
-        // Back to raw units: `finish4` divides again (and clamps 8-bit formats).
-        let mut raw = [f32x4::ZERO; 4];
-        for k in 0..4 {
-            set_lane(&mut raw, k, f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) * f32x4::from(T::RAW_DIVISOR));
-        }
-        return raw;
+    // Back to raw units: `finish4` divides again (and clamps 8-bit formats).
+    let mut raw = [f32x4::ZERO; 4];
+    for k in 0..4 {
+        set_lane(&mut raw, k, f32x4::from(ewa1(s, t, ua[k], va[k], ddx[k], ddy[k])) * f32x4::from(T::RAW_DIVISOR));
     }
-    let plans = anisotropic_plans(s, ddx, ddy, t.width(), t.height(), t.level_count());
-    let count = t.level_count();
-    let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
-    if plans.iter().all(|p| p.taps <= 1) {
-        return filter4(s, t, &LanePlan::new(s, t, &choices), u, v);
-    }
-    tap_stream4(s, t, ua, va, &plans, TapLevels::PerSample(&choices))
+    raw
 }
 
 /// The level choices of the samples whose taps [`tap_stream4`] packs.

@@ -5,6 +5,16 @@
 //! property tests (spec section 8, item 8). They are public so users can check
 //! their own expectations against them; they are slower than the kernels.
 //!
+//! Some of them are also the production path, where no kernel exists yet:
+//! EWA ([`ewa`]), the single-sample depth comparison, cube-map samples
+//! whose footprint reaches a face's edge ([`sample_cube_lod`] and
+//! relatives) and 3D textures' levels of detail. Those paths are therefore
+//! not only held to themselves: the suite checks them against models
+//! written in the tests, in `f64`, straight from docs/spec.md (EWA in
+//! `tests/suite/oracles.rs`, cube edges, cube derivatives and volumes in
+//! `tests/suite/texture_kinds.rs`, comparison as filtering of 0/1 results
+//! in `tests/suite/depth_compare.rs`).
+//!
 //! ```
 //! use mipfilter::{reference, BuildOptions, R32F, Sampler, Texture, Linear};
 //! let base = [R32F(0.0), R32F(1.0), R32F(2.0), R32F(3.0)];
