@@ -72,7 +72,8 @@ pub enum Error {
         levels: usize,
     },
     /// A texture asked to hold `levels` mip levels where its size allows
-    /// from 1 to `max` (the full chain, [`level_count`](crate::level_count)).
+    /// from 1 to `max`: the full chain ([`level_count`](crate::level_count) in
+    /// 2D, `floor(log2(max(w, h, d))) + 1` for a volume).
     LevelCount {
         /// The level count asked for.
         levels: usize,

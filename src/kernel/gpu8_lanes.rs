@@ -1,16 +1,16 @@
 //! GPU precision (spec section 7a) four samples at a time: the lane-wise
 //! index math of the `f32` kernels (`taps`: the same coordinates, wraps and
-//! layout offsets, bit for bit), then `crate::kernel::gpu8`'s integer rule per
+//! layout offsets, bit for bit), then `gpu8`'s integer rule per
 //! sample, RGBA in one register. Bilinear and trilinear stretches on 8-bit
 //! RGBA go to `hw_gather` first where the CPU has AVX2 (`hardware_prefix`).
 //! The tests hold every batch to `gpu8`'s one-sample path bit for bit.
 
+use super::gpu8;
 use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;
 use super::taps::{Source, footprint4, nearest_tap4, with_source};
 use super::{Blend, Lambdas, LanePlan, Lods, RunFilter, hardware_prefix, lanes_of, lod_runs, pairs4, store4};
 use crate::format::texel::Texel;
-use crate::kernel::gpu8;
 use crate::sampler::Sampler;
 use crate::sampler::lod::{AnisotropicPlan, LevelChoice, tap_fraction};
 use crate::storage::layout::Layout;

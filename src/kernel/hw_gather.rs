@@ -4,7 +4,7 @@
 //! ([`super::uniform_choice_batch`]: one LOD for the batch, runs of one LOD,
 //! quads, one-tap derivative stretches; and stretches of a LOD a sample,
 //! where the level weight is a lane). Both precisions: `f32` blends in
-//! float lanes, [`crate::kernel::gpu8`]'s integer rule in 16-bit lanes (the same
+//! float lanes, [`super::gpu8`]'s integer rule in 16-bit lanes (the same
 //! footprints and fetch). Each pair of wrap modes is its own loop, and
 //! power-of-two sizes wrap by a mask instead of a remainder.
 //!
@@ -28,10 +28,10 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![allow(unsafe_code)]
 
+use super::gpu8;
 use super::lanes::LevelLanes;
 use super::{Blend, Weights};
 use crate::format::texel::{Bgra8, Rgba8, Texel};
-use crate::kernel::gpu8;
 use crate::sampler::Sampler;
 use crate::sampler::wrap::{COORD_LIMIT, Wrap};
 use crate::storage::layout::Layout;
@@ -364,7 +364,7 @@ impl Job<'_> {
     }
 
     /// [`Job::run`] at GPU precision (`gpu8_lanes`'s uniform loop): the same
-    /// footprints and texels, then `crate::kernel::gpu8`'s integer blends, exactly,
+    /// footprints and texels, then `gpu8`'s integer blends, exactly,
     /// with RGBA of each sample in one 128-bit half (so no transposition).
     #[target_feature(enable = "avx2")]
     fn run_gpu8<const WU: u8, const WV: u8>(&self, uv: &[[f32; 2]], out: &mut [[f32; 4]]) {

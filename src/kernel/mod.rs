@@ -31,7 +31,7 @@
 //!   steps; in a derivative batch, the taps of four samples are packed four
 //!   to a step whichever sample they belong to;
 //! * GPU precision (`gpu8_lanes`): the same lane-wise index math, then the
-//!   integer rule of `crate::kernel::gpu8` per sample, RGBA in one register;
+//!   integer rule of `gpu8` per sample, RGBA in one register;
 //! * EWA stays scalar (the reference): see BENCHMARKS.md for why.
 //!
 //! Texel fetch here is one scalar load per texel (`wide` has no gather).
@@ -618,7 +618,7 @@ fn lod_runs<T: Texel, L: Layout>(
 }
 
 /// Which arithmetic a uniform batch blends its taps with: the `f32`
-/// kernels' (`taps::bilinear4`) or GPU precision's integers (`crate::kernel::gpu8`,
+/// kernels' (`taps::bilinear4`) or GPU precision's integers (`gpu8`,
 /// spec section 7a); `hw_gather` runs either, on the same index math and
 /// fetch.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

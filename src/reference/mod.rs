@@ -504,9 +504,7 @@ pub fn generate_levels<T: Texel, L: Layout>(
     height: u32,
     options: BuildOptions,
 ) -> Result<(), Error> {
-    // The size is checked first (a rejected size has no levels to count).
-    let levels = options.level_count.unwrap_or(crate::storage::layout::level_count(width, height));
-    let geometry = Geometry::with_level_count::<L>(width, height, levels)?;
+    let geometry = Geometry::of_levels::<L>(width, height, options.level_count)?;
     if storage.len() < geometry.len() {
         return Err(Error::StorageTooShort { needed: geometry.len(), got: storage.len() });
     }

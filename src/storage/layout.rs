@@ -231,24 +231,37 @@ pub(crate) const fn check_size(width: u32, height: u32) -> Result<(), Error> {
 
 /// Texels the whole chain needs in a layout with tiles of `2^tile_log2`.
 pub(crate) const fn chain_len(width: u32, height: u32, tile_log2: u32) -> Result<usize, Error> {
-    prefix_len(width, height, tile_log2, level_count(width, height))
+    prefix_len(width, height, tile_log2, None)
 }
 
-/// `levels` itself if a `width x height` chain can hold that many levels
-/// (1 to the full chain; the size already checked).
-pub(crate) const fn check_level_count(width: u32, height: u32, levels: usize) -> Result<usize, Error> {
-    let max = level_count(width, height);
-    if levels == 0 || levels > max { Err(Error::LevelCount { levels, max }) } else { Ok(levels) }
+/// Texels the first `levels` levels of the chain need (`None`: all of them).
+pub(crate) const fn prefix_len(width: u32, height: u32, tile_log2: u32, levels: Option<usize>) -> Result<usize, Error> {
+    match prefix_shape(width, height, tile_log2, levels) {
+        Ok((_, len)) => Ok(len),
+        Err(e) => Err(e),
+    }
 }
 
-/// Texels the first `levels` levels of the chain need (a partial chain,
-/// Vulkan's `mipLevels`: the levels are stored level 0 first, so they are a
-/// prefix of the full chain's storage).
-pub(crate) const fn prefix_len(width: u32, height: u32, tile_log2: u32, levels: usize) -> Result<usize, Error> {
+/// The level count a chain of `max` levels holds when asked for `levels`
+/// (`None`: all of them): from 1 to `max`, else [`Error::LevelCount`]. The
+/// one rule for every texture kind's level count.
+pub(crate) const fn checked_level_count(levels: Option<usize>, max: usize) -> Result<usize, Error> {
+    let count = match levels {
+        Some(levels) => levels,
+        None => max,
+    };
+    if count == 0 || count > max { Err(Error::LevelCount { levels: count, max }) } else { Ok(count) }
+}
+
+/// How many levels, and how many texels, the first `levels` levels of a
+/// `width x height` chain are (`None`: the full chain). A partial chain
+/// (Vulkan's `mipLevels`) is a prefix of the full chain's storage: levels
+/// are stored level 0 first. The size is checked before the level count.
+const fn prefix_shape(width: u32, height: u32, tile_log2: u32, levels: Option<usize>) -> Result<(usize, usize), Error> {
     if let Err(e) = check_size(width, height) {
         return Err(e);
     }
-    let count = match check_level_count(width, height, levels) {
+    let count = match checked_level_count(levels, level_count(width, height)) {
         Ok(count) => count,
         Err(e) => return Err(e),
     };
@@ -260,7 +273,7 @@ pub(crate) const fn prefix_len(width: u32, height: u32, tile_log2: u32, levels: 
         level += 1;
     }
     // total < 2^36 here, so u64 holds it; usize may not (32-bit targets).
-    if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok(total as usize) }
+    if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok((count, total as usize)) }
 }
 
 pub(crate) const fn len_or_zero(result: Result<usize, Error>) -> usize {
@@ -430,7 +443,7 @@ pub struct Geometry {
 impl Geometry {
     /// The chain of a `width x height` base in layout `L`.
     pub fn new<L: Layout>(width: u32, height: u32) -> Result<Self, Error> {
-        Self::with_level_count::<L>(width, height, level_count(width, height))
+        Self::of_levels::<L>(width, height, None)
     }
 
     /// The first `levels` levels of that chain (a partial chain, Vulkan's
@@ -446,10 +459,15 @@ impl Geometry {
     /// # Ok::<(), Error>(())
     /// ```
     pub fn with_level_count<L: Layout>(width: u32, height: u32, levels: usize) -> Result<Self, Error> {
-        let len = prefix_len(width, height, L::TILE_LOG2, levels)?;
-        let mut geometry = Geometry { levels: [Level::default(); MAX_LEVELS], count: levels, len };
+        Self::of_levels::<L>(width, height, Some(levels))
+    }
+
+    /// The first `levels` levels of the chain, `None` for all of them.
+    pub(crate) fn of_levels<L: Layout>(width: u32, height: u32, levels: Option<usize>) -> Result<Self, Error> {
+        let (count, len) = prefix_shape(width, height, L::TILE_LOG2, levels)?;
+        let mut geometry = Geometry { levels: [Level::default(); MAX_LEVELS], count, len };
         let mut offset = 0usize;
-        for (k, slot) in geometry.levels.iter_mut().enumerate().take(levels) {
+        for (k, slot) in geometry.levels.iter_mut().enumerate().take(count) {
             let (w, h) = level_size(width, height, k);
             let (stored, row_major) = level_storage(w, h, k, L::TILE_LOG2);
             let pitch = if row_major { w } else { L::pitch(w) };

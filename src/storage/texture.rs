@@ -228,11 +228,7 @@ impl<T: Texel, L: Layout> Chain<T, L> {
     /// The chain of its first `levels` levels (`None`: all); the size is
     /// checked before the level count.
     pub(crate) fn of_levels(width: u32, height: u32, levels: Option<usize>) -> Result<Self, Error> {
-        let full = Self::new_with_layout(width, height)?;
-        match levels {
-            Some(levels) => full.with_level_count(levels),
-            None => Ok(full),
-        }
+        Ok(Chain { geometry: Geometry::of_levels::<L>(width, height, levels)?, marker: PhantomData })
     }
 
     /// Texels the storage needs.
@@ -402,15 +398,18 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len_partial(width: u32, height: u32, levels: usize) -> usize {
-        crate::storage::layout::len_or_zero(crate::storage::layout::prefix_len(width, height, L::TILE_LOG2, levels))
+        crate::storage::layout::len_or_zero(crate::storage::layout::prefix_len(
+            width,
+            height,
+            L::TILE_LOG2,
+            Some(levels),
+        ))
     }
 
     /// Geometry of the first `levels` levels (`None`: all), checked against
     /// a storage length.
     fn geometry_for(width: u32, height: u32, levels: Option<usize>, storage_len: usize) -> Result<Geometry, Error> {
-        // The size is checked first (a rejected size has no levels to count).
-        let levels = levels.unwrap_or(crate::storage::layout::level_count(width, height));
-        let geometry = Geometry::with_level_count::<L>(width, height, levels)?;
+        let geometry = Geometry::of_levels::<L>(width, height, levels)?;
         if storage_len < geometry.len() {
             return Err(Error::StorageTooShort { needed: geometry.len(), got: storage_len });
         }

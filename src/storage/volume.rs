@@ -8,7 +8,7 @@ use crate::format::texel::Texel;
 use crate::mipgen::area::AxisWeights;
 use crate::mipgen::average::AlphaMode;
 use crate::storage::build::BuildOptions;
-use crate::storage::layout::{Layout, Level, Tiled, level_storage};
+use crate::storage::layout::{Layout, Level, Tiled, checked_level_count, level_storage};
 use crate::storage::texture::check_stacked_base;
 use core::marker::PhantomData;
 
@@ -79,27 +79,24 @@ const fn check_volume_size(width: u32, height: u32, depth: u32) -> Result<(), Er
     Ok(())
 }
 
-/// Texels the first `levels` levels of a volume chain need (`None`: all)
-/// in a layout with tiles of `2^tile_log2`; the size is checked first.
-const fn volume_len(
+/// How many levels, and how many texels, the first `levels` levels of a
+/// volume chain are (`None`: all) in a layout with tiles of `2^tile_log2`;
+/// the size is checked first.
+const fn volume_shape(
     width: u32,
     height: u32,
     depth: u32,
     tile_log2: u32,
     levels: Option<usize>,
-) -> Result<usize, Error> {
+) -> Result<(usize, usize), Error> {
     if let Err(e) = check_volume_size(width, height, depth) {
         return Err(e);
     }
     let size = [width, height, depth];
-    let max = volume_level_count(size);
-    let count = match levels {
-        Some(levels) => levels,
-        None => max,
+    let count = match checked_level_count(levels, volume_level_count(size)) {
+        Ok(count) => count,
+        Err(e) => return Err(e),
     };
-    if count == 0 || count > max {
-        return Err(Error::LevelCount { levels: count, max });
-    }
     let mut total = 0u64;
     let mut level = 0;
     while level < count {
@@ -108,7 +105,7 @@ const fn volume_len(
         level += 1;
     }
     // At most about 2^34 * 8 / 7 texels: u64 holds it, usize may not.
-    if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok(total as usize) }
+    if total > usize::MAX as u64 { Err(Error::SizeOverflow { width, height }) } else { Ok((count, total as usize)) }
 }
 
 /// The geometry of a volume's chain in one layout.
@@ -147,10 +144,8 @@ impl VolumeGeometry {
     }
 
     fn partial<L: Layout>(width: u32, height: u32, depth: u32, levels: Option<usize>) -> Result<Self, Error> {
-        let len = volume_len(width, height, depth, L::TILE_LOG2, levels)?;
+        let (count, len) = volume_shape(width, height, depth, L::TILE_LOG2, levels)?;
         let size = [width, height, depth];
-        // volume_len checked the count.
-        let count = levels.unwrap_or(volume_level_count(size));
         let mut levels = [VolumeLevel::default(); MAX_VOLUME_LEVELS];
         let mut offset = 0usize;
         for (k, slot) in levels.iter_mut().enumerate().take(count) {
@@ -334,8 +329,8 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len(width: u32, height: u32, depth: u32) -> usize {
-        match volume_len(width, height, depth, L::TILE_LOG2, None) {
-            Ok(len) => len,
+        match volume_shape(width, height, depth, L::TILE_LOG2, None) {
+            Ok((_, len)) => len,
             Err(_) => 0,
         }
     }
@@ -350,8 +345,8 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     /// ```
     #[must_use]
     pub const fn required_len_partial(width: u32, height: u32, depth: u32, levels: usize) -> usize {
-        match volume_len(width, height, depth, L::TILE_LOG2, Some(levels)) {
-            Ok(len) => len,
+        match volume_shape(width, height, depth, L::TILE_LOG2, Some(levels)) {
+            Ok((_, len)) => len,
             Err(_) => 0,
         }
     }

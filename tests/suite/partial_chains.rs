@@ -17,17 +17,13 @@
 //!   constructor.
 
 use crate::common::strategies::{Query, config, query, sampler};
-use crate::common::{SplitMix, every_entry_point_matches_reference};
+use crate::common::{Owned, every_entry_point_matches_reference};
 use mipfilter::*;
 use proptest::prelude::*;
 
-fn texels<T: Texel>(count: usize, seed: u64, make: impl Fn(u64) -> T) -> Vec<T> {
-    let mut rng = SplitMix(seed);
-    (0..count).map(|_| make(rng.next())).collect()
-}
-
-fn rgba8(bits: u64) -> Rgba8 {
-    Rgba8(bits.to_le_bytes()[..4].try_into().unwrap())
+/// `rows` pseudo-random rows of `width` RGBA8 texels (stacked images).
+fn random_rows(width: u32, rows: u32, seed: u64) -> Vec<Rgba8> {
+    Owned::<Rgba8>::random::<Linear>(width, rows, seed).base
 }
 
 /// The isotropic samplers whose reads of a partial chain equal the full
@@ -140,7 +136,7 @@ fn partial_storage_one_texel_short_is_rejected() {
 
 #[test]
 fn a_single_level_texture_has_no_level_one() {
-    let level0 = texels(16 * 8, 3, rgba8);
+    let level0 = random_rows(16, 8, 3);
     let texture = Texture::from_partial_levels(&level0, 16, 8, 1).unwrap();
     assert_eq!((texture.level_count(), texture.geometry().len()), (1, 16 * 8));
     assert_eq!(texture.texel(1, 0, 0), None);
@@ -158,7 +154,7 @@ fn a_single_level_texture_has_no_level_one() {
 /// owned; each equal to the full chain's first levels and sampled as the
 /// full chain clamped to its last level.
 fn check_2d<L: Layout>(width: u32, height: u32, levels: usize, seed: u64, queries: &[Query]) {
-    let base = texels((width * height) as usize, seed, rgba8);
+    let base = random_rows(width, height, seed);
     let mut full_storage = vec![Rgba8::default(); Texture::<Rgba8, L>::required_len(width, height)];
     let full = Texture::<Rgba8, L>::build_with_layout(
         &base,
@@ -239,7 +235,7 @@ proptest! {
         queries in prop::collection::vec(query(), 1..20),
     ) {
         let levels = 1 + levels_pick % level_count(width, height);
-        let base = texels((width * height) as usize, seed, rgba8);
+        let base = random_rows(width, height, seed);
         let options = BuildOptions::default().with_level_count(levels);
         let mut storage = vec![Rgba8::default(); Texture::<Rgba8>::required_len_partial(width, height, levels)];
         let t = Texture::build(&base, width, height, width as usize, &mut storage, options).unwrap();
@@ -265,7 +261,7 @@ proptest! {
         let levels = 1 + levels_pick % level_count(size, size);
         let on_full = clamped(s, levels);
         let options = BuildOptions::default().with_level_count(levels);
-        let base = texels((size * size * 12) as usize, seed, rgba8);
+        let base = random_rows(size, size * 12, seed);
         let stride = size as usize;
         let mut full = vec![Rgba8::default(); TextureArray::<Rgba8>::required_len(size, size, 3)];
         let full = TextureArray::build(&base, size, size, 3, stride, &mut full, BuildOptions::default()).unwrap();
@@ -308,7 +304,7 @@ proptest! {
         let (w, h, d) = (size, size.div_ceil(2), depth);
         let levels = 1 + levels_pick % (level_count(w.max(d), h));
         let on_full = clamped(s, levels);
-        let base = texels((w * h * d) as usize, seed ^ 1, rgba8);
+        let base = random_rows(w, h * d, seed ^ 1);
         let mut full = vec![Rgba8::default(); Volume::<Rgba8>::required_len(w, h, d)];
         let full = Volume::build(&base, w, h, d, w as usize, &mut full, BuildOptions::default()).unwrap();
         let mut part = vec![Rgba8::default(); Volume::<Rgba8>::required_len_partial(w, h, d, levels)];
