@@ -10,6 +10,7 @@
 //! cargo run --release --example demo [-- OUTPUT.png [PANEL_WIDTH]]
 //! ```
 
+use mipfilter::Lod;
 use mipfilter::{BuildOptions, Rgba8Srgb, Sampler, Texture, Tiled, srgb};
 
 const TEXTURE_SIZE: u32 = 1024;
@@ -124,10 +125,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     type Render = fn(&Texture<'_, Rgba8Srgb>, [f32; 2], [f32; 2], [f32; 2]) -> [f32; 4];
     let panels: [(&str, Render); 4] = [
-        ("NEAREST", |t, uv, _, _| Sampler::NEAREST.sample(t, uv[0], uv[1])),
-        ("BILINEAR", |t, uv, _, _| Sampler::BILINEAR.sample(t, uv[0], uv[1])),
-        ("TRILINEAR", |t, uv, dx, dy| Sampler::TRILINEAR.sample_grad(t, uv[0], uv[1], dx, dy)),
-        ("ANISO 16X", |t, uv, dx, dy| Sampler::anisotropic(16.0).sample_grad(t, uv[0], uv[1], dx, dy)),
+        ("NEAREST", |t, uv, _, _| Sampler::NEAREST.sample(t, [uv[0], uv[1]], Lod::Base)),
+        ("BILINEAR", |t, uv, _, _| Sampler::BILINEAR.sample(t, [uv[0], uv[1]], Lod::Base)),
+        ("TRILINEAR", |t, uv, dx, dy| Sampler::TRILINEAR.sample(t, [uv[0], uv[1]], Lod::Grad(dx, dy))),
+        ("ANISO 16X", |t, uv, dx, dy| Sampler::anisotropic(16.0).sample(t, [uv[0], uv[1]], Lod::Grad(dx, dy))),
     ];
     // Render at the reference panel size scaled to the width asked for.
     let width: u32 = std::env::args().nth(2).and_then(|w| w.parse().ok()).unwrap_or(PANEL_W).clamp(160, 1920);

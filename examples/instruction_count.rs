@@ -18,6 +18,7 @@
 //! instead of rows of 1024 (a rasteriser's short spans: the fixed cost of a call).
 
 use mipfilter::{BuildOptions, CubeTexture, Rgba8, Sampler, Texture, TextureArray, Tiled, Volume, Wrap};
+use mipfilter::{Lod, Lods};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -106,10 +107,10 @@ fn main() {
             let r = start..(start + 512).min(n / 4);
             if filter == "trilinear-quad-single" {
                 for k in r.clone() {
-                    quad_out[k] = sampler.sample_quad(&texture, quads[k]);
+                    quad_out[k] = sampler.quad(&texture, quads[k]);
                 }
             } else {
-                sampler.sample_quad_batch(&texture, &quads[r.clone()], &mut quad_out[r.clone()]).unwrap();
+                sampler.quad_batch(&texture, &quads[r.clone()], &mut quad_out[r.clone()]).unwrap();
             }
             checksum += quad_out[r].iter().map(|q| q[0][0]).sum::<f32>();
         }
@@ -124,6 +125,7 @@ fn main() {
         let sampler = sampler.with_wrap_w(clamp);
         let mut kind_storage = vec![Rgba8::default(); TextureArray::<Rgba8>::required_len(SIZE, SIZE, 4)];
         let layers: Vec<f32> = (0..POOL).map(|k| ((k / 64) % 4) as f32).collect();
+        let uvl: Vec<[f32; 3]> = uv.iter().zip(&layers).map(|(&[u, v], &l)| [u, v, l]).collect();
         let (sin, cos) = 35f32.to_radians().sin_cos();
         let dirs: Vec<[f32; 3]> = (0..POOL)
             .map(|k| {
@@ -167,15 +169,13 @@ fn main() {
         for start in (0..n).step_by(1024) {
             let r = start..(start + 1024).min(n);
             match kind {
-                "array" => sampler.sample_array_lod_batch(
-                    &array,
-                    &uv[r.clone()],
-                    &layers[r.clone()],
-                    &lod[r.clone()],
-                    &mut out[r.clone()],
-                ),
-                "cube" => sampler.sample_cube_lod_batch(&cube, &dirs[r.clone()], &lod[r.clone()], &mut out[r.clone()]),
-                _ => sampler.sample_volume_batch(&volume, &uvw[r.clone()], &mut out[r.clone()]),
+                "array" => {
+                    sampler.sample_batch(&array, &uvl[r.clone()], Lods::PerSample(&lod[r.clone()]), &mut out[r.clone()])
+                }
+                "cube" => {
+                    sampler.sample_batch(&cube, &dirs[r.clone()], Lods::PerSample(&lod[r.clone()]), &mut out[r.clone()])
+                }
+                _ => sampler.sample_batch(&volume, &uvw[r.clone()], Lods::Base, &mut out[r.clone()]),
             }
             .unwrap();
             checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
@@ -190,7 +190,7 @@ fn main() {
         let r = start..(start + span).min(n);
         if filter == "bilinear-single" {
             for k in r.clone() {
-                out[k] = sampler.sample(&texture, u[k], v[k]);
+                out[k] = sampler.sample(&texture, [u[k], v[k]], Lod::Base);
             }
             checksum += out[r].iter().map(|c| c[0]).sum::<f32>();
             continue;
@@ -204,18 +204,17 @@ fn main() {
         }
         match filter.as_str() {
             "trilinear" | "trilinear-lod" => {
-                sampler.sample_lod_batch(&texture, &uv[r.clone()], &lod[r.clone()], &mut out[r.clone()])
+                sampler.sample_batch(&texture, &uv[r.clone()], Lods::PerSample(&lod[r.clone()]), &mut out[r.clone()])
             }
-            "trilinear-grad" => sampler.sample_grad_batch(
+            "trilinear-grad" => sampler.sample_batch(
                 &texture,
                 &uv[r.clone()],
-                &ddx[r.clone()],
-                &ddy[r.clone()],
+                Lods::Grad(&ddx[r.clone()], &ddy[r.clone()]),
                 &mut out[r.clone()],
             ),
             "gather" => sampler.gather_batch(&texture, &uv[r.clone()], 1, &mut out[r.clone()]),
             "fetch" => sampler.fetch_batch(&texture, &texel_xy[r.clone()], 0, &mut out[r.clone()]),
-            _ => sampler.sample_batch(&texture, &uv[r.clone()], &mut out[r.clone()]),
+            _ => sampler.sample_batch(&texture, &uv[r.clone()], Lods::Base, &mut out[r.clone()]),
         }
         .unwrap();
         checksum += out[r].iter().map(|c| c[0]).sum::<f32>();

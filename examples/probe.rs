@@ -54,6 +54,7 @@
 //! `--offset DX DY DZ` its offset. Their mip chains for `--mips-from` /
 //! `--dump-mips`: `DIR/level<k>/`, each level in the input's layout.
 
+use mipfilter::Lod;
 use mipfilter::{
     Bgra8, Bgra8Srgb, BuildOptions, CompareOp, D16, D32F, Filter, Geometry, Layout, MipMode, Precision, R8, R16, R32F,
     Rg8, Rgb10a2, Rgb565, Rgba8, Rgba8Srgb, Rgba16F, Rgba32F, Rgba4444, Rgba5551, Sampler, Texel, Texture, Tiled, Wrap,
@@ -382,9 +383,11 @@ fn run<T: PngTexel>(options: &Options) -> Result<bool, String> {
         }
         let numbers: Result<Vec<f32>, _> = line.split_whitespace().map(str::parse::<f32>).collect();
         let result = match numbers.as_deref() {
-            Ok(&[u, v]) => sampler.sample(&texture, u, v),
-            Ok(&[u, v, lod]) => sampler.sample_lod(&texture, u, v, lod),
-            Ok(&[u, v, dudx, dvdx, dudy, dvdy]) => sampler.sample_grad(&texture, u, v, [dudx, dvdx], [dudy, dvdy]),
+            Ok(&[u, v]) => sampler.sample(&texture, [u, v], Lod::Base),
+            Ok(&[u, v, lod]) => sampler.sample(&texture, [u, v], Lod::At(lod)),
+            Ok(&[u, v, dudx, dvdx, dudy, dvdy]) => {
+                sampler.sample(&texture, [u, v], Lod::Grad([dudx, dvdx], [dudy, dvdy]))
+            }
             Ok(other) => {
                 eprintln!("line {}: expected 2, 3 or 6 numbers, got {}", index + 1, other.len());
                 all_good = false;
@@ -423,7 +426,7 @@ fn direct_read<T: PngTexel>(
                 &[x, y, level] => {
                     let to_i32 = |n: i64| n.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
                     let level = u32::try_from(level).unwrap_or(u32::MAX);
-                    Some(Some(sampler.fetch(texture, to_i32(x), to_i32(y), level)))
+                    Some(Some(sampler.fetch(texture, [to_i32(x), to_i32(y)], level)))
                 }
                 other => malformed(format!("expected x y level, got {} numbers", other.len())),
             },
@@ -431,7 +434,7 @@ fn direct_read<T: PngTexel>(
         },
         Queries::Gather(c) => match line.split_whitespace().map(str::parse::<f32>).collect::<Result<Vec<_>, _>>() {
             Ok(numbers) => match numbers.as_slice() {
-                &[u, v] => Some(Some(sampler.gather(texture, u, v, c))),
+                &[u, v] => Some(Some(sampler.gather(texture, [u, v], c))),
                 other => malformed(format!("expected u v, got {} numbers", other.len())),
             },
             Err(e) => malformed(format!("{e}: {line:?}")),
@@ -478,11 +481,11 @@ fn run_depth<T: DepthTexel>(options: &Options, op: CompareOp) -> Result<bool, St
         }
         let numbers: Result<Vec<f32>, _> = line.split_whitespace().map(str::parse::<f32>).collect();
         let result = match (numbers.as_deref(), options.queries) {
-            (Ok(&[u, v, dref]), Queries::Gather(_)) => sampler.gather_compare(&texture, u, v, dref),
-            (Ok(&[u, v, dref]), _) => [sampler.sample_compare(&texture, u, v, dref); 4],
-            (Ok(&[u, v, dref, lod]), _) => [sampler.sample_compare_lod(&texture, u, v, dref, lod); 4],
+            (Ok(&[u, v, dref]), Queries::Gather(_)) => sampler.gather_compare(&texture, [u, v], dref),
+            (Ok(&[u, v, dref]), _) => [sampler.compare(&texture, [u, v], dref, Lod::Base); 4],
+            (Ok(&[u, v, dref, lod]), _) => [sampler.compare(&texture, [u, v], dref, Lod::At(lod)); 4],
             (Ok(&[u, v, dref, dudx, dvdx, dudy, dvdy]), _) => {
-                [sampler.sample_compare_grad(&texture, u, v, dref, [dudx, dvdx], [dudy, dvdy]); 4]
+                [sampler.compare(&texture, [u, v], dref, Lod::Grad([dudx, dvdx], [dudy, dvdy])); 4]
             }
             (Ok(other), _) => {
                 eprintln!("line {}: expected 3, 4 or 7 numbers, got {}", index + 1, other.len());

@@ -10,7 +10,7 @@
 //! cargo run --release --example raster [-- OUTPUT.png [SIZE]]
 //! ```
 
-use mipfilter::{AsTexture, BuildOptions, OwnedTexture, Rgba8Srgb, Sampler, Wrap, srgb};
+use mipfilter::{BuildOptions, OwnedTexture, Rgba8Srgb, Sampler, TextureKind, Wrap, srgb};
 use std::num::NonZeroUsize;
 
 /// A vertex after projection: screen position, `1 / w`, and `uv / w`.
@@ -114,7 +114,7 @@ type Band<'a> = (usize, &'a mut [[u8; 4]]);
 fn render_tile(
     triangles: &[Triangle],
     sampler: &Sampler,
-    texture: &impl AsTexture,
+    texture: &impl TextureKind<Coord = [f32; 2]>,
     size: usize,
     (x0, y0): (usize, usize),
     rows: &mut [[u8; 4]],
@@ -137,7 +137,7 @@ fn render_tile(
         }
     }
     let mut colours = vec![[[0.0f32; 4]; 4]; quads.len()];
-    sampler.sample_quad_batch(texture, &quads, &mut colours).expect("lengths match");
+    sampler.quad_batch(texture, &quads, &mut colours).expect("lengths match");
     for ((qx, qy, inside), colour) in covered.into_iter().zip(colours) {
         for (k, (dx, dy)) in [(0, 0), (1, 0), (0, 1), (1, 1)].into_iter().enumerate() {
             let (x, y) = (qx + dx, qy + dy);

@@ -8,7 +8,7 @@
 //! every other build (README, "Where `unsafe` is").
 //!
 //! ```
-//! use mipfilter::{BuildOptions, Rgba8Srgb, Sampler, Texture, Tiled, Wrap};
+//! use mipfilter::{BuildOptions, Lod, Rgba8Srgb, Sampler, Texture, Tiled, Wrap};
 //!
 //! // A 64x64 sRGB checkerboard.
 //! let base: Vec<Rgba8Srgb> = (0..64 * 64)
@@ -20,7 +20,7 @@
 //!
 //! let sampler = Sampler::anisotropic(16.0).with_wrap(Wrap::Repeat, Wrap::ClampToEdge);
 //! // A pixel whose footprint is 8 texels along u and 1 along v.
-//! let [r, g, b, a] = sampler.sample_grad(&texture, 0.5, 0.5, [8.0 / 64.0, 0.0], [0.0, 1.0 / 64.0]);
+//! let [r, g, b, a] = sampler.sample(&texture, [0.5, 0.5], Lod::Grad([8.0 / 64.0, 0.0], [0.0, 1.0 / 64.0]));
 //! assert!((r - 0.5).abs() < 0.01 && r == g && g == b && a == 1.0); // linear mid-grey
 //! # Ok::<(), mipfilter::Error>(())
 //! ```
@@ -133,6 +133,7 @@ pub use format::packed::{D16, R16, Rg8, Rgb10a2, Rgb565, Rgba4444, Rgba5551};
 pub use format::srgb;
 pub use format::texel::{Bgra8, Bgra8Srgb, D32F, R8, R32F, Rgba8, Rgba8Srgb, Rgba32F, Texel};
 pub use mipgen::average::AlphaMode;
+pub use sample::query::{CompareKind, FetchKind, GatherKind, Lod, Lods, TextureKind};
 pub use sampler::cube::CubeCoords;
 pub use sampler::cube::{cube_coords, cube_derivative, cube_texel_across_edge};
 pub use sampler::wrap::Wrap;
@@ -141,15 +142,15 @@ pub use sampler::{
 };
 pub use storage::array::{MAX_LAYERS, TextureArray, layer_index};
 pub use storage::build::BuildOptions;
-pub use storage::cube::{CubeFace, CubeTexture};
+pub use storage::cube::{CubeArray, CubeFace, CubeTexture};
 #[cfg(feature = "image")]
 pub use storage::image_interop::ImageTexture;
 pub use storage::layout::{
     Geometry, Layout, Level, Linear, MAX_DIMENSION, MAX_LEVELS, Tiled, TiledN, level_count, level_size,
 };
 #[cfg(feature = "alloc")]
-pub use storage::owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray};
-pub use storage::texture::{AsTexture, Chain, Texture};
+pub use storage::owned::{OwnedCubeTexture, OwnedTexture, OwnedTextureArray, OwnedVolume};
+pub use storage::texture::{Chain, Texture};
 pub use storage::volume::{MAX_VOLUME_DIMENSION, MAX_VOLUME_LEVELS, Volume, VolumeGeometry, VolumeLevel};
 
 /// Not part of the API: what the test suite reaches inside for (the LOD

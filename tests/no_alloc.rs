@@ -48,28 +48,32 @@ fn exercise<T: Texel>(base: &[T], storage: &mut [T], scratch: &mut [T], out: &mu
     let ddy = [[0.0f32, 0.02], [0.0, 0.2], [0.0, 0.1], [0.0, 1e-30], [0.0, 0.0]];
     for s in samplers {
         for k in 0..u.len() {
-            sum += s.sample(&texture, u[k], v[k])[0];
-            sum += s.sample_lod(&texture, u[k], v[k], lod[k])[1];
-            sum += s.sample_grad(&texture, u[k], v[k], ddx[k], ddy[k])[2];
-            sum += s.sample_texel(&texture, u[k] * 9.0, v[k])[0];
-            sum += s.sample_texel_lod(&texture, u[k], v[k], lod[k])[0];
-            sum += s.sample_texel_grad(&texture, u[k], v[k], ddx[k], ddy[k])[0];
+            sum += s.sample(&texture, [u[k], v[k]], Lod::Base)[0];
+            sum += s.sample(&texture, [u[k], v[k]], Lod::At(lod[k]))[1];
+            sum += s.sample(&texture, [u[k], v[k]], Lod::Grad(ddx[k], ddy[k]))[2];
+            sum += s.sample(&texture, texture.to_uv([u[k] * 9.0, v[k]]), Lod::Base)[0];
+            sum += s.sample(&texture, texture.to_uv([u[k], v[k]]), Lod::At(lod[k]))[0];
+            sum += s.sample(
+                &texture,
+                texture.to_uv([u[k], v[k]]),
+                Lod::Grad(texture.to_uv_derivative(ddx[k]), texture.to_uv_derivative(ddy[k])),
+            )[0];
             sum += reference::sample_grad(&s, &texture, u[k], v[k], ddx[k], ddy[k])[3];
         }
-        s.sample_batch(&texture, &uv, out).expect("lengths");
-        s.sample_batch_at_lod(&texture, &uv, 2.5, out).expect("lengths");
-        s.sample_lod_batch(&texture, &uv, &lod, out).expect("lengths");
-        s.sample_grad_batch(&texture, &uv, &ddx, &ddy, out).expect("lengths");
+        s.sample_batch(&texture, &uv, Lods::Base, out).expect("lengths");
+        s.sample_batch(&texture, &uv, Lods::Uniform(2.5), out).expect("lengths");
+        s.sample_batch(&texture, &uv, Lods::PerSample(&lod), out).expect("lengths");
+        s.sample_batch(&texture, &uv, Lods::Grad(&ddx, &ddy), out).expect("lengths");
         sum += out[4][0];
-        sum += s.sample_quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.3], [0.2, 0.3]])[3][0];
+        sum += s.quad(&texture, [[0.1, 0.1], [0.2, 0.1], [0.1, 0.3], [0.2, 0.3]])[3][0];
     }
     let wrapped = Texture::<T>::from_levels(storage, w, h).expect("valid");
-    sum += Sampler::TRILINEAR.sample(&wrapped, 0.5, 0.5)[0];
+    sum += Sampler::TRILINEAR.sample(&wrapped, [0.5, 0.5], Lod::Base)[0];
     scratch.copy_from_slice(storage);
     let regenerated =
         Texture::<T>::generate_in_place(scratch, w, h, BuildOptions::default().with_alpha(AlphaMode::Straight))
             .expect("valid");
-    sum += Sampler::TRILINEAR.sample_lod(&regenerated, 0.5, 0.5, 2.0)[0];
+    sum += Sampler::TRILINEAR.sample(&regenerated, [0.5, 0.5], Lod::At(2.0))[0];
     reference::generate_levels::<T, Tiled>(scratch, w, h, BuildOptions::default()).expect("valid");
     sum
 }

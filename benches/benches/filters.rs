@@ -54,21 +54,21 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     let rotated_uv = rotated.uv();
     let mut g = group(c, "rgba8-rotated-minified", rotated.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
     // The same batch on the safe path (no AVX2 texel fetch): the baseline
     // of the hardware path, in the same run.
     g.bench_function("bilinear-kernel-batch-safe-path", |b| {
         b.iter(|| {
             __testing::with_safe_path(|| {
-                rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap())
+                rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap())
             })
         })
     });
     g.bench_function("bilinear-kernel-single", |b| {
         b.iter(|| {
             for (i, o) in out.iter_mut().enumerate() {
-                *o = bilinear.sample(&texture, rotated.u[i], rotated.v[i]);
+                *o = bilinear.sample(&texture, [rotated.u[i], rotated.v[i]], Lod::Base);
             }
         })
     });
@@ -90,7 +90,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         })
     });
     g.bench_function("nearest-kernel-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
     // Reads that do not filter, on the same samples: gather (one component
     // of the bilinear footprint) and texel fetch (of the nearest texels).
@@ -112,27 +112,37 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     let gpu_bilinear = bilinear.with_precision(Precision::Gpu8);
     let gpu_trilinear = trilinear.with_precision(Precision::Gpu8);
     g.bench_function("bilinear-gpu8-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| gpu_bilinear.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| {
+            rows(&rotated_uv, &mut out, |uv, _, o| gpu_bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap())
+        })
     });
     g.bench_function("trilinear-gpu8-batch", |b| {
         b.iter(|| {
-            rows(&rotated_uv, &mut out, |uv, _, o| gpu_trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap())
+            rows(&rotated_uv, &mut out, |uv, _, o| {
+                gpu_trilinear.sample_batch(&texture, uv, Lods::PerSample(&lods), o).unwrap()
+            })
         })
     });
     g.bench_function("trilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
+        b.iter(|| {
+            rows(&rotated_uv, &mut out, |uv, _, o| {
+                trilinear.sample_batch(&texture, uv, Lods::PerSample(&lods), o).unwrap()
+            })
+        })
     });
     g.bench_function("trilinear-kernel-batch-safe-path", |b| {
         b.iter(|| {
             __testing::with_safe_path(|| {
-                rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap())
+                rows(&rotated_uv, &mut out, |uv, _, o| {
+                    trilinear.sample_batch(&texture, uv, Lods::PerSample(&lods), o).unwrap()
+                })
             })
         })
     });
     g.bench_function("trilinear-kernel-single", |b| {
         b.iter(|| {
             for (i, o) in out.iter_mut().enumerate() {
-                *o = trilinear.sample_lod(&texture, rotated.u[i], rotated.v[i], 1.5);
+                *o = trilinear.sample(&texture, [rotated.u[i], rotated.v[i]], Lod::At(1.5));
             }
         })
     });
@@ -150,7 +160,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 rows(&rotated_uv, &mut out, |uv, r, o| {
-                    sampler.sample_grad_batch(&texture, uv, &rotated.ddx[r.clone()], &rotated.ddy[r], o).unwrap()
+                    sampler.sample_batch(&texture, uv, Lods::Grad(&rotated.ddx[r.clone()], &rotated.ddy[r]), o).unwrap()
                 })
             })
         });
@@ -167,7 +177,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 rows(&ground_uv, &mut out, |uv, r, o| {
-                    sampler.sample_grad_batch(&texture, uv, &ground.ddx[r.clone()], &ground.ddy[r], o).unwrap()
+                    sampler.sample_batch(&texture, uv, Lods::Grad(&ground.ddx[r.clone()], &ground.ddy[r]), o).unwrap()
                 })
             })
         });
@@ -182,7 +192,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.bench_function("trilinear-lod-batch", |b| {
         b.iter(|| {
             rows(&ground_uv, &mut out, |uv, r, o| {
-                Sampler::TRILINEAR.sample_lod_batch(&texture, uv, &trilinear_lods[r], o).unwrap()
+                Sampler::TRILINEAR.sample_batch(&texture, uv, Lods::PerSample(&trilinear_lods[r]), o).unwrap()
             })
         })
     });
@@ -202,7 +212,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 for (row, results) in quads.chunks(SCREEN / 2).zip(quad_out.chunks_mut(SCREEN / 2)) {
-                    sampler.sample_quad_batch(&texture, row, results).unwrap();
+                    sampler.quad_batch(&texture, row, results).unwrap();
                 }
             })
         });
@@ -210,7 +220,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     g.bench_function("trilinear-quad-single", |b| {
         b.iter(|| {
             for (quad, result) in quads.iter().zip(quad_out.iter_mut()) {
-                *result = Sampler::TRILINEAR.sample_quad(&texture, *quad);
+                *result = Sampler::TRILINEAR.quad(&texture, *quad);
             }
         })
     });
@@ -218,7 +228,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         let ewa = Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa);
         b.iter(|| {
             for (i, o) in out.iter_mut().enumerate().step_by(16) {
-                *o = ewa.sample_grad(&texture, ground.u[i], ground.v[i], ground.ddx[i], ground.ddy[i]);
+                *o = ewa.sample(&texture, [ground.u[i], ground.v[i]], Lod::Grad(ground.ddx[i], ground.ddy[i]));
             }
         })
     });
@@ -242,7 +252,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 rows(&grazing_uv, &mut out, |uv, r, o| {
-                    sampler.sample_grad_batch(&texture, uv, &grazing.ddx[r.clone()], &grazing.ddy[r], o).unwrap()
+                    sampler.sample_batch(&texture, uv, Lods::Grad(&grazing.ddx[r.clone()], &grazing.ddy[r]), o).unwrap()
                 })
             })
         });
@@ -251,7 +261,7 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
         let s = Sampler::anisotropic(16.0);
         b.iter(|| {
             for (row, results) in grazing_quads.chunks(SCREEN / 2).zip(quad_out.chunks_mut(SCREEN / 2)) {
-                s.sample_quad_batch(&texture, row, results).unwrap();
+                s.quad_batch(&texture, row, results).unwrap();
             }
         })
     });
@@ -262,10 +272,10 @@ fn bench_rgba8(c: &mut criterion::Criterion) {
     let magnified_uv = magnified.uv();
     let mut g = group(c, "rgba8-magnified", magnified.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
     g.bench_function("nearest-kernel-batch", |b| {
-        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(&magnified_uv, &mut out, |uv, _, o| nearest.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
     g.finish();
     stats(&ground, "ground-plane");
@@ -288,7 +298,7 @@ fn bilinear_format<T: Texel + Default>(
     let bilinear = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
     let mut out = vec![[0.0f32; 4]; uv.len()];
     g.bench_function(name, |b| {
-        b.iter(|| rows(uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
 }
 
@@ -330,13 +340,13 @@ fn bench_depth(c: &mut criterion::Criterion) {
     let mut lit = vec![0.0f32; uv.len()];
     let mut g = group(c, "depth-rotated-minified", rotated.len());
     g.bench_function("r32f-bilinear-batch", |b| {
-        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&r32f, uv, o).unwrap()))
+        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&r32f, uv, Lods::Base, o).unwrap()))
     });
     g.bench_function("d32f-pcf-bilinear-batch", |b| {
         b.iter(|| {
             for row in 0..SCREEN {
                 let r = row * SCREEN..(row + 1) * SCREEN;
-                bilinear.sample_compare_batch(&d32f, &uv[r.clone()], &references[r.clone()], &mut lit[r]).unwrap();
+                bilinear.compare_batch(&d32f, &uv[r.clone()], &references[r.clone()], Lods::Base, &mut lit[r]).unwrap();
             }
         })
     });
@@ -387,27 +397,31 @@ fn bench_kinds(c: &mut criterion::Criterion) {
     let coherent: Vec<f32> = (0..n).map(|k| ((k / 64) % layers as usize) as f32).collect();
     let scattered: Vec<f32> = (0..n).map(|k| ((k * 7 + k / 3) % layers as usize) as f32).collect();
     g.bench_function("2d-trilinear-lod-batch-512", |b| {
-        b.iter(|| rows(&uv, &mut out, |uv, r, o| trilinear.sample_lod_batch(&flat, uv, &lods[r], o).unwrap()))
+        b.iter(|| {
+            rows(&uv, &mut out, |uv, r, o| trilinear.sample_batch(&flat, uv, Lods::PerSample(&lods[r]), o).unwrap())
+        })
     });
     let one_layer = vec![0.0f32; n];
+    let layered = |layers: &[f32]| -> Vec<[f32; 3]> { uv.iter().zip(layers).map(|(&[u, v], &l)| [u, v, l]).collect() };
+    let (one_layer, coherent, scattered) = (layered(&one_layer), layered(&coherent), layered(&scattered));
     g.bench_function("array-trilinear-lod-batch-one-layer", |b| {
         b.iter(|| {
-            rows(&uv, &mut out, |uv, r, o| {
-                trilinear.sample_array_lod_batch(&array, uv, &one_layer[r.clone()], &lods[r], o).unwrap()
+            rows(&uv, &mut out, |_, r, o| {
+                trilinear.sample_batch(&array, &one_layer[r.clone()], Lods::PerSample(&lods[r]), o).unwrap()
             })
         })
     });
     g.bench_function("array-trilinear-lod-batch-runs-of-64", |b| {
         b.iter(|| {
-            rows(&uv, &mut out, |uv, r, o| {
-                trilinear.sample_array_lod_batch(&array, uv, &coherent[r.clone()], &lods[r], o).unwrap()
+            rows(&uv, &mut out, |_, r, o| {
+                trilinear.sample_batch(&array, &coherent[r.clone()], Lods::PerSample(&lods[r]), o).unwrap()
             })
         })
     });
     g.bench_function("array-trilinear-lod-batch-scattered", |b| {
         b.iter(|| {
-            rows(&uv, &mut out, |uv, r, o| {
-                trilinear.sample_array_lod_batch(&array, uv, &scattered[r.clone()], &lods[r], o).unwrap()
+            rows(&uv, &mut out, |_, r, o| {
+                trilinear.sample_batch(&array, &scattered[r.clone()], Lods::PerSample(&lods[r]), o).unwrap()
             })
         })
     });
@@ -436,14 +450,16 @@ fn bench_kinds(c: &mut criterion::Criterion) {
         .collect();
     let cube_lods: Vec<f32> = (0..n).map(|k| 1.0 + ((k / 256) % 5) as f32 * 0.2).collect();
     g.bench_function("2d-trilinear-lod-batch-1024", |b| {
-        b.iter(|| rows(&uv, &mut out, |uv, r, o| trilinear.sample_lod_batch(&big, uv, &cube_lods[r], o).unwrap()))
+        b.iter(|| {
+            rows(&uv, &mut out, |uv, r, o| trilinear.sample_batch(&big, uv, Lods::PerSample(&cube_lods[r]), o).unwrap())
+        })
     });
     g.bench_function("cube-trilinear-lod-batch", |b| {
         b.iter(|| {
             for row in 0..SCREEN {
                 let r = row * SCREEN..(row + 1) * SCREEN;
                 trilinear
-                    .sample_cube_lod_batch(&cube, &directions[r.clone()], &cube_lods[r.clone()], &mut out[r])
+                    .sample_batch(&cube, &directions[r.clone()], Lods::PerSample(&cube_lods[r.clone()]), &mut out[r])
                     .unwrap();
             }
         })
@@ -460,13 +476,13 @@ fn bench_kinds(c: &mut criterion::Criterion) {
     let uvw: Vec<[f32; 3]> = uv.iter().map(|&[u, v]| [u, v, 0.2 + 0.3 * u + 0.2 * v]).collect();
     let bilinear = Sampler::BILINEAR.with_wrap(clamp, clamp).with_wrap_w(clamp);
     g.bench_function("2d-bilinear-batch-1024", |b| {
-        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&big, uv, o).unwrap()))
+        b.iter(|| rows(&uv, &mut out, |uv, _, o| bilinear.sample_batch(&big, uv, Lods::Base, o).unwrap()))
     });
     g.bench_function("volume-trilinear-level-batch", |b| {
         b.iter(|| {
             for row in 0..SCREEN {
                 let r = row * SCREEN..(row + 1) * SCREEN;
-                bilinear.sample_volume_batch(&volume, &uvw[r.clone()], &mut out[r]).unwrap();
+                bilinear.sample_batch(&volume, &uvw[r.clone()], Lods::Base, &mut out[r]).unwrap();
             }
         })
     });
@@ -515,7 +531,7 @@ fn bench_kinds(c: &mut criterion::Criterion) {
             b.iter(|| {
                 for row in 0..SCREEN {
                     let r = row * SCREEN..(row + 1) * SCREEN;
-                    bilinear.sample_volume_batch(&tiled, &points[r.clone()], &mut out[r]).unwrap();
+                    bilinear.sample_batch(&tiled, &points[r.clone()], Lods::Base, &mut out[r]).unwrap();
                 }
             })
         });
@@ -523,7 +539,7 @@ fn bench_kinds(c: &mut criterion::Criterion) {
             b.iter(|| {
                 for row in 0..SCREEN {
                     let r = row * SCREEN..(row + 1) * SCREEN;
-                    bilinear.sample_volume_batch(&linear, &points[r.clone()], &mut out[r]).unwrap();
+                    bilinear.sample_batch(&linear, &points[r.clone()], Lods::Base, &mut out[r]).unwrap();
                 }
             })
         });
@@ -551,7 +567,7 @@ fn bench_r8(c: &mut criterion::Criterion) {
     let rotated_uv = rotated.uv();
     let mut g = group(c, "r8-rotated-minified", rotated.len());
     g.bench_function("bilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, o).unwrap()))
+        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| bilinear.sample_batch(&texture, uv, Lods::Base, o).unwrap()))
     });
     g.bench_function("bilinear-reference", |b| {
         b.iter(|| {
@@ -562,7 +578,11 @@ fn bench_r8(c: &mut criterion::Criterion) {
     });
     let lods = vec![1.5f32; SCREEN];
     g.bench_function("trilinear-kernel-batch", |b| {
-        b.iter(|| rows(&rotated_uv, &mut out, |uv, _, o| trilinear.sample_lod_batch(&texture, uv, &lods, o).unwrap()))
+        b.iter(|| {
+            rows(&rotated_uv, &mut out, |uv, _, o| {
+                trilinear.sample_batch(&texture, uv, Lods::PerSample(&lods), o).unwrap()
+            })
+        })
     });
     g.finish();
 }

@@ -26,9 +26,9 @@ fn run<L: Layout>(
         let r = row * SCREEN..(row + 1) * SCREEN;
         let (uv, o) = (&uv[r.clone()], &mut out[r.clone()]);
         if ground {
-            sampler.sample_grad_batch(texture, uv, &pattern.ddx[r.clone()], &pattern.ddy[r], o).unwrap();
+            sampler.sample_batch(texture, uv, Lods::Grad(&pattern.ddx[r.clone()], &pattern.ddy[r]), o).unwrap();
         } else {
-            Sampler::BILINEAR.sample_batch(texture, uv, o).unwrap();
+            Sampler::BILINEAR.sample_batch(texture, uv, Lods::Base, o).unwrap();
         }
     }
 }

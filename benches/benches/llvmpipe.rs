@@ -386,10 +386,10 @@ fn main() {
                     let r = row * SCREEN..(row + 1) * SCREEN;
                     let (uv, o) = (&uv[r.clone()], &mut out[r.clone()]);
                     match work {
-                        Work::Bilinear => sampler.sample_batch(&texture, uv, o),
-                        Work::TrilinearAtLod => sampler.sample_batch_at_lod(&texture, uv, LOD, o),
+                        Work::Bilinear => sampler.sample_batch(&texture, uv, Lods::Base, o),
+                        Work::TrilinearAtLod => sampler.sample_batch(&texture, uv, Lods::Uniform(LOD), o),
                         Work::TrilinearGrad => {
-                            sampler.sample_grad_batch(&texture, uv, &pattern.ddx[r.clone()], &pattern.ddy[r], o)
+                            sampler.sample_batch(&texture, uv, Lods::Grad(&pattern.ddx[r.clone()], &pattern.ddy[r]), o)
                         }
                     }
                     .unwrap();

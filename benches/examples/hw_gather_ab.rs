@@ -38,13 +38,16 @@ fn main() {
             let bilinear = Sampler::BILINEAR.with_wrap(wrap, wrap);
             let trilinear = Sampler::TRILINEAR.with_wrap(wrap, wrap);
             let workloads: [(&str, Work<'_>); 3] = [
-                ("bilinear batch", Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], o).unwrap())),
-                ("trilinear, LOD 1.5", Box::new(|r, o| trilinear.sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap())),
+                ("bilinear batch", Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], Lods::Base, o).unwrap())),
+                (
+                    "trilinear, LOD 1.5",
+                    Box::new(|r, o| trilinear.sample_batch(&t, &uv[r], Lods::Uniform(1.5), o).unwrap()),
+                ),
                 (
                     "trilinear from derivatives",
                     Box::new(|r: std::ops::Range<usize>, o| {
                         trilinear
-                            .sample_grad_batch(&t, &uv[r.clone()], &pattern.ddx[r.clone()], &pattern.ddy[r], o)
+                            .sample_batch(&t, &uv[r.clone()], Lods::Grad(&pattern.ddx[r.clone()], &pattern.ddy[r]), o)
                             .unwrap()
                     }),
                 ),
@@ -79,13 +82,13 @@ fn main() {
             let pairs: [(&str, Work<'_>, Work<'_>); 2] = [
                 (
                     "bilinear batch",
-                    Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], o).unwrap()),
-                    Box::new(|r, o| gpu8(bilinear).sample_batch(&t, &uv[r], o).unwrap()),
+                    Box::new(|r, o| bilinear.sample_batch(&t, &uv[r], Lods::Base, o).unwrap()),
+                    Box::new(|r, o| gpu8(bilinear).sample_batch(&t, &uv[r], Lods::Base, o).unwrap()),
                 ),
                 (
                     "trilinear, LOD 1.5",
-                    Box::new(|r, o| trilinear.sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap()),
-                    Box::new(|r, o| gpu8(trilinear).sample_batch_at_lod(&t, &uv[r], 1.5, o).unwrap()),
+                    Box::new(|r, o| trilinear.sample_batch(&t, &uv[r], Lods::Uniform(1.5), o).unwrap()),
+                    Box::new(|r, o| gpu8(trilinear).sample_batch(&t, &uv[r], Lods::Uniform(1.5), o).unwrap()),
                 ),
             ];
             for (name, f32_work, gpu8_work) in &pairs {

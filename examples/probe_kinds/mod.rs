@@ -4,6 +4,7 @@
 //! and answers queries on stdin, one `r g b a` line each.
 
 use super::{Options, PngTexel, load_rgba, sampler};
+use mipfilter::Lod;
 use mipfilter::{BuildOptions, CubeTexture, Layout, Sampler, TextureArray, Tiled, Volume, VolumeGeometry};
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -253,9 +254,9 @@ pub fn run<T: PngTexel>(options: &Options, kind: &Kind) -> Result<bool, String> 
 fn run_array<T: PngTexel, L: Layout>(s: &Sampler, array: &TextureArray<'_, T, L>) -> Result<bool, String> {
     queries(
         |n| match *n {
-            [u, v, l] => Some(s.sample(&array.layer_at(l), u, v)),
-            [u, v, l, lod] => Some(s.sample_lod(&array.layer_at(l), u, v, lod)),
-            [u, v, l, a, b, c, d] => Some(s.sample_grad(&array.layer_at(l), u, v, [a, b], [c, d])),
+            [u, v, l] => Some(s.sample(&array.layer_at(l), [u, v], Lod::Base)),
+            [u, v, l, lod] => Some(s.sample(&array.layer_at(l), [u, v], Lod::At(lod))),
+            [u, v, l, a, b, c, d] => Some(s.sample(&array.layer_at(l), [u, v], Lod::Grad([a, b], [c, d]))),
             _ => None,
         },
         "3, 4 or 7",
@@ -265,9 +266,9 @@ fn run_array<T: PngTexel, L: Layout>(s: &Sampler, array: &TextureArray<'_, T, L>
 fn run_cube<T: PngTexel, L: Layout>(s: &Sampler, cube: &CubeTexture<'_, T, L>) -> Result<bool, String> {
     queries(
         |n| match *n {
-            [x, y, z] => Some(s.sample_cube(cube, [x, y, z])),
-            [x, y, z, lod] => Some(s.sample_cube_lod(cube, [x, y, z], lod)),
-            [x, y, z, a, b, c, d, e, f] => Some(s.sample_cube_grad(cube, [x, y, z], [a, b, c], [d, e, f])),
+            [x, y, z] => Some(s.sample(cube, [x, y, z], Lod::Base)),
+            [x, y, z, lod] => Some(s.sample(cube, [x, y, z], Lod::At(lod))),
+            [x, y, z, a, b, c, d, e, f] => Some(s.sample(cube, [x, y, z], Lod::Grad([a, b, c], [d, e, f]))),
             _ => None,
         },
         "3, 4 or 9",
@@ -277,9 +278,9 @@ fn run_cube<T: PngTexel, L: Layout>(s: &Sampler, cube: &CubeTexture<'_, T, L>) -
 fn run_volume<T: PngTexel, L: Layout>(s: &Sampler, volume: &Volume<'_, T, L>) -> Result<bool, String> {
     queries(
         |n| match *n {
-            [u, v, w] => Some(s.sample_volume(volume, [u, v, w])),
-            [u, v, w, lod] => Some(s.sample_volume_lod(volume, [u, v, w], lod)),
-            [u, v, w, a, b, c, d, e, f] => Some(s.sample_volume_grad(volume, [u, v, w], [a, b, c], [d, e, f])),
+            [u, v, w] => Some(s.sample(volume, [u, v, w], Lod::Base)),
+            [u, v, w, lod] => Some(s.sample(volume, [u, v, w], Lod::At(lod))),
+            [u, v, w, a, b, c, d, e, f] => Some(s.sample(volume, [u, v, w], Lod::Grad([a, b, c], [d, e, f]))),
             _ => None,
         },
         "3, 4 or 9",

@@ -116,6 +116,11 @@ fn volume_len(w: u32, h: u32, d: u32, tile: u64) -> usize {
         .sum::<u64>() as usize
 }
 
+/// An array batch's coordinates `[u, v, layer]`.
+fn layered(uv: &[[f32; 2]], layers: &[f32]) -> Vec<[f32; 3]> {
+    uv.iter().zip(layers).map(|(&[u, v], &layer)| [u, v, layer]).collect()
+}
+
 fn texels_from<T: Texel>(bytes: &[u8], len: usize) -> Vec<T> {
     let size = core::mem::size_of::<T>();
     (0..len)
@@ -471,7 +476,7 @@ fn wrap_index(mode: Wrap, i: i64, n: i64) -> Option<i64> {
 /// filtered by the plain reference: at LOD 0 (`sample_compare`) and from
 /// the query's derivatives (`sample_compare_grad`).
 fn compare_then_filter<T: Texel, L: Layout>(texture: &Texture<'_, T, L>, sampler: &Sampler, q: &Query) -> (f32, f32) {
-    let lit = |depth: f32| lit_by_hand::<T>(sampler.compare(), q.lod, depth);
+    let lit = |depth: f32| lit_by_hand::<T>(sampler.compare_op(), q.lod, depth);
     let level0 = *texture.geometry().level(0).expect("level 0");
     let (w, h) = (level0.width, level0.height);
     let geometry = Geometry::new::<Linear>(w, h).expect("valid size");
@@ -561,21 +566,26 @@ fn sample_with<T: UnitTexel, L: Layout>(
     let queries = &input.queries[..input.queries.len().min(24)];
     for q in queries {
         let (s, t) = (&sampler, &texture);
-        check(s.sample(t, q.u, q.v), reference::sample(s, t, q.u, q.v), "sample", q);
-        check(s.sample_lod(t, q.u, q.v, q.lod), reference::sample_lod(s, t, q.u, q.v, q.lod), "sample_lod", q);
+        check(s.sample(t, [q.u, q.v], Lod::Base), reference::sample(s, t, q.u, q.v), "sample", q);
+        check(s.sample(t, [q.u, q.v], Lod::At(q.lod)), reference::sample_lod(s, t, q.u, q.v, q.lod), "sample_lod", q);
         check(
-            s.sample_grad(t, q.u, q.v, q.ddx, q.ddy),
+            s.sample(t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)),
             reference::sample_grad(s, t, q.u, q.v, q.ddx, q.ddy),
             "sample_grad",
             q,
         );
         let (x, y) = (q.u, q.v);
         let (u, v) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
-        check(s.sample_texel(t, x, y), reference::sample(s, t, u, v), "sample_texel", q);
-        check(s.sample_texel_lod(t, x, y, q.lod), reference::sample_lod(s, t, u, v, q.lod), "sample_texel_lod", q);
+        check(s.sample(t, (t).to_uv([x, y]), Lod::Base), reference::sample(s, t, u, v), "sample_texel", q);
+        check(
+            s.sample(t, (t).to_uv([x, y]), Lod::At(q.lod)),
+            reference::sample_lod(s, t, u, v, q.lod),
+            "sample_texel_lod",
+            q,
+        );
         let (dx, dy) = ([q.ddx[0] / w as f32, q.ddx[1] / h as f32], [q.ddy[0] / w as f32, q.ddy[1] / h as f32]);
         check(
-            s.sample_texel_grad(t, x, y, q.ddx, q.ddy),
+            s.sample(t, (t).to_uv([x, y]), Lod::Grad((t).to_uv_derivative(q.ddx), (t).to_uv_derivative(q.ddy))),
             reference::sample_grad(s, t, u, v, dx, dy),
             "sample_texel_grad",
             q,
@@ -586,15 +596,15 @@ fn sample_with<T: UnitTexel, L: Layout>(
     let ddx: Vec<[f32; 2]> = queries.iter().map(|q| q.ddx).collect();
     let ddy: Vec<[f32; 2]> = queries.iter().map(|q| q.ddy).collect();
     let mut out = vec![[0.0f32; 4]; queries.len()];
-    sampler.sample_batch(&texture, &uv, &mut out).expect("lengths match");
+    sampler.sample_batch(&texture, &uv, Lods::Base, &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample(&sampler, &texture, q.u, q.v), "sample_batch", q);
     }
-    sampler.sample_lod_batch(&texture, &uv, &lod, &mut out).expect("lengths match");
+    sampler.sample_batch(&texture, &uv, Lods::PerSample(&lod), &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_lod(&sampler, &texture, q.u, q.v, q.lod), "sample_lod_batch", q);
     }
-    sampler.sample_grad_batch(&texture, &uv, &ddx, &ddy, &mut out).expect("lengths match");
+    sampler.sample_batch(&texture, &uv, Lods::Grad(&ddx, &ddy), &mut out).expect("lengths match");
     for (q, got) in queries.iter().zip(&out) {
         check(*got, reference::sample_grad(&sampler, &texture, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q);
     }
@@ -638,7 +648,7 @@ fn sample_with<T: UnitTexel, L: Layout>(
         Some([read(i0, j0 + 1), read(i0 + 1, j0 + 1), read(i0 + 1, j0), read(i0, j0)])
     };
     for (q, got) in queries.iter().zip(&out) {
-        let single = sampler.gather(&texture, q.u, q.v, component);
+        let single = sampler.gather(&texture, [q.u, q.v], component);
         assert!(got.map(f32::to_bits) == single.map(f32::to_bits), "gather_batch {got:?} vs {single:?} at {q:?}");
         assert!(got.iter().all(|x| x.is_finite()), "gather {got:?} at {q:?}");
         let spec = reference::gather(&sampler, &texture, q.u, q.v, component);
@@ -655,32 +665,32 @@ fn sample_with<T: UnitTexel, L: Layout>(
     // the tolerance of the compare-then-filter reference, in [0, 1].
     let compared = sampler.with_compare(CompareOp::ALL[usize::from(input.gather_component) % 8]);
     let mut lit = vec![0.0f32; queries.len()];
-    compared.sample_compare_batch(&texture, &uv, &lod, &mut lit).expect("lengths match");
+    compared.compare_batch(&texture, &uv, &lod, Lods::Base, &mut lit).expect("lengths match");
     compared.gather_compare_batch(&texture, &uv, &lod, &mut out).expect("lengths match");
     for ((q, got), gathered) in queries.iter().zip(&lit).zip(&out) {
         // Compare-then-filter, done here: an R32F chain of this texture's
         // 0/1 comparisons (every level), filtered by the plain reference.
         let (at_zero, from_grad) = compare_then_filter(&texture, &compared, q);
-        let single = compared.sample_compare(&texture, q.u, q.v, q.lod);
+        let single = compared.compare(&texture, [q.u, q.v], q.lod, Lod::Base);
         assert!(
             (0.0..=1.0).contains(got) && (got - single).abs() <= tolerance.max(1e-5),
             "compare {got} vs {single} at {q:?}"
         );
         assert!((single - at_zero).abs() <= 1e-5, "compare {single} vs compare-then-filter {at_zero} at {q:?}");
-        let single_gather = compared.gather_compare(&texture, q.u, q.v, q.lod);
+        let single_gather = compared.gather_compare(&texture, [q.u, q.v], q.lod);
         assert!(
             gathered.map(f32::to_bits) == single_gather.map(f32::to_bits),
             "gather_compare_batch {gathered:?} vs gather_compare {single_gather:?}"
         );
         // The four footprint texels read here, each compared by hand.
         if let Some(texels) = footprint(q) {
-            let by_hand = texels.map(|t| lit_by_hand::<T>(compared.compare(), q.lod, t[0]));
+            let by_hand = texels.map(|t| lit_by_hand::<T>(compared.compare_op(), q.lod, t[0]));
             assert!(
                 gathered.map(f32::to_bits) == by_hand.map(f32::to_bits),
                 "gather_compare {gathered:?} vs the texels compared here {by_hand:?} at {q:?}"
             );
         }
-        let lod_value = compared.sample_compare_grad(&texture, q.u, q.v, q.lod, q.ddx, q.ddy);
+        let lod_value = compared.compare(&texture, [q.u, q.v], q.lod, Lod::Grad(q.ddx, q.ddy));
         assert!((0.0..=1.0).contains(&lod_value), "compare_grad {lod_value} at {q:?}");
         assert!(
             (lod_value - from_grad).abs() <= 1e-5,
@@ -719,12 +729,12 @@ fn sample_with<T: UnitTexel, L: Layout>(
         .map(|i| [0, 1, 2, 3].map(|k| queries[(i + k) % queries.len()]).map(|q| [q.u, q.v]))
         .collect();
     let mut by_batch = vec![[[0.0f32; 4]; 4]; quads.len()];
-    sampler.sample_quad_batch(&texture, &quads, &mut by_batch).expect("lengths match");
+    sampler.quad_batch(&texture, &quads, &mut by_batch).expect("lengths match");
     for (i, uv) in quads.iter().enumerate() {
         let uv = *uv;
         let ddx = [uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]];
         let ddy = [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]];
-        let got = sampler.sample_quad(&texture, uv);
+        let got = sampler.quad(&texture, uv);
         assert!(
             bytemuck::cast_slice::<_, u32>(&got) == bytemuck::cast_slice::<_, u32>(&by_batch[i]),
             "sample_quad_batch {:?} vs sample_quad {got:?} at {uv:?}",
@@ -817,13 +827,15 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let coordinate: Vec<f32> = queries.iter().map(|q| q.lod).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
             let (ddx, ddy): (Vec<[f32; 2]>, Vec<[f32; 2]>) = queries.iter().map(|q| (q.ddx, q.ddy)).unzip();
-            sampler.sample_array_batch(&array, &uv, &coordinate, &mut out).expect("lengths");
+            sampler.sample_batch(&array, &layered(&uv, &coordinate), Lods::Base, &mut out).expect("lengths");
             for k in 0..n {
                 let layer = array.layer_at(coordinate[k]);
                 let spec = reference::sample(&sampler, &layer, uv[k][0], uv[k][1]);
                 check_against(out[k], spec, hull, tolerance, "array batch");
             }
-            sampler.sample_array_lod_batch(&array, &uv, &coordinate, &lods, &mut out).expect("lengths");
+            sampler
+                .sample_batch(&array, &layered(&uv, &coordinate), Lods::PerSample(&lods), &mut out)
+                .expect("lengths");
             for k in 0..n {
                 let layer = array.layer_at(coordinate[k]);
                 check_against(
@@ -834,11 +846,37 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
                     "array lod",
                 );
             }
-            sampler.sample_array_grad_batch(&array, &uv, &coordinate, &ddx, &ddy, &mut out).expect("lengths");
+            sampler
+                .sample_batch(&array, &layered(&uv, &coordinate), Lods::Grad(&ddx, &ddy), &mut out)
+                .expect("lengths");
             for k in 0..n {
                 let layer = array.layer_at(coordinate[k]);
                 let spec = reference::sample_grad(&sampler, &layer, uv[k][0], uv[k][1], ddx[k], ddy[k]);
                 check_against(out[k], spec, hull, tolerance, "array grad");
+            }
+            // Depth comparison, gathers and fetches: the layer's reference.
+            let coords = layered(&uv, &coordinate);
+            let references: Vec<f32> = queries.iter().map(|q| q.ddy[0]).collect();
+            let mut lit = vec![0.0; n];
+            sampler.compare_batch(&array, &coords, &references, Lods::PerSample(&lods), &mut lit).expect("lengths");
+            let mut gathered = vec![[0.0; 4]; n];
+            sampler.gather_batch(&array, &coords, usize::from(input.gather_component), &mut gathered).expect("lengths");
+            let texels: Vec<[i32; 3]> = queries.iter().map(|q| [q.u as i32, q.v as i32, q.lod as i32]).collect();
+            let mut fetched = vec![[0.0; 4]; n];
+            sampler.fetch_batch(&array, &texels, u32::from(input.mip % 4), &mut fetched).expect("lengths");
+            for k in 0..n {
+                let layer = array.layer_at(coordinate[k]);
+                let compared = reference::Compared::new(&layer, sampler.compare_op(), references[k]);
+                let spec = reference::sample_lod(&sampler, &compared, uv[k][0], uv[k][1], lods[k])[0];
+                assert!((lit[k] - spec).abs() <= 1e-5 && (0.0..=1.0).contains(&lit[k]), "array compare");
+                let spec = reference::gather(&sampler, &layer, uv[k][0], uv[k][1], usize::from(input.gather_component));
+                assert_eq!(gathered[k].map(f32::to_bits), spec.map(f32::to_bits), "array gather");
+                let [x, y, l] = texels[k];
+                let spec = match u32::try_from(l).ok().and_then(|l| array.layer(l)) {
+                    Some(layer) => reference::fetch(&sampler, &layer, x, y, u32::from(input.mip % 4)),
+                    None => [0.0; 4],
+                };
+                assert_eq!(fetched[k].map(f32::to_bits), spec.map(f32::to_bits), "array fetch");
             }
         }
         2 => {
@@ -853,24 +891,37 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let ddx: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddx[0], q.ddx[1], q.ddy[0]]).collect();
             let ddy: Vec<[f32; 3]> = queries.iter().map(|q| [q.ddy[1], q.ddx[0], q.ddy[0]]).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddy[1]).collect();
-            sampler.sample_cube_batch(&cube, &dirs, &mut out).expect("lengths");
+            sampler.sample_batch(&cube, &dirs, Lods::Base, &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_cube(&sampler, &cube, dirs[k]);
                 check_against(out[k], spec, hull, tolerance, "cube batch");
-                check_against(sampler.sample_cube(&cube, dirs[k]), spec, hull, tolerance, "cube");
+                check_against(sampler.sample(&cube, dirs[k], Lod::Base), spec, hull, tolerance, "cube");
             }
-            sampler.sample_cube_lod_batch(&cube, &dirs, &lods, &mut out).expect("lengths");
+            sampler.sample_batch(&cube, &dirs, Lods::PerSample(&lods), &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_cube_lod(&sampler, &cube, dirs[k], lods[k]);
                 check_against(out[k], spec, hull, tolerance, "cube lod batch");
-                check_against(sampler.sample_cube_lod(&cube, dirs[k], lods[k]), spec, hull, tolerance, "cube lod");
+                check_against(sampler.sample(&cube, dirs[k], Lod::At(lods[k])), spec, hull, tolerance, "cube lod");
             }
-            sampler.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).expect("lengths");
+            sampler.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_cube_grad(&sampler, &cube, dirs[k], ddx[k], ddy[k]);
                 check_against(out[k], spec, hull, tolerance, "cube grad batch");
-                let single = sampler.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]);
+                let single = sampler.sample(&cube, dirs[k], Lod::Grad(ddx[k], ddy[k]));
                 check_against(single, spec, hull, tolerance, "cube grad");
+            }
+            // Point-light shadows and seamless gathers: batches as the single
+            // forms, comparisons in [0, 1].
+            let references: Vec<f32> = queries.iter().map(|q| q.ddy[0]).collect();
+            let mut lit = vec![0.0; n];
+            sampler.compare_batch(&cube, &dirs, &references, Lods::Grad(&ddx, &ddy), &mut lit).expect("lengths");
+            sampler.gather_compare_batch(&cube, &dirs, &references, &mut out).expect("lengths");
+            for k in 0..n {
+                let single = sampler.compare(&cube, dirs[k], references[k], Lod::Grad(ddx[k], ddy[k]));
+                assert!(lit[k].to_bits() == single.to_bits() && (0.0..=1.0).contains(&single), "cube compare");
+                let spec = reference::gather_cube(&sampler, &cube, dirs[k], 0, Some(references[k]));
+                assert_eq!(out[k].map(f32::to_bits), spec.map(f32::to_bits), "cube gather compare");
+                assert!(spec.iter().all(|c| (0.0..=1.0).contains(c)), "cube gather compare in [0, 1]");
             }
         }
         _ => {
@@ -883,20 +934,20 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
             let hull = hull_of(volume.texels().iter().map(|t| t.to_linear()), Some(sampler.border()));
             let uvw: Vec<[f32; 3]> = queries.iter().map(|q| [q.u, q.v, q.lod]).collect();
             let lods: Vec<f32> = queries.iter().map(|q| q.ddx[0]).collect();
-            sampler.sample_volume_batch(&volume, &uvw, &mut out).expect("lengths");
+            sampler.sample_batch(&volume, &uvw, Lods::Base, &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_volume(&sampler, &volume, uvw[k]);
                 check_against(out[k], spec, hull, tolerance, "volume batch");
-                check_against(sampler.sample_volume(&volume, uvw[k]), spec, hull, tolerance, "volume");
+                check_against(sampler.sample(&volume, uvw[k], Lod::Base), spec, hull, tolerance, "volume");
             }
             let (ddx, ddy): (Vec<[f32; 3]>, Vec<[f32; 3]>) =
                 queries.iter().map(|q| ([q.ddx[0], q.ddx[1], q.ddy[0]], [q.ddy[1], q.ddy[0], q.ddx[1]])).unzip();
-            sampler.sample_volume_grad_batch(&volume, &uvw, &ddx, &ddy, &mut out).expect("lengths");
+            sampler.sample_batch(&volume, &uvw, Lods::Grad(&ddx, &ddy), &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_volume_grad(&sampler, &volume, uvw[k], ddx[k], ddy[k]);
                 check_against(out[k], spec, hull, tolerance, "volume grad batch");
             }
-            sampler.sample_volume_lod_batch(&volume, &uvw, &lods, &mut out).expect("lengths");
+            sampler.sample_batch(&volume, &uvw, Lods::PerSample(&lods), &mut out).expect("lengths");
             for k in 0..n {
                 let spec = reference::sample_volume_lod(&sampler, &volume, uvw[k], lods[k]);
                 check_against(out[k], spec, hull, tolerance, "volume lod batch");
@@ -904,12 +955,19 @@ fn sample_kinds<T: UnitTexel, L: Layout>(input: &SamplingInput, kind: u8) {
                 let (ddx, ddy) = ([q.ddx[0], q.ddx[1], q.ddy[0]], [q.ddy[1], q.ddy[0], q.ddx[1]]);
                 let spec = reference::sample_volume_grad(&sampler, &volume, uvw[k], ddx, ddy);
                 check_against(
-                    sampler.sample_volume_grad(&volume, uvw[k], ddx, ddy),
+                    sampler.sample(&volume, uvw[k], Lod::Grad(ddx, ddy)),
                     spec,
                     hull,
                     tolerance,
                     "volume grad",
                 );
+            }
+            let texels: Vec<[i32; 3]> = queries.iter().map(|q| [q.u as i32, q.v as i32, q.lod as i32]).collect();
+            sampler.fetch_batch(&volume, &texels, u32::from(input.mip % 4), &mut out).expect("lengths");
+            for k in 0..n {
+                let [x, y, z] = texels[k];
+                let spec = reference::volume_fetch(&sampler, &volume, x, y, z, u32::from(input.mip % 4));
+                assert_eq!(out[k].map(f32::to_bits), spec.map(f32::to_bits), "volume fetch");
             }
         }
     }

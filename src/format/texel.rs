@@ -33,7 +33,7 @@ use wide::{f32x4, i16x8, i32x4, u8x16};
 /// filter then work.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, OwnedTexture, Sampler, Texel};
+/// use mipfilter::{BuildOptions, Lod, OwnedTexture, Sampler, Texel};
 ///
 /// #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 /// #[repr(transparent)]
@@ -54,7 +54,7 @@ use wide::{f32x4, i16x8, i32x4, u8x16};
 /// let red = Rgb332(7 << 5);
 /// let texture = OwnedTexture::<Rgb332>::new(&[red; 16], 4, 4, 4, BuildOptions::default())?;
 /// assert_eq!(texture.texel(2, 0, 0), Some(red)); // the 1x1 level
-/// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.5, 0.5, 1.5), [1.0, 0.0, 0.0, 1.0]);
+/// assert_eq!(Sampler::TRILINEAR.sample(&texture, [0.5, 0.5], Lod::At(1.5)), [1.0, 0.0, 0.0, 1.0]);
 /// # Ok::<(), mipfilter::Error>(())
 /// ```
 pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {

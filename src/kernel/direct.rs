@@ -81,8 +81,10 @@ fn decoded_channel<T: Texel>(texels: [T; 4], c: usize) -> f32x4 {
 /// What a gather batch returns: one component of the texels, or their
 /// depth comparisons with a reference per sample.
 #[derive(Clone, Copy)]
-pub(crate) enum Gathered<'a> {
+pub enum Gathered<'a> {
+    /// Component `c` (0 red ... 3 alpha; larger reads alpha).
     Component(usize),
+    /// Comparisons with a reference per sample.
     Compared(&'a [f32]),
 }
 
@@ -136,15 +138,15 @@ fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
                 Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
                 None => value,
             };
-            *lanes = if COMPARED { passes4(s.compare(), reference, value) } else { value };
+            *lanes = if COMPARED { passes4(s.compare_op(), reference, value) } else { value };
         }
         let samples: [[f32; 4]; 4] = cast(f32x4::transpose(components));
         store4(results, samples);
     }
 }
 
-/// `Sampler::sample_compare_batch`: each sample's depth comparisons at the
-/// LOD-0 level choice, filtered (nearest, or bilinear: percentage-closer
+/// `Sampler::compare_batch` at one LOD: each sample's depth comparisons at
+/// that LOD's level choice, filtered (nearest, or bilinear: percentage-closer
 /// filtering; blended with the next level where the choice does), four
 /// samples at a time (lengths checked by the caller).
 pub(crate) fn compare_batch<T: Texel, L: Layout>(
@@ -152,11 +154,12 @@ pub(crate) fn compare_batch<T: Texel, L: Layout>(
     t: &Texture<'_, T, L>,
     uv: &[[f32; 2]],
     references: &[f32],
+    lod: f32,
     out: &mut [f32],
 ) {
-    let choice = LevelChoice::new(s, s.clamp_lambda(0.0), t.level_count());
+    let choice = LevelChoice::new(s, s.clamp_lambda(lod), t.level_count());
     let plan = LanePlan::uniform(s, t, &choice);
-    let compare = Comparison { op: s.compare(), border: border_of::<T>(s).map(|_| f32x4::splat(s.border()[0])) };
+    let compare = Comparison { op: s.compare_op(), border: border_of::<T>(s).map(|_| f32x4::splat(s.border()[0])) };
     // Each level read through its own slice, made once per batch.
     let source = |levels: &LevelLanes| OneLevel::new(t.texels(), levels.offset[0]);
     let first = (plan.first, source(&plan.first));

@@ -228,7 +228,7 @@ pub(crate) fn finish<T: Texel>(value: u32x4, taps: u32) -> [f32; 4] {
     (float / scale).to_array()
 }
 
-/// `Sampler::sample_lod` at GPU precision.
+/// `Sampler::sample` at an explicit LOD at GPU precision.
 pub(crate) fn sample_lod<T: Texel, L: Layout>(
     s: &Sampler,
     t: &Texture<'_, T, L>,
@@ -239,7 +239,7 @@ pub(crate) fn sample_lod<T: Texel, L: Layout>(
     finish::<T>(at_lambda(s, t, u, v, s.clamp_lambda(lod), border_codes::<T>(s)), 1)
 }
 
-/// `Sampler::sample_grad` at GPU precision: the reference's plan, its taps
+/// `Sampler::sample` with derivatives at GPU precision: the reference's plan, its taps
 /// summed as integers.
 pub(crate) fn sample_grad<T: Texel, L: Layout>(
     s: &Sampler,

@@ -933,7 +933,7 @@ fn store(out: &mut [[f32; 4]; 8], [r, g, b, a]: Raw8) {
 
 #[cfg(all(test, feature = "std"))]
 mod tests {
-    use crate::{BuildOptions, Layout, Linear, Rgba8, Sampler, Texture, Tiled, Wrap};
+    use crate::{BuildOptions, Layout, Linear, Lods, Rgba8, Sampler, Texture, Tiled, Wrap};
     use alloc::vec;
     use alloc::vec::Vec;
 
@@ -975,14 +975,14 @@ mod tests {
             for &(s, lod) in samplers {
                 let s = s.with_wrap(wrap_u, wrap_v).with_offset([1, -2]);
                 let (mut fast, mut safe) = (vec![[0.0; 4]; uv.len()], vec![[1.0; 4]; uv.len()]);
-                s.sample_batch_at_lod(t, &uv, lod, &mut fast).unwrap();
-                super::with_safe_path(|| s.sample_batch_at_lod(t, &uv, lod, &mut safe)).unwrap();
+                s.sample_batch(t, &uv, Lods::Uniform(lod), &mut fast).unwrap();
+                super::with_safe_path(|| s.sample_batch(t, &uv, Lods::Uniform(lod), &mut safe)).unwrap();
                 let bits = |x: &[[f32; 4]]| x.iter().map(|p| p.map(f32::to_bits)).collect::<Vec<_>>();
                 assert_eq!(bits(&fast), bits(&safe), "{s:?} at {lod}");
                 // A LOD a sample on one level pair: a weight a lane.
                 let lods: Vec<f32> = (0..uv.len()).map(|k| lod + k as f32 * 0.01).collect();
-                s.sample_lod_batch(t, &uv, &lods, &mut fast).unwrap();
-                super::with_safe_path(|| s.sample_lod_batch(t, &uv, &lods, &mut safe)).unwrap();
+                s.sample_batch(t, &uv, Lods::PerSample(&lods), &mut fast).unwrap();
+                super::with_safe_path(|| s.sample_batch(t, &uv, Lods::PerSample(&lods), &mut safe)).unwrap();
                 assert_eq!(bits(&fast), bits(&safe), "{s:?} from {lod}, a LOD a sample");
             }
         }

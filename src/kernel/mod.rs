@@ -56,7 +56,8 @@ mod single;
 mod taps;
 mod volume;
 
-pub(crate) use direct::{Gathered, compare_batch, fetch_batch, gather_batch};
+pub use direct::Gathered;
+pub(crate) use direct::{compare_batch, fetch_batch, gather_batch};
 
 use crate::format::texel::Texel;
 use crate::reference;
@@ -84,7 +85,7 @@ fn filter1<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, choice: &Lev
     f32x4::splat(choice.next_weight).mul_add(second - first, first)
 }
 
-/// `Sampler::sample_lod` for one sample.
+/// `Sampler::sample` at an explicit LOD, 2D.
 #[inline]
 pub(crate) fn sample_lod<T: Texel, L: Layout>(
     s: &Sampler,
@@ -112,7 +113,7 @@ fn plan_for<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, ddx: [f32; 
     anisotropic_plan(s, ddx, ddy, t.width(), t.height(), t.level_count())
 }
 
-/// `Sampler::sample_grad` for one sample.
+/// `Sampler::sample` with derivatives, 2D.
 #[inline]
 pub(crate) fn sample_grad<T: Texel, L: Layout>(
     s: &Sampler,
@@ -893,11 +894,11 @@ fn tap_stream4<T: Texel, L: Layout>(
 /// bottom-right), as GPUs take them (spec section 5): `ddx` = top-right minus
 /// top-left, `ddy` = bottom-left minus top-left, shared by the four pixels.
 #[inline(always)]
-fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
+pub(crate) fn quad_derivatives(uv: &[[f32; 2]; 4]) -> ([f32; 2], [f32; 2]) {
     ([uv[1][0] - uv[0][0], uv[1][1] - uv[0][1]], [uv[2][0] - uv[0][0], uv[2][1] - uv[0][1]])
 }
 
-/// `Sampler::sample_quad`: one plan for the quad's coarse derivatives.
+/// `Sampler::quad`: one plan for the quad's coarse derivatives.
 pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, uv: [[f32; 2]; 4]) -> [[f32; 4]; 4] {
     let (ddx, ddy) = quad_derivatives(&uv);
     if gpu8::applies_to_derivatives::<T>(s) {
@@ -907,7 +908,7 @@ pub(crate) fn sample_quad<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L
     quad_with_plan(s, t, &uv, ddx, ddy, plan.as_ref(), None)
 }
 
-/// `Sampler::sample_quad_batch`: the plans of four quads at once (one per
+/// `Sampler::quad_batch`: the plans of four quads at once (one per
 /// quad, lane-wise), then each quad at its plan. `out` is as long as `quads`.
 pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
     s: &Sampler,

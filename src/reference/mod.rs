@@ -29,11 +29,12 @@ mod direct;
 mod ewa;
 mod volume;
 
-pub use cube::{CubeFaceSource, sample_cube, sample_cube_grad, sample_cube_lod};
+pub use cube::{CubeFaceSource, gather_cube, sample_cube, sample_cube_grad, sample_cube_lod};
+pub(crate) use cube::{cube_grad, cube_lod};
 pub use direct::{fetch, gather};
 pub use volume::{
-    sample_volume, sample_volume_at_lambda, sample_volume_grad, sample_volume_lod, volume_lambda, volume_linear,
-    volume_nearest, volume_texel,
+    sample_volume, sample_volume_at_lambda, sample_volume_grad, sample_volume_lod, volume_fetch, volume_lambda,
+    volume_linear, volume_nearest, volume_texel,
 };
 
 pub(crate) use ewa::EwaAxes;

@@ -11,6 +11,36 @@ use crate::sampler::{Filter, Sampler};
 use crate::storage::layout::Layout;
 use crate::storage::volume::Volume;
 
+/// Texel fetch on a 3D texture (GLSL `texelFetch` on a `sampler3D`):
+/// texel `(x, y, z)` of `level`, moved by the sampler's offsets, decoded; no
+/// wrap, no border: outside the level, or at a level the volume does not
+/// have, `[0, 0, 0, 0]`.
+///
+/// ```
+/// use mipfilter::{reference, R32F, Linear, Sampler, Volume};
+/// let texels: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).chain([R32F(3.5)]).collect();
+/// let v = Volume::<R32F, Linear>::from_levels_with_layout(&texels, 2, 2, 2).unwrap();
+/// assert_eq!(reference::volume_fetch(&Sampler::NEAREST, &v, 1, 0, 1, 0)[0], 5.0);
+/// assert_eq!(reference::volume_fetch(&Sampler::NEAREST, &v, 0, 0, 0, 1)[0], 3.5);
+/// assert_eq!(reference::volume_fetch(&Sampler::NEAREST, &v, 0, 0, 2, 0), [0.0; 4]);
+/// ```
+#[must_use]
+pub fn volume_fetch<T: Texel, L: Layout>(
+    sampler: &Sampler,
+    volume: &Volume<'_, T, L>,
+    x: i32,
+    y: i32,
+    z: i32,
+    level: u32,
+) -> [f32; 4] {
+    let [dx, dy] = sampler.offset();
+    let (x, y, z) = (x.saturating_add(dx), y.saturating_add(dy), z.saturating_add(sampler.offset_w()));
+    match (u32::try_from(x), u32::try_from(y), u32::try_from(z), usize::try_from(level)) {
+        (Ok(x), Ok(y), Ok(z), Ok(level)) => volume.texel(level, x, y, z).map_or([0.0; 4], Texel::to_linear),
+        _ => [0.0; 4],
+    }
+}
+
 /// Texel `(i, j, k)` of `level`, moved by the sampler's offsets, each axis
 /// wrapped by its mode (`u`, `v`, then [`Sampler::wrap_w`]); the border
 /// colour where `ClampToBorder` sends any axis outside.

@@ -1,120 +1,177 @@
-//! The batch entry points of texture arrays, as methods of [`Sampler`]: each
-//! sample picks its layer, and every run of samples on one layer goes
-//! through the 2D batch on that layer (one-sample entry points need nothing
-//! of their own: [`TextureArray::layer_at`] hands any of them the layer).
+//! The array kind: [`TextureArray`] (and the owning `OwnedTextureArray`)
+//! with coordinates `[u, v, layer]`. Each sample picks its layer
+//! ([`layer_index`]); a single sample is the 2D operation on that layer,
+//! and every run of batch samples on one layer goes through the 2D batch on
+//! it, so runs cost what 2D batches cost.
 
-use crate::error::Error;
 use crate::format::texel::Texel;
-use crate::sample::texture::check_batch;
+use crate::kernel::Gathered;
+use crate::sample::query::{CompareKind, FetchKind, GatherKind, GatherOne, Many, One, Sealed, TextureKind};
 use crate::sampler::Sampler;
 use crate::storage::array::{TextureArray, layer_index};
 use crate::storage::layout::Layout;
 use crate::storage::texture::Texture;
 use core::ops::Range;
 
-/// `run(layer, samples)` for each maximal run of consecutive samples whose
-/// layer coordinates select one layer.
-fn for_each_layer_run<'a, T: Texel, L: Layout>(
-    array: &TextureArray<'a, T, L>,
-    layers: &[f32],
-    mut run: impl FnMut(&Texture<'a, T, L>, Range<usize>) -> Result<(), Error>,
-) -> Result<(), Error> {
-    let count = array.layers();
+/// Runs of at most this many samples are split off and handed to the
+/// per-layer batches with their coordinates' filtered parts copied out.
+const RUN: usize = 64;
+
+/// `run(layer, samples, parts)` for each maximal run (of at most [`RUN`])
+/// of consecutive samples whose layer coordinates (`layer_of`, rounded by
+/// [`layer_index`] over `layers`) select one layer, with `part` of each
+/// sample's coordinate: an array's `[u, v]`, a cube array's direction.
+pub(crate) fn for_each_layer_run<C: Copy, P: Copy + Default>(
+    coords: &[C],
+    layers: u32,
+    layer_of: impl Fn(&C) -> f32,
+    part: impl Fn(&C) -> P,
+    mut run: impl FnMut(u32, Range<usize>, &[P]),
+) {
+    let mut parts = [P::default(); RUN];
     let mut start = 0;
-    while start < layers.len() {
-        let layer = layer_index(layers[start], count);
+    while start < coords.len() {
+        let layer = layer_index(layer_of(&coords[start]), layers);
         // The same coordinate (the common case) selects the same layer
         // without rounding it again.
-        let first = layers[start].to_bits();
-        let end = layers[start..]
-            .iter()
-            .position(|&l| l.to_bits() != first && layer_index(l, count) != layer)
-            .map_or(layers.len(), |n| start + n);
-        run(&array.layer_unchecked(layer), start..end)?;
+        let first = layer_of(&coords[start]).to_bits();
+        let mut end = start;
+        while end < coords.len() && end - start < RUN {
+            let l = layer_of(&coords[end]);
+            if l.to_bits() != first && layer_index(l, layers) != layer {
+                break;
+            }
+            parts[end - start] = part(&coords[end]);
+            end += 1;
+        }
+        run(layer, start..end, &parts[..end - start]);
         start = end;
     }
-    Ok(())
 }
 
-impl Sampler {
-    /// [`Sampler::sample_batch`] on an array: sample `k` at `uv[k]` on the
-    /// layer `layers[k]` selects ([`layer_index`]). Runs of samples on one
-    /// layer cost what a 2D batch costs.
-    ///
-    /// ```
-    /// use mipfilter::{BuildOptions, R8, Sampler, TextureArray};
-    /// let base = [R8(0), R8(51), R8(102)]; // three 1x1 layers
-    /// let mut storage = vec![R8(0); TextureArray::<R8>::required_len(1, 1, 3)];
-    /// let array = TextureArray::<R8>::build(&base, 1, 1, 3, 1, &mut storage, BuildOptions::default())?;
-    /// // Layer 2 (102), layer 0 (clamped), layer 0 (0.5 rounds to even).
-    /// let mut out = [[0.0; 4]; 3];
-    /// Sampler::NEAREST.sample_array_batch(&array, &[[0.5, 0.5]; 3], &[2.0, -1.0, 0.5], &mut out)?;
-    /// assert_eq!(out.map(|c| (c[0] * 255.0).round()), [102.0, 0.0, 0.0]);
-    /// # Ok::<(), mipfilter::Error>(())
-    /// ```
-    pub fn sample_array_batch<T: Texel, L: Layout>(
-        &self,
-        array: &TextureArray<'_, T, L>,
-        uv: &[[f32; 2]],
-        layers: &[f32],
-        out: &mut [[f32; 4]],
-    ) -> Result<(), Error> {
-        check_batch(uv.len(), &[layers.len()], out.len())?;
-        for_each_layer_run(array, layers, |layer, run| self.sample_batch(layer, &uv[run.clone()], &mut out[run]))
+/// [`for_each_layer_run`] over an array's layers.
+fn layer_runs<'a, T: Texel, L: Layout>(
+    array: &TextureArray<'a, T, L>,
+    coords: &[[f32; 3]],
+    mut run: impl FnMut(&Texture<'a, T, L>, Range<usize>, &[[f32; 2]]),
+) {
+    let layer_of = |c: &[f32; 3]| c[2];
+    let uv = |c: &[f32; 3]| [c[0], c[1]];
+    for_each_layer_run(coords, array.layers(), layer_of, uv, |layer, samples, uv| {
+        run(&array.layer_unchecked(layer), samples, uv)
+    });
+}
+
+impl<T: Texel, L: Layout> TextureArray<'_, T, L> {
+    /// The layer `coord`'s layer coordinate selects, and its `[u, v]`.
+    #[inline]
+    fn split(&self, [u, v, layer]: [f32; 3]) -> (Texture<'_, T, L>, [f32; 2]) {
+        (self.layer_at(layer), [u, v])
+    }
+}
+
+impl<T: Texel, L: Layout> Sealed for TextureArray<'_, T, L> {}
+
+impl<T: Texel, L: Layout> TextureKind for TextureArray<'_, T, L> {
+    type Coord = [f32; 3];
+    type Deriv = [f32; 2];
+
+    #[inline]
+    fn sample_one(&self, sampler: &Sampler, coord: [f32; 3], lod: One<[f32; 2]>) -> [f32; 4] {
+        let (layer, uv) = self.split(coord);
+        layer.sample_one(sampler, uv, lod)
     }
 
-    /// [`Sampler::sample_lod_batch`] on an array (a LOD and a layer per sample).
-    ///
-    /// ```
-    /// use mipfilter::{BuildOptions, R32F, Sampler, TextureArray};
-    /// let base = [R32F(0.0), R32F(2.0), R32F(4.0), R32F(6.0)]; // two 2x1 layers
-    /// let mut storage = vec![R32F(0.0); TextureArray::<R32F>::required_len(2, 1, 2)];
-    /// let array = TextureArray::<R32F>::build(&base, 2, 1, 2, 2, &mut storage, BuildOptions::default())?;
-    /// let mut out = [[0.0; 4]; 2];
-    /// Sampler::TRILINEAR.sample_array_lod_batch(&array, &[[0.25, 0.5]; 2], &[0.0, 1.0], &[1.0, 1.0], &mut out)?;
-    /// assert_eq!((out[0][0], out[1][0]), (1.0, 5.0)); // the 1x1 levels
-    /// # Ok::<(), mipfilter::Error>(())
-    /// ```
-    pub fn sample_array_lod_batch<T: Texel, L: Layout>(
-        &self,
-        array: &TextureArray<'_, T, L>,
-        uv: &[[f32; 2]],
-        layers: &[f32],
-        lod: &[f32],
-        out: &mut [[f32; 4]],
-    ) -> Result<(), Error> {
-        check_batch(uv.len(), &[layers.len(), lod.len()], out.len())?;
-        for_each_layer_run(array, layers, |layer, run| {
-            self.sample_lod_batch(layer, &uv[run.clone()], &lod[run.clone()], &mut out[run])
-        })
+    fn sample_many(&self, sampler: &Sampler, coords: &[[f32; 3]], lods: Many<'_, [f32; 2]>, out: &mut [[f32; 4]]) {
+        layer_runs(self, coords, |layer, run, uv| {
+            layer.sample_many(sampler, uv, lods.slice(run.clone()), &mut out[run]);
+        });
     }
 
-    /// [`Sampler::sample_grad_batch`] on an array (derivatives and a layer
-    /// per sample; the layer coordinate has no derivative, as in Vulkan).
-    ///
-    /// ```
-    /// use mipfilter::{BuildOptions, R32F, Sampler, TextureArray};
-    /// let base = [R32F(0.0), R32F(2.0), R32F(4.0), R32F(6.0)];
-    /// let mut storage = vec![R32F(0.0); TextureArray::<R32F>::required_len(2, 1, 2)];
-    /// let array = TextureArray::<R32F>::build(&base, 2, 1, 2, 2, &mut storage, BuildOptions::default())?;
-    /// let mut out = [[0.0; 4]; 1];
-    /// // A two-texel footprint: LOD 1, the 1x1 level of layer 1.
-    /// Sampler::TRILINEAR.sample_array_grad_batch(&array, &[[0.25, 0.5]], &[1.0], &[[1.0, 0.0]], &[[0.0, 1.0]], &mut out)?;
-    /// assert_eq!(out[0][0], 5.0);
-    /// # Ok::<(), mipfilter::Error>(())
-    /// ```
-    pub fn sample_array_grad_batch<T: Texel, L: Layout>(
-        &self,
-        array: &TextureArray<'_, T, L>,
-        uv: &[[f32; 2]],
-        layers: &[f32],
-        ddx: &[[f32; 2]],
-        ddy: &[[f32; 2]],
-        out: &mut [[f32; 4]],
-    ) -> Result<(), Error> {
-        check_batch(uv.len(), &[layers.len(), ddx.len(), ddy.len()], out.len())?;
-        for_each_layer_run(array, layers, |layer, run| {
-            self.sample_grad_batch(layer, &uv[run.clone()], &ddx[run.clone()], &ddy[run.clone()], &mut out[run])
-        })
+    #[inline]
+    fn quad_derivatives(quad: &[[f32; 3]; 4]) -> ([f32; 2], [f32; 2]) {
+        let [a, b, c, _] = quad.map(|[u, v, _]| [u, v]);
+        ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]])
     }
+}
+
+impl<T: Texel, L: Layout> CompareKind for TextureArray<'_, T, L> {
+    #[inline]
+    fn compare_one(&self, sampler: &Sampler, coord: [f32; 3], reference: f32, lod: One<[f32; 2]>) -> f32 {
+        let (layer, uv) = self.split(coord);
+        layer.compare_one(sampler, uv, reference, lod)
+    }
+
+    fn compare_many(
+        &self,
+        sampler: &Sampler,
+        coords: &[[f32; 3]],
+        references: &[f32],
+        lods: Many<'_, [f32; 2]>,
+        out: &mut [f32],
+    ) {
+        layer_runs(self, coords, |layer, run, uv| {
+            layer.compare_many(sampler, uv, &references[run.clone()], lods.slice(run.clone()), &mut out[run]);
+        });
+    }
+}
+
+impl<T: Texel, L: Layout> GatherKind for TextureArray<'_, T, L> {
+    #[inline]
+    fn gather_one(&self, sampler: &Sampler, coord: [f32; 3], what: GatherOne) -> [f32; 4] {
+        let (layer, uv) = self.split(coord);
+        layer.gather_one(sampler, uv, what)
+    }
+
+    fn gather_many(&self, sampler: &Sampler, coords: &[[f32; 3]], what: Gathered<'_>, out: &mut [[f32; 4]]) {
+        layer_runs(self, coords, |layer, run, uv| {
+            let what = match what {
+                Gathered::Component(c) => Gathered::Component(c),
+                Gathered::Compared(references) => Gathered::Compared(&references[run.clone()]),
+            };
+            layer.gather_many(sampler, uv, what, &mut out[run]);
+        });
+    }
+}
+
+impl<T: Texel, L: Layout> FetchKind for TextureArray<'_, T, L> {
+    type Texel = [i32; 3];
+
+    /// A layer the array does not have reads zero, as a texel outside it.
+    #[inline]
+    fn fetch_one(&self, sampler: &Sampler, [x, y, layer]: [i32; 3], level: u32) -> [f32; 4] {
+        match u32::try_from(layer).ok().and_then(|layer| self.layer(layer)) {
+            Some(layer) => layer.fetch_one(sampler, [x, y], level),
+            None => [0.0; 4],
+        }
+    }
+
+    fn fetch_many(&self, sampler: &Sampler, texels: &[[i32; 3]], level: u32, out: &mut [[f32; 4]]) {
+        let mut start = 0;
+        let mut xy = [[0; 2]; RUN];
+        while start < texels.len() {
+            let layer = texels[start][2];
+            let mut end = start;
+            while end < texels.len() && end - start < RUN && texels[end][2] == layer {
+                xy[end - start] = [texels[end][0], texels[end][1]];
+                end += 1;
+            }
+            match u32::try_from(layer).ok().and_then(|layer| self.layer(layer)) {
+                Some(texture) => texture.fetch_many(sampler, &xy[..end - start], level, &mut out[start..end]),
+                None => out[start..end].fill([0.0; 4]),
+            }
+            start = end;
+        }
+    }
+}
+
+#[cfg(feature = "alloc")]
+mod owned {
+    use super::*;
+    use crate::sample::texture::through_view;
+    use crate::storage::owned::OwnedTextureArray;
+    through_view!(sample OwnedTextureArray, array, TextureArray, [f32; 3], [f32; 2]);
+    through_view!(compare OwnedTextureArray, array);
+    through_view!(gather OwnedTextureArray, array);
+    through_view!(fetch OwnedTextureArray, array, [i32; 3]);
 }

@@ -1,9 +1,11 @@
-//! The public operations, as methods of [`Sampler`](crate::Sampler), one file
-//! per texture kind: `texture.rs` (2D, and the batch-argument checks every
-//! kind shares), `array.rs`, `cube.rs`, `volume.rs`. They check their
-//! arguments, then call the kernels or the reference below them.
+//! The public operations: [`query`] defines them once, as methods of
+//! [`Sampler`](crate::Sampler) generic over the texture kinds and the LOD
+//! control; one file per kind (`texture.rs` 2D, `array.rs`, `cube.rs` cube
+//! maps and cube arrays, `volume.rs`) implements them over the kernels or
+//! the reference below.
 
 mod array;
 mod cube;
-pub(crate) mod texture;
+pub(crate) mod query;
+mod texture;
 mod volume;

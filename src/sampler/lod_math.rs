@@ -275,9 +275,11 @@ pub(crate) fn plan<F: LodFloat>(
     let (p_max2, p_min2) = (F::select(x_major, rho_x2, rho_y2), F::select(x_major, rho_y2, rho_x2));
     let finite = rho_x2.is_finite() & rho_y2.is_finite();
     let max_aniso = F::splat(max_aniso);
-    // Lanes where p_min2 is 0 (the quotient inf or NaN) are replaced.
+    // Lanes where p_min2 is 0 (the quotient inf or NaN) are replaced, and
+    // those where it is negative (no sum of squares is, but a NaN root
+    // would reach `min`, whose NaN rule differs between SSE and NEON).
     let ratio = (p_max2 / p_min2).sqrt().min(max_aniso);
-    let eta = F::select(p_max2.eq(zero), one, F::select(p_min2.eq(zero), max_aniso, ratio));
+    let eta = F::select(p_max2.eq(zero), one, F::select(p_min2.le(zero), max_aniso, ratio));
     // ceil(eta - eta * slack) for eta in [1, 16]: truncate, then step up.
     let lowered = eta - eta * F::splat(TAP_COUNT_SLACK);
     let truncated = lowered.trunc_small();

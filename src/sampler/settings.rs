@@ -348,8 +348,8 @@ impl Sampler {
     /// Trilinear with anisotropic filtering up to `max_anisotropy` (1 to 16).
     /// Every builder is a `const fn`, so a configured sampler can be a `const`.
     ///
-    /// Bit-identical across entry points: `sample_grad`, `sample_grad_batch`,
-    /// `sample_quad` and `sample_quad_batch` sum one footprint's taps in the
+    /// Bit-identical across entry points: `sample` and `sample_batch` with
+    /// derivatives, `quad` and `quad_batch` sum one footprint's taps in the
     /// same order (docs/spec.md section 7), so the same point and
     /// derivatives give the same bits through each, in every build.
     ///
@@ -543,7 +543,7 @@ impl Sampler {
     /// ```
     /// use mipfilter::{CompareOp, Sampler};
     /// const SHADOW: Sampler = Sampler::BILINEAR.with_compare(CompareOp::Less);
-    /// assert_eq!(SHADOW.compare(), CompareOp::Less);
+    /// assert_eq!(SHADOW.compare_op(), CompareOp::Less);
     /// ```
     #[must_use]
     pub const fn with_compare(mut self, op: CompareOp) -> Self {
@@ -554,11 +554,11 @@ impl Sampler {
     /// The depth comparison.
     ///
     /// ```
-    /// assert_eq!(mipfilter::Sampler::BILINEAR.compare(), mipfilter::CompareOp::LessOrEqual);
+    /// assert_eq!(mipfilter::Sampler::BILINEAR.compare_op(), mipfilter::CompareOp::LessOrEqual);
     /// ```
     #[inline]
     #[must_use]
-    pub const fn compare(&self) -> CompareOp {
+    pub const fn compare_op(&self) -> CompareOp {
         self.compare
     }
 

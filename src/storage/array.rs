@@ -58,15 +58,15 @@ pub(crate) fn check_layers(layers: u32) -> Result<(), Error> {
 /// `k`'s chain at texels `k * layer_len ..`, in one buffer the caller owns.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, R8, Sampler, TextureArray, Tiled};
+/// use mipfilter::{BuildOptions, Lod, Lods, R8, Sampler, TextureArray, Tiled};
 /// // Two 2x2 layers, stacked: layer 0 black, layer 1 white.
 /// let base = [[R8(0); 4], [R8(255); 4]].concat();
 /// let mut storage = vec![R8(0); TextureArray::<R8, Tiled>::required_len(2, 2, 2)];
 /// let array = TextureArray::<R8>::build(&base, 2, 2, 2, 2, &mut storage, BuildOptions::default())?;
 /// // Any 2D entry point samples the layer a coordinate selects.
-/// assert_eq!(Sampler::BILINEAR.sample(&array.layer_at(0.7), 0.5, 0.5)[0], 1.0);
+/// assert_eq!(Sampler::BILINEAR.sample(&array.layer_at(0.7), [0.5, 0.5], Lod::Base)[0], 1.0);
 /// let mut out = [[0.0; 4]; 2];
-/// Sampler::BILINEAR.sample_array_batch(&array, &[[0.5, 0.5]; 2], &[0.0, 1.0], &mut out)?;
+/// Sampler::BILINEAR.sample_batch(&array, &[[0.5, 0.5, 0.0], [0.5, 0.5, 1.0]], Lods::Base, &mut out)?;
 /// assert_eq!((out[0][0], out[1][0]), (0.0, 1.0));
 /// # Ok::<(), mipfilter::Error>(())
 /// ```

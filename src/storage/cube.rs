@@ -54,17 +54,18 @@ impl CubeFace {
 
 /// A cube map, or an array of `cubes` cube maps: six square mip chains per
 /// cube, face `f` of cube `c` at layer `6 c + f` of a [`TextureArray`].
-/// Sample it with [`Sampler::sample_cube`](crate::Sampler::sample_cube) and
-/// its relatives; filtering is seamless.
+/// Every [`Sampler`](crate::Sampler) operation but fetch takes it at a
+/// direction (its first cube; [`CubeTexture::as_cube_array`] for all of
+/// them); filtering is seamless.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, CubeTexture, R8, Sampler};
+/// use mipfilter::{BuildOptions, CubeTexture, Lod, R8, Sampler};
 /// // Six 2x2 faces, face k filled with 40 k.
 /// let base: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect();
 /// let mut storage = vec![R8(0); CubeTexture::<R8>::required_len(2, 1)];
 /// let cube = CubeTexture::<R8>::build(&base, 2, 1, 2, &mut storage, BuildOptions::default())?;
 /// // Straight down -Y (face 3) reads 120.
-/// assert!((Sampler::BILINEAR.sample_cube(&cube, [0.0, -1.0, 0.0])[0] - 120.0 / 255.0).abs() < 1e-6);
+/// assert!((Sampler::BILINEAR.sample(&cube, [0.0, -1.0, 0.0], Lod::Base)[0] - 120.0 / 255.0).abs() < 1e-6);
 /// # Ok::<(), mipfilter::Error>(())
 /// ```
 pub struct CubeTexture<'a, T: Texel, L: Layout = Tiled> {
@@ -106,11 +107,11 @@ impl<'a, T: Texel> CubeTexture<'a, T> {
     /// [`CubeTexture::build_with_layout`] in the default layout, [`Tiled`].
     ///
     /// ```
-    /// use mipfilter::{BuildOptions, CubeTexture, R8, Sampler, Tiled};
+    /// use mipfilter::{BuildOptions, CubeTexture, Lod, R8, Sampler, Tiled};
     /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect(); // six 2x2 faces
     /// let mut storage = vec![R8(0); 6 * Tiled::required_len(2, 2)]; // six faces' chains
     /// let cube = CubeTexture::build(&faces, 2, 1, 2, &mut storage, BuildOptions::default())?;
-    /// assert_eq!(Sampler::NEAREST.sample_cube(&cube, [0.0, -1.0, 0.0])[0], 120.0 / 255.0);
+    /// assert_eq!(Sampler::NEAREST.sample(&cube, [0.0, -1.0, 0.0], Lod::Base)[0], 120.0 / 255.0);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn build(
@@ -160,12 +161,12 @@ impl<'a, T: Texel> CubeTexture<'a, T> {
     /// [`CubeTexture::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
     ///
     /// ```
-    /// use mipfilter::{CubeTexture, R8, Sampler};
+    /// use mipfilter::{CubeTexture, Lod, R8, Sampler};
     /// // One cube of 16x16 faces without mips (a point light's shadow map).
     /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 256]).collect();
     /// let cube = CubeTexture::from_partial_levels(&faces, 16, 1, 1)?;
     /// assert_eq!(cube.level_count(), 1);
-    /// assert_eq!(Sampler::TRILINEAR.sample_cube_lod(&cube, [0.0, 0.0, -1.0], 2.0)[0], 200.0 / 255.0);
+    /// assert_eq!(Sampler::TRILINEAR.sample(&cube, [0.0, 0.0, -1.0], Lod::At(2.0))[0], 200.0 / 255.0);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn from_partial_levels(storage: &'a [T], size: u32, cubes: u32, levels: usize) -> Result<Self, Error> {
@@ -353,9 +354,83 @@ impl<'a, T: Texel, L: Layout> CubeTexture<'a, T, L> {
         CubeTexture { array: one }
     }
 
+    /// The whole array of cubes as the texture kind whose coordinates are
+    /// `[x, y, z, cube]` (a `samplerCubeArray`); the cube map itself
+    /// samples its first cube.
+    ///
+    /// ```
+    /// use mipfilter::{CubeTexture, Linear, Lod, R8, Sampler};
+    /// let texels: Vec<R8> = (0..12).map(R8).collect(); // two cubes of 1x1 faces
+    /// let cubes = CubeTexture::<R8, Linear>::from_levels_with_layout(&texels, 1, 2).unwrap();
+    /// // -Y (face 3) of cube 1: texel 9.
+    /// let c = Sampler::NEAREST.sample(&cubes.as_cube_array(), [0.0, -1.0, 0.0, 1.0], Lod::Base);
+    /// assert_eq!(c[0], 9.0 / 255.0);
+    /// ```
+    #[must_use]
+    pub fn as_cube_array(&self) -> CubeArray<'a, T, L> {
+        CubeArray { cubes: *self }
+    }
+
     /// Face `face` of cube 0 (the one a single cube has).
     #[inline]
     pub(crate) fn face_of_first(&self, face: CubeFace) -> Texture<'a, T, L> {
         self.array.layer_unchecked(face.index() as u32)
+    }
+}
+
+/// A [`CubeTexture`]'s cubes as one texture kind (GLSL's `samplerCubeArray`):
+/// coordinates `[x, y, z, cube]`, the cube coordinate rounded and clamped as
+/// an array's layer ([`layer_index`]). Made by [`CubeTexture::as_cube_array`].
+///
+/// ```
+/// # use mipfilter::{CubeTexture, Linear, R8};
+/// # let texels: Vec<R8> = (0..12).map(R8).collect();
+/// # let cubes = CubeTexture::<R8, Linear>::from_levels_with_layout(&texels, 1, 2).unwrap();
+/// assert_eq!(cubes.as_cube_array().cubes(), 2);
+/// ```
+pub struct CubeArray<'a, T: Texel, L: Layout = Tiled> {
+    cubes: CubeTexture<'a, T, L>,
+}
+
+impl<T: Texel, L: Layout> Clone for CubeArray<'_, T, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Texel, L: Layout> Copy for CubeArray<'_, T, L> {}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for CubeArray<'_, T, L> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("CubeArray").field("cubes", &self.cubes).finish()
+    }
+}
+
+impl<'a, T: Texel, L: Layout> CubeArray<'a, T, L> {
+    /// How many cubes.
+    #[inline]
+    #[must_use]
+    pub fn cubes(&self) -> u32 {
+        self.cubes.cubes()
+    }
+
+    /// The cube a cube coordinate selects (as [`CubeTexture::cube_at`]).
+    ///
+    /// ```
+    /// # use mipfilter::{CubeFace, CubeTexture, Linear, R8};
+    /// # let texels: Vec<R8> = (0..12).map(R8).collect();
+    /// # let cubes = CubeTexture::<R8, Linear>::from_levels_with_layout(&texels, 1, 2).unwrap();
+    /// let second = cubes.as_cube_array().cube_at(7.0); // clamped to the last cube
+    /// assert_eq!(second.face(0, CubeFace::PositiveX).unwrap().texel(0, 0, 0), Some(R8(6)));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn cube_at(&self, coordinate: f32) -> CubeTexture<'a, T, L> {
+        self.cubes.cube_at(coordinate)
+    }
+
+    /// Cube `index` (in range: a [`layer_index`] result).
+    #[inline]
+    pub(crate) fn cube(&self, index: u32) -> CubeTexture<'a, T, L> {
+        self.cubes.cube_at(index as f32)
     }
 }

@@ -1,7 +1,8 @@
 //! `OwnedTexture` (feature `alloc`): a texture that holds its own storage,
 //! for engines that keep textures in their own structs. It samples through
 //! the same [`Sampler`](crate::Sampler) entry points as the borrowed
-//! [`Texture`] (both are [`AsTexture`]).
+//! [`Texture`] (both are texture kinds, `TextureKind`), and the owning
+//! arrays, cube maps and volumes likewise.
 
 use crate::error::Error;
 use crate::format::texel::Texel;
@@ -9,17 +10,18 @@ use crate::storage::array::{ArrayShape, TextureArray};
 use crate::storage::build::{BuildOptions, build_chain, generate_chain};
 use crate::storage::cube::{CubeFace, CubeTexture, cube_shape};
 use crate::storage::layout::{Geometry, Layout, Tiled};
-use crate::storage::texture::{AsTexture, Chain, Texture, check_base, sealed, summary};
+use crate::storage::texture::{Chain, Texture, check_base, check_stacked_base, summary};
+use crate::storage::volume::{Volume, VolumeGeometry, generate_volume};
 use alloc::vec::Vec;
 
 /// A texture and all its mip levels in storage it owns.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, OwnedTexture, Rgba8, Sampler};
+/// use mipfilter::{BuildOptions, Lod, OwnedTexture, Rgba8, Sampler};
 /// struct Material { albedo: OwnedTexture<Rgba8> } // storage and texture in one struct
 /// let base = vec![Rgba8([255, 128, 0, 255]); 64 * 64];
 /// let mut material = Material { albedo: OwnedTexture::new(&base, 64, 64, 64, BuildOptions::default())? };
-/// let rgba = Sampler::TRILINEAR.sample_lod(&material.albedo, 0.5, 0.5, 2.0);
+/// let rgba = Sampler::TRILINEAR.sample(&material.albedo, [0.5, 0.5], Lod::At(2.0));
 /// assert_eq!(rgba, [1.0, 128.0 / 255.0, 0.0, 1.0]);
 /// // Paint level 0, then regenerate the levels below it.
 /// *material.albedo.texel_mut(0, 0).unwrap() = Rgba8([0; 4]);
@@ -46,26 +48,15 @@ impl<T: Texel, L: Layout> core::fmt::Debug for OwnedTexture<T, L> {
     }
 }
 
-impl<T: Texel, L: Layout> sealed::Sealed for OwnedTexture<T, L> {}
-
-impl<T: Texel, L: Layout> AsTexture for OwnedTexture<T, L> {
-    type Texel = T;
-    type Layout = L;
-    #[inline(always)]
-    fn as_texture(&self) -> Texture<'_, T, L> {
-        self.chain.texture(&self.texels)
-    }
-}
-
 impl<T: Texel> OwnedTexture<T> {
     /// [`OwnedTexture::new_with_layout`] in the default layout, [`Tiled`]:
     /// the texel type comes from `base`, so nothing needs annotating.
     ///
     /// ```
-    /// use mipfilter::{BuildOptions, OwnedTexture, Rgba8Srgb, Sampler};
+    /// use mipfilter::{BuildOptions, Lod, OwnedTexture, Rgba8Srgb, Sampler};
     /// let pixels = vec![Rgba8Srgb([255, 255, 255, 255]); 64 * 64];
     /// let texture = OwnedTexture::new(&pixels, 64, 64, 64, BuildOptions::default())?;
-    /// assert_eq!(Sampler::TRILINEAR.sample(&texture, 0.5, 0.5), [1.0; 4]);
+    /// assert_eq!(Sampler::TRILINEAR.sample(&texture, [0.5, 0.5], Lod::Base), [1.0; 4]);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn new(base: &[T], width: u32, height: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
@@ -98,11 +89,11 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
         Ok(OwnedTexture { texels, chain, options })
     }
 
-    /// The borrowed view (what [`AsTexture::as_texture`] gives).
+    /// The borrowed view.
     #[inline]
     #[must_use]
     pub fn texture(&self) -> Texture<'_, T, L> {
-        self.as_texture()
+        self.chain.texture(&self.texels)
     }
 
     /// Width of level 0.
@@ -149,12 +140,12 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
     #[inline]
     #[must_use]
     pub fn texel(&self, level: usize, x: u32, y: u32) -> Option<T> {
-        self.as_texture().texel(level, x, y)
+        self.texture().texel(level, x, y)
     }
 
     /// Copy `level` out as row-major texels into `out` (see [`Texture::read_level`]).
     pub fn read_level(&self, level: usize, out: &mut [T]) -> Result<(), Error> {
-        self.as_texture().read_level(level, out)
+        self.texture().read_level(level, out)
     }
 
     /// `level` as a new row-major `Vec`.
@@ -216,10 +207,10 @@ impl<T: Texel, L: Layout> OwnedTexture<T, L> {
 /// A texture array (see [`TextureArray`]) in storage it owns.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, OwnedTextureArray, R8, Sampler};
+/// use mipfilter::{BuildOptions, Lod, OwnedTextureArray, R8, Sampler};
 /// let base = [[R8(0); 4], [R8(200); 4]].concat(); // two 2x2 layers, stacked
 /// let mut atlas = OwnedTextureArray::<R8>::new(&base, 2, 2, 2, 2, BuildOptions::default())?;
-/// assert!((Sampler::TRILINEAR.sample(&atlas.array().layer_at(1.0), 0.5, 0.5)[0] - 200.0 / 255.0).abs() < 1e-6);
+/// assert!((Sampler::TRILINEAR.sample(&atlas.array().layer_at(1.0), [0.5, 0.5], Lod::Base)[0] - 200.0 / 255.0).abs() < 1e-6);
 /// *atlas.texel_mut(1, 0, 0).unwrap() = R8(0);
 /// atlas.regenerate();
 /// assert_eq!(atlas.array().layer(1).unwrap().texel(1, 0, 0), Some(R8(150)));
@@ -326,13 +317,13 @@ impl<T: Texel, L: Layout> OwnedTextureArray<T, L> {
 /// A cube map or cube-map array (see [`CubeTexture`]) in storage it owns.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, CubeFace, OwnedCubeTexture, R8, Sampler};
+/// use mipfilter::{BuildOptions, CubeFace, Lod, OwnedCubeTexture, R8, Sampler};
 /// let base: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect();
 /// let mut sky = OwnedCubeTexture::<R8>::new(&base, 2, 1, 2, BuildOptions::default())?;
 /// *sky.texel_mut(0, CubeFace::NegativeZ, 0, 0).unwrap() = R8(0);
 /// sky.regenerate();
 /// assert_eq!(sky.cube().face(0, CubeFace::NegativeZ).unwrap().texel(1, 0, 0), Some(R8(150)));
-/// assert_eq!(Sampler::NEAREST.sample_cube(&sky.cube(), [0.0, 1.0, 0.0])[0], 80.0 / 255.0);
+/// assert_eq!(Sampler::NEAREST.sample(&sky.cube(), [0.0, 1.0, 0.0], Lod::Base)[0], 80.0 / 255.0);
 /// # Ok::<(), mipfilter::Error>(())
 /// ```
 pub struct OwnedCubeTexture<T: Texel, L: Layout = Tiled> {
@@ -357,10 +348,10 @@ impl<T: Texel> OwnedCubeTexture<T> {
     /// [`OwnedCubeTexture::new_with_layout`] in the default layout, [`Tiled`].
     ///
     /// ```
-    /// use mipfilter::{BuildOptions, OwnedCubeTexture, R8, Sampler};
+    /// use mipfilter::{BuildOptions, Lod, OwnedCubeTexture, R8, Sampler};
     /// let faces: Vec<R8> = (0..6).flat_map(|k| [R8(40 * k); 4]).collect(); // six 2x2 faces
     /// let sky = OwnedCubeTexture::new(&faces, 2, 1, 2, BuildOptions::default())?;
-    /// assert_eq!(Sampler::NEAREST.sample_cube(&sky.cube(), [0.0, 1.0, 0.0])[0], 80.0 / 255.0);
+    /// assert_eq!(Sampler::NEAREST.sample(&sky.cube(), [0.0, 1.0, 0.0], Lod::Base)[0], 80.0 / 255.0);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn new(base: &[T], size: u32, cubes: u32, stride: usize, options: BuildOptions) -> Result<Self, Error> {
@@ -416,6 +407,116 @@ impl<T: Texel, L: Layout> OwnedCubeTexture<T, L> {
     #[must_use]
     pub fn into_texels(self) -> Vec<T> {
         self.faces.into_texels()
+    }
+}
+
+/// A 3D texture (see [`Volume`]) and all its levels in storage it owns.
+///
+/// ```
+/// use mipfilter::{BuildOptions, Lod, OwnedVolume, R32F, Sampler};
+/// let base: Vec<R32F> = (0..8).map(|k| R32F(k as f32)).collect(); // 2x2x2
+/// let mut fog = OwnedVolume::<R32F>::new(&base, 2, 2, 2, 2, BuildOptions::default())?;
+/// assert_eq!(Sampler::TRILINEAR.sample(&fog, [0.5; 3], Lod::At(1.0))[0], 3.5); // the 1x1x1 mean
+/// *fog.texel_mut(0, 0, 0).unwrap() = R32F(8.0);
+/// fog.regenerate();
+/// assert_eq!(fog.volume().texel(1, 0, 0, 0), Some(R32F(4.5)));
+/// # Ok::<(), mipfilter::Error>(())
+/// ```
+pub struct OwnedVolume<T: Texel, L: Layout = Tiled> {
+    texels: Vec<T>,
+    geometry: VolumeGeometry,
+    options: BuildOptions,
+    layout: core::marker::PhantomData<L>,
+}
+
+impl<T: Texel, L: Layout> Clone for OwnedVolume<T, L> {
+    fn clone(&self) -> Self {
+        OwnedVolume {
+            texels: self.texels.clone(),
+            geometry: self.geometry,
+            options: self.options,
+            layout: core::marker::PhantomData,
+        }
+    }
+}
+
+impl<T: Texel, L: Layout> core::fmt::Debug for OwnedVolume<T, L> {
+    /// A summary (size, levels), never the texels.
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "Owned{:?}", self.volume())
+    }
+}
+
+impl<T: Texel> OwnedVolume<T> {
+    /// [`OwnedVolume::new_with_layout`] in the default layout, [`Tiled`].
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Error, OwnedVolume, R8};
+    /// let fog = OwnedVolume::<R8>::new(&[R8(9); 8], 2, 2, 2, 2, BuildOptions::default())?;
+    /// assert_eq!(fog.volume().level_count(), 2);
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn new(
+        base: &[T],
+        width: u32,
+        height: u32,
+        depth: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        Self::new_with_layout(base, width, height, depth, stride, options)
+    }
+}
+
+impl<T: Texel, L: Layout> OwnedVolume<T, L> {
+    /// Build from a row-major volume in layout `L` (as
+    /// [`Volume::build_with_layout`]); sizes are checked before anything is
+    /// allocated.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Error, OwnedVolume, R8};
+    /// let err = OwnedVolume::<R8>::new(&[R8(0); 4], 2, 2, 2, 2, BuildOptions::default()).err();
+    /// assert_eq!(err, Some(Error::BaseTooShort { needed: 8, got: 4 }));
+    /// ```
+    pub fn new_with_layout(
+        base: &[T],
+        width: u32,
+        height: u32,
+        depth: u32,
+        stride: usize,
+        options: BuildOptions,
+    ) -> Result<Self, Error> {
+        let geometry = VolumeGeometry::partial::<L>(width, height, depth, options.level_count)?;
+        check_stacked_base(base, width, height, depth, stride)?;
+        let mut texels = allocate::<T>(geometry.len())?;
+        Volume::<T, L>::build_with_layout(base, width, height, depth, stride, &mut texels, options)?;
+        Ok(OwnedVolume { texels, geometry, options, layout: core::marker::PhantomData })
+    }
+
+    /// The borrowed view.
+    #[inline]
+    #[must_use]
+    pub fn volume(&self) -> Volume<'_, T, L> {
+        Volume::from_parts(&self.texels, self.geometry)
+    }
+
+    /// Texel `(x, y, z)` of level 0, to edit in place; call
+    /// [`OwnedVolume::regenerate`] afterwards.
+    #[must_use]
+    pub fn texel_mut(&mut self, x: u32, y: u32, z: u32) -> Option<&mut T> {
+        let index = self.geometry.texel_index::<L>(0, x, y, z)?;
+        self.texels.get_mut(index)
+    }
+
+    /// Generate levels 1 and below again from level 0.
+    pub fn regenerate(&mut self) {
+        generate_volume::<T, L>(&mut self.texels, &self.geometry, self.options.alpha);
+    }
+
+    /// The storage, given up.
+    #[must_use]
+    pub fn into_texels(self) -> Vec<T> {
+        self.texels
     }
 }
 

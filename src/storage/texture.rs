@@ -99,66 +99,18 @@ pub(crate) fn summary<T, L>(f: &mut core::fmt::Formatter<'_>, name: &str, geomet
     )
 }
 
-/// Anything the [`Sampler`](crate::Sampler) entry points can sample: the
-/// borrowed [`Texture`] and, with the `alloc` feature, the owning
-/// `OwnedTexture`. Sealed: the fast paths trust what it hands them.
-///
-/// ```
-/// use mipfilter::{AsTexture, BuildOptions, R8, Texture, Linear};
-/// let mut storage = [R8(0); Linear::required_len(2, 1)];
-/// let texture = Texture::<R8, Linear>::build_with_layout(&[R8(0), R8(255)], 2, 1, 2, &mut storage, BuildOptions::default()).unwrap();
-/// assert_eq!(texture.as_texture().level_count(), 2);
-/// ```
-pub trait AsTexture: sealed::Sealed {
-    /// The texel format.
-    type Texel: Texel;
-    /// The storage layout.
-    type Layout: Layout;
-    /// The borrowed view that sampling reads.
-    fn as_texture(&self) -> Texture<'_, Self::Texel, Self::Layout>;
-
-    /// `f` of the borrowed view, without copying it where `self` is one
-    /// (the sampling entry points go through this: a view holds the whole
-    /// chain geometry, a few hundred bytes).
-    #[doc(hidden)]
-    #[inline(always)]
-    fn with_texture<R>(&self, f: impl FnOnce(&Texture<'_, Self::Texel, Self::Layout>) -> R) -> R {
-        f(&self.as_texture())
-    }
-}
-
-pub(crate) mod sealed {
-    /// Implemented for the crate's texture types only.
-    pub trait Sealed {}
-}
-
-impl<T: Texel, L: Layout> sealed::Sealed for Texture<'_, T, L> {}
-
-impl<T: Texel, L: Layout> AsTexture for Texture<'_, T, L> {
-    type Texel = T;
-    type Layout = L;
-    #[inline(always)]
-    fn as_texture(&self) -> Texture<'_, T, L> {
-        *self
-    }
-    #[inline(always)]
-    fn with_texture<R>(&self, f: impl FnOnce(&Texture<'_, T, L>) -> R) -> R {
-        f(self)
-    }
-}
-
 /// The shape of a mip chain for one format and layout, without its storage:
 /// size the buffer from it, build into the buffer, and view the buffer as a
 /// [`Texture`] whenever needed. Nothing stays borrowed between the steps, so
 /// an engine can keep the buffer and the chain side by side in one struct.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, Chain, R8, Sampler, Tiled};
+/// use mipfilter::{BuildOptions, Chain, Lod, R8, Sampler, Tiled};
 /// struct Material { chain: Chain<R8, Tiled>, storage: Vec<R8> }
 /// let chain = Chain::<R8, Tiled>::new(4, 4)?;
 /// let mut material = Material { chain, storage: vec![R8(0); chain.required_len()] };
 /// material.chain.build(&[R8(200); 16], 4, &mut material.storage, BuildOptions::default())?;
-/// let value = Sampler::TRILINEAR.sample(&material.chain.texture(&material.storage), 0.5, 0.5);
+/// let value = Sampler::TRILINEAR.sample(&material.chain.texture(&material.storage), [0.5, 0.5], Lod::Base);
 /// assert!((value[0] - 200.0 / 255.0).abs() < 1e-6);
 /// # Ok::<(), mipfilter::Error>(())
 /// ```
@@ -303,11 +255,11 @@ impl<'a, T: Texel> Texture<'a, T> {
     /// texel type comes from the buffers, so nothing needs annotating.
     ///
     /// ```
-    /// use mipfilter::{BuildOptions, Rgba8, Sampler, Texture, Tiled};
+    /// use mipfilter::{BuildOptions, Lod, Rgba8, Sampler, Texture, Tiled};
     /// let base = vec![Rgba8([200, 100, 50, 255]); 8 * 8];
     /// let mut storage = vec![Rgba8::default(); Tiled::required_len(8, 8)];
     /// let texture = Texture::build(&base, 8, 8, 8, &mut storage, BuildOptions::default())?;
-    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.5, 0.5, 2.0)[0], 200.0 / 255.0);
+    /// assert_eq!(Sampler::TRILINEAR.sample(&texture, [0.5, 0.5], Lod::At(2.0))[0], 200.0 / 255.0);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn build(
@@ -357,12 +309,12 @@ impl<'a, T: Texel> Texture<'a, T> {
     /// [`Texture::from_partial_levels_with_layout`] in the default layout, [`Tiled`].
     ///
     /// ```
-    /// use mipfilter::{R8, Sampler, Texture};
+    /// use mipfilter::{Lod, R8, Sampler, Texture};
     /// // A 16x16 shadow-map-like image without mips: level 0 alone.
     /// let level0 = vec![R8(51); 16 * 16];
     /// let texture = Texture::from_partial_levels(&level0, 16, 16, 1)?;
     /// // A LOD past the last level reads the last level.
-    /// assert_eq!(Sampler::TRILINEAR.sample_lod(&texture, 0.3, 0.6, 3.0)[0], 0.2);
+    /// assert_eq!(Sampler::TRILINEAR.sample(&texture, [0.3, 0.6], Lod::At(3.0))[0], 0.2);
     /// # Ok::<(), mipfilter::Error>(())
     /// ```
     pub fn from_partial_levels(storage: &'a [T], width: u32, height: u32, levels: usize) -> Result<Self, Error> {
@@ -505,6 +457,41 @@ impl<'a, T: Texel, L: Layout> Texture<'a, T, L> {
     ) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, Some(levels), storage.len())?;
         Ok(Texture { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// Level-0 texel-space `[x, y]` (texel `(i, j)`'s value at the point
+    /// `(i, j)`, no half-texel offset) as the normalised `[u, v]` the
+    /// [`Sampler`](crate::Sampler) takes: `((x + 0.5) / W, (y + 0.5) / H)`.
+    ///
+    /// ```
+    /// use mipfilter::{BuildOptions, Lod, R32F, Sampler, Texture, Tiled};
+    /// let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// let texture = Texture::<R32F>::build(&[R32F(0.0), R32F(10.0)], 2, 1, 2, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(texture.to_uv([0.25, 0.0]), [0.375, 0.5]);
+    /// assert_eq!(Sampler::BILINEAR.sample(&texture, texture.to_uv([0.25, 0.0]), Lod::Base)[0], 2.5);
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_uv(&self, [x, y]: [f32; 2]) -> [f32; 2] {
+        [(x + 0.5) / self.width() as f32, (y + 0.5) / self.height() as f32]
+    }
+
+    /// A derivative in level-0 texels per pixel as one in `[u, v]` per
+    /// pixel: `(dx / W, dy / H)` (for [`Lod::Grad`](crate::Lod::Grad) at a
+    /// [`Texture::to_uv`] point).
+    ///
+    /// ```
+    /// # use mipfilter::{BuildOptions, R32F, Texture, Tiled};
+    /// # let mut storage = [R32F(0.0); Tiled::required_len(2, 1)];
+    /// # let texture = Texture::<R32F>::build(&[R32F(0.0), R32F(10.0)], 2, 1, 2, &mut storage, BuildOptions::default())?;
+    /// assert_eq!(texture.to_uv_derivative([2.0, 1.0]), [1.0, 1.0]); // 2x1 texels
+    /// # Ok::<(), mipfilter::Error>(())
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_uv_derivative(&self, [dx, dy]: [f32; 2]) -> [f32; 2] {
+        [dx / self.width() as f32, dy / self.height() as f32]
     }
 
     /// Width of level 0.

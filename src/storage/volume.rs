@@ -143,7 +143,12 @@ impl VolumeGeometry {
         Self::partial::<L>(width, height, depth, Some(levels))
     }
 
-    fn partial<L: Layout>(width: u32, height: u32, depth: u32, levels: Option<usize>) -> Result<Self, Error> {
+    pub(crate) fn partial<L: Layout>(
+        width: u32,
+        height: u32,
+        depth: u32,
+        levels: Option<usize>,
+    ) -> Result<Self, Error> {
         let (count, len) = volume_shape(width, height, depth, L::TILE_LOG2, levels)?;
         let size = [width, height, depth];
         let mut levels = [VolumeLevel::default(); MAX_VOLUME_LEVELS];
@@ -221,17 +226,17 @@ impl VolumeGeometry {
 }
 
 /// A 3D texture and its mip chain in one buffer the caller owns. Sample it
-/// with [`Sampler::sample_volume`](crate::Sampler::sample_volume) and its relatives.
+/// with [`Sampler::sample`](crate::Sampler::sample) and the other operations.
 ///
 /// ```
-/// use mipfilter::{BuildOptions, R32F, Sampler, Volume};
+/// use mipfilter::{BuildOptions, Lod, R32F, Sampler, Volume};
 /// // A 2x2x2 volume: slice 0 zeros, slice 1 ones.
 /// let base = [R32F(0.0), R32F(0.0), R32F(0.0), R32F(0.0), R32F(1.0), R32F(1.0), R32F(1.0), R32F(1.0)];
 /// let mut storage = vec![R32F(0.0); Volume::<R32F>::required_len(2, 2, 2)];
 /// let volume = Volume::<R32F>::build(&base, 2, 2, 2, 2, &mut storage, BuildOptions::default())?;
 /// assert_eq!(volume.texel(1, 0, 0, 0), Some(R32F(0.5))); // the 1x1x1 level
 /// let s = Sampler::BILINEAR.with_wrap(mipfilter::Wrap::ClampToEdge, mipfilter::Wrap::ClampToEdge).with_wrap_w(mipfilter::Wrap::ClampToEdge);
-/// assert_eq!(s.sample_volume(&volume, [0.5, 0.5, 0.5])[0], 0.5); // halfway between the slices
+/// assert_eq!(s.sample(&volume, [0.5, 0.5, 0.5], Lod::Base)[0], 0.5); // halfway between the slices
 /// # Ok::<(), mipfilter::Error>(())
 /// ```
 pub struct Volume<'a, T: Texel, L: Layout = Tiled> {
@@ -427,6 +432,13 @@ impl<'a, T: Texel, L: Layout> Volume<'a, T, L> {
     ) -> Result<Self, Error> {
         let geometry = Self::geometry_for(width, height, depth, Some(levels), storage.len())?;
         Ok(Volume { texels: storage, geometry, layout: PhantomData })
+    }
+
+    /// A view of `texels` with `geometry` (checked by the caller: the
+    /// owning volume's own buffer).
+    #[cfg(feature = "alloc")]
+    pub(crate) fn from_parts(texels: &'a [T], geometry: VolumeGeometry) -> Self {
+        Volume { texels, geometry, layout: PhantomData }
     }
 
     /// The chain's geometry.

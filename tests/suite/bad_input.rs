@@ -79,11 +79,11 @@ fn batch_length_mismatch_and_short_output_are_errors() {
     let t = owned.build::<Tiled>(BuildOptions::default());
     let mut out = [[0.0; 4]; 1];
     assert_eq!(
-        Sampler::BILINEAR.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 3], &mut out),
+        Sampler::BILINEAR.sample_batch(&t, &[[0.0; 2]; 2], Lods::PerSample(&[0.0; 3]), &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 3 })
     );
     assert_eq!(
-        Sampler::BILINEAR.sample_batch(&t, &[[0.0; 2]; 2], &mut out),
+        Sampler::BILINEAR.sample_batch(&t, &[[0.0; 2]; 2], Lods::Base, &mut out),
         Err(Error::OutputTooShort { needed: 2, got: 1 })
     );
 }
@@ -95,8 +95,8 @@ fn nan_coordinate_reads_as_zero() {
     let mut owned = texture_4x4();
     let t = owned.build::<Tiled>(BuildOptions::default());
     for s in [Sampler::NEAREST, Sampler::BILINEAR, Sampler::TRILINEAR, Sampler::anisotropic(16.0)] {
-        assert_eq!(s.sample(&t, f32::NAN, 0.6), s.sample(&t, 0.0, 0.6));
-        assert_eq!(s.sample_lod(&t, 0.3, f32::NAN, 0.5), s.sample_lod(&t, 0.3, 0.0, 0.5));
+        assert_eq!(s.sample(&t, [f32::NAN, 0.6], Lod::Base), s.sample(&t, [0.0, 0.6], Lod::Base));
+        assert_eq!(s.sample(&t, [0.3, f32::NAN], Lod::At(0.5)), s.sample(&t, [0.3, 0.0], Lod::At(0.5)));
     }
 }
 
@@ -107,13 +107,13 @@ fn infinite_and_huge_coordinates_clamp_to_the_coordinate_limit() {
     // x = u * 4 - 0.5 is clamped to 2^24 texels: the same result for +inf, 1e30
     // and any u beyond the limit; finite, and the edge texel under ClampToEdge.
     let s = Sampler::BILINEAR;
-    let at_limit = s.sample(&t, (wrap::COORD_LIMIT + 0.5) / 4.0, 0.1);
-    assert_eq!(s.sample(&t, f32::INFINITY, 0.1), at_limit);
-    assert_eq!(s.sample(&t, 1.0e30, 0.1), at_limit);
+    let at_limit = s.sample(&t, [(wrap::COORD_LIMIT + 0.5) / 4.0, 0.1], Lod::Base);
+    assert_eq!(s.sample(&t, [f32::INFINITY, 0.1], Lod::Base), at_limit);
+    assert_eq!(s.sample(&t, [1.0e30, 0.1], Lod::Base), at_limit);
     let clamp = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
-    assert_eq!(clamp.sample(&t, f32::NEG_INFINITY, f32::INFINITY)[0], 12.0); // texel (0, 3)
+    assert_eq!(clamp.sample(&t, [f32::NEG_INFINITY, f32::INFINITY], Lod::Base)[0], 12.0); // texel (0, 3)
     let border = Sampler::BILINEAR.with_wrap(Wrap::ClampToBorder, Wrap::Repeat).with_border([7.0; 4]);
-    assert_eq!(border.sample(&t, f32::INFINITY, 0.3), [7.0; 4]);
+    assert_eq!(border.sample(&t, [f32::INFINITY, 0.3], Lod::Base), [7.0; 4]);
 }
 
 #[test]
@@ -124,10 +124,10 @@ fn nan_and_infinite_lod_read_the_coarsest_allowed_level() {
     let last = reference::bilinear(&s, &t, 2, 0.3, 0.3);
     assert_eq!(last, [7.5, 0.0, 0.0, 1.0]); // the 1x1 level: the mean
     for lod in [f32::NAN, f32::INFINITY, 1.0e30] {
-        assert_eq!(s.sample_lod(&t, 0.3, 0.3, lod), last, "{lod}");
+        assert_eq!(s.sample(&t, [0.3, 0.3], Lod::At(lod)), last, "{lod}");
     }
     let clamped = s.with_lod_range(0.0, 1.0);
-    assert_eq!(clamped.sample_lod(&t, 0.3, 0.3, f32::NAN), clamped.sample_lod(&t, 0.3, 0.3, 1.0));
+    assert_eq!(clamped.sample(&t, [0.3, 0.3], Lod::At(f32::NAN)), clamped.sample(&t, [0.3, 0.3], Lod::At(1.0)));
 }
 
 #[test]
@@ -135,9 +135,9 @@ fn negative_infinite_lod_reads_min_lod() {
     let mut owned = texture_4x4();
     let t = owned.build::<Tiled>(BuildOptions::default());
     let s = Sampler::TRILINEAR;
-    assert_eq!(s.sample_lod(&t, 0.3, 0.3, f32::NEG_INFINITY), s.sample_lod(&t, 0.3, 0.3, 0.0));
+    assert_eq!(s.sample(&t, [0.3, 0.3], Lod::At(f32::NEG_INFINITY)), s.sample(&t, [0.3, 0.3], Lod::At(0.0)));
     let raised = s.with_lod_range(1.0, 2.0);
-    assert_eq!(raised.sample_lod(&t, 0.3, 0.3, f32::NEG_INFINITY), raised.sample_lod(&t, 0.3, 0.3, 1.0));
+    assert_eq!(raised.sample(&t, [0.3, 0.3], Lod::At(f32::NEG_INFINITY)), raised.sample(&t, [0.3, 0.3], Lod::At(1.0)));
 }
 
 #[test]
@@ -147,10 +147,10 @@ fn nan_or_infinite_derivatives_read_the_coarsest_level() {
     for s in
         [Sampler::TRILINEAR, Sampler::anisotropic(16.0), Sampler::anisotropic(16.0).with_anisotropy(Anisotropy::Ewa)]
     {
-        let coarsest = s.sample_lod(&t, 0.3, 0.3, f32::INFINITY);
+        let coarsest = s.sample(&t, [0.3, 0.3], Lod::At(f32::INFINITY));
         for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
-            assert_eq!(s.sample_grad(&t, 0.3, 0.3, [bad, 0.1], [0.0, 0.1]), coarsest);
-            assert_eq!(s.sample_grad(&t, 0.3, 0.3, [0.1, 0.0], [0.0, bad]), coarsest);
+            assert_eq!(s.sample(&t, [0.3, 0.3], Lod::Grad([bad, 0.1], [0.0, 0.1])), coarsest);
+            assert_eq!(s.sample(&t, [0.3, 0.3], Lod::Grad([0.1, 0.0], [0.0, bad])), coarsest);
         }
         assert_eq!(lod::anisotropic_plan(&s, [f32::NAN, 0.0], [0.0, 0.0], 4, 4, 3).taps, 1);
     }
@@ -161,10 +161,10 @@ fn zero_and_tiny_derivatives_magnify() {
     let mut owned = texture_4x4();
     let t = owned.build::<Tiled>(BuildOptions::default());
     let s = Sampler::new(Filter::Nearest, Filter::Linear, MipMode::Linear).with_max_anisotropy(16.0);
-    let magnified = s.sample_lod(&t, 0.3, 0.3, -1.0); // the mag filter (nearest) on level 0
+    let magnified = s.sample(&t, [0.3, 0.3], Lod::At(-1.0)); // the mag filter (nearest) on level 0
     assert_eq!(magnified, [5.0, 0.0, 0.0, 1.0]); // texel (1, 1)
-    assert_eq!(s.sample_grad(&t, 0.3, 0.3, [0.0; 2], [0.0; 2]), magnified);
-    assert_eq!(s.sample_grad(&t, 0.3, 0.3, [1.0e-30, 0.0], [0.0, 1.0e-38]), magnified);
+    assert_eq!(s.sample(&t, [0.3, 0.3], Lod::Grad([0.0; 2], [0.0; 2])), magnified);
+    assert_eq!(s.sample(&t, [0.3, 0.3], Lod::Grad([1.0e-30, 0.0], [0.0, 1.0e-38])), magnified);
 }
 
 #[test]
@@ -174,7 +174,7 @@ fn huge_derivatives_take_one_tap_of_the_coarsest_level() {
     let s = Sampler::anisotropic(16.0);
     let plan = lod::anisotropic_plan(&s, [1.0e30, 0.0], [0.0, 1.0e20], 4, 4, 3);
     assert_eq!(plan.taps, 1);
-    assert_eq!(s.sample_grad(&t, 0.3, 0.3, [1.0e30, 0.0], [0.0, 1.0e20]), [7.5, 0.0, 0.0, 1.0]);
+    assert_eq!(s.sample(&t, [0.3, 0.3], Lod::Grad([1.0e30, 0.0], [0.0, 1.0e20])), [7.5, 0.0, 0.0, 1.0]);
 }
 
 /// The samplers the quad rows check: trilinear, 16x anisotropic, EWA.
@@ -188,15 +188,15 @@ fn quad_samplers() -> [Sampler; 3] {
 fn quad_is_defined(t: &Texture<'_, R32F, Tiled>, s: &Sampler, quad: [[f32; 2]; 4], what: &str) -> [[f32; 4]; 4] {
     let ddx = [quad[1][0] - quad[0][0], quad[1][1] - quad[0][1]];
     let ddy = [quad[2][0] - quad[0][0], quad[2][1] - quad[0][1]];
-    let single = s.sample_quad(t, quad);
+    let single = s.quad(t, quad);
     let good = [[0.1, 0.1], [0.12, 0.1], [0.1, 0.12], [0.12, 0.12]];
     let mut batch = [[[f32::NAN; 4]; 4]; 3];
-    s.sample_quad_batch(t, &[good, quad, good], &mut batch).unwrap();
+    s.quad_batch(t, &[good, quad, good], &mut batch).unwrap();
     assert_eq!(batch[1], single, "{what}: batch");
-    assert_eq!(batch[0], s.sample_quad(t, good), "{what}: the quad before");
+    assert_eq!(batch[0], s.quad(t, good), "{what}: the quad before");
     let hull = hull(t, s);
     for k in 0..4 {
-        let want = s.sample_grad(t, quad[k][0], quad[k][1], ddx, ddy);
+        let want = s.sample(t, [quad[k][0], quad[k][1]], Lod::Grad(ddx, ddy));
         assert_close(single[k], want, 1e-5, what);
         assert_in_hull(single[k], &hull, what);
     }
@@ -208,7 +208,7 @@ fn a_quad_with_a_nan_corner_reads_the_coarsest_level() {
     let mut owned = texture_4x4();
     let t = owned.build::<Tiled>(BuildOptions::default());
     for s in quad_samplers() {
-        let coarsest = s.sample_lod(&t, 0.0, 0.0, f32::INFINITY);
+        let coarsest = s.sample(&t, [0.0, 0.0], Lod::At(f32::INFINITY));
         // A NaN in the top-right (or bottom-left) corner makes ddx (ddy) NaN;
         // the NaN pixel itself reads at (0, 0).
         let quad = [[0.3, 0.3], [f32::NAN, 0.3], [0.3, 0.35], [0.35, 0.35]];
@@ -229,7 +229,7 @@ fn a_degenerate_quad_of_four_equal_points_magnifies() {
         let p = [0.3, 0.3];
         let got = quad_is_defined(&t, &s, [p; 4], "four equal points");
         // Zero derivatives: lambda = -inf, the mag filter on level 0, every pixel alike.
-        let magnified = s.sample_lod(&t, 0.3, 0.3, -1.0);
+        let magnified = s.sample(&t, [0.3, 0.3], Lod::At(-1.0));
         assert!(got.iter().all(|q| *q == magnified), "{got:?} vs {magnified:?}");
     }
 }
@@ -301,8 +301,8 @@ fn non_finite_float_texels_propagate() {
     let mut owned = Owned::<R32F>::from_fn::<Linear>(2, 1, |x, _| R32F(if x == 0 { f32::NAN } else { 1.0 }));
     let t = owned.build::<Linear>(BuildOptions::default());
     let s = Sampler::NEAREST.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
-    assert!(s.sample(&t, 0.25, 0.5)[0].is_nan());
-    assert_eq!(s.sample(&t, 0.75, 0.5)[0], 1.0);
+    assert!(s.sample(&t, [0.25, 0.5], Lod::Base)[0].is_nan());
+    assert_eq!(s.sample(&t, [0.75, 0.5], Lod::Base)[0], 1.0);
 }
 
 /// The scalar mip generation checks its storage like the constructors do:

@@ -81,22 +81,22 @@ fn compare_is_filtering_the_comparisons<T: DepthTexel, L: Layout>(
     let mut results = vec![];
     for q in queries {
         let want = reference::sample_lod(&plain, &passes, q.u, q.v, q.lod)[0];
-        let got = s.sample_compare_lod(&t, q.u, q.v, reference, q.lod);
+        let got = s.compare(&t, [q.u, q.v], reference, Lod::At(q.lod));
         prop_assert_eq!(got.to_bits(), want.to_bits(), "sample_compare_lod {} vs {} at {:?}", got, want, q);
         let want = reference::sample_grad(&plain, &passes, q.u, q.v, q.ddx, q.ddy)[0];
-        let got = s.sample_compare_grad(&t, q.u, q.v, reference, q.ddx, q.ddy);
+        let got = s.compare(&t, [q.u, q.v], reference, Lod::Grad(q.ddx, q.ddy));
         prop_assert_eq!(got.to_bits(), want.to_bits(), "sample_compare_grad {} vs {} at {:?}", got, want, q);
         let want = reference::gather(&plain, &passes, q.u, q.v, 0);
-        prop_assert_eq!(s.gather_compare(&t, q.u, q.v, reference), want, "gather_compare at {:?}", q);
-        results.push(s.sample_compare(&t, q.u, q.v, reference).to_bits());
+        prop_assert_eq!(s.gather_compare(&t, [q.u, q.v], reference), want, "gather_compare at {:?}", q);
+        results.push(s.compare(&t, [q.u, q.v], reference, Lod::Base).to_bits());
     }
     // The batch: the kernels' percentage-closer filtering, within 1e-5.
     let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
     let references = vec![reference; uv.len()];
     let mut out = vec![f32::NAN; uv.len()];
-    s.sample_compare_batch(&t, &uv, &references, &mut out).unwrap();
+    s.compare_batch(&t, &uv, &references, Lods::Base, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
-        let want = s.sample_compare(&t, q.u, q.v, reference);
+        let want = s.compare(&t, [q.u, q.v], reference, Lod::Base);
         prop_assert!((got - want).abs() <= 1e-5, "sample_compare_batch {} vs {} at {:?}", got, want, q);
         prop_assert!((0.0..=1.0).contains(got), "{got} at {q:?}");
         results.push(got.to_bits());
@@ -104,7 +104,7 @@ fn compare_is_filtering_the_comparisons<T: DepthTexel, L: Layout>(
     let mut gathered = vec![[f32::NAN; 4]; uv.len()];
     s.gather_compare_batch(&t, &uv, &references, &mut gathered).unwrap();
     for (q, got) in queries.iter().zip(&gathered) {
-        prop_assert_eq!(*got, s.gather_compare(&t, q.u, q.v, reference), "gather_compare_batch at {:?}", q);
+        prop_assert_eq!(*got, s.gather_compare(&t, [q.u, q.v], reference), "gather_compare_batch at {:?}", q);
     }
     Ok(results)
 }
@@ -142,9 +142,9 @@ fn bilinear_compare_is_percentage_closer_filtering() {
     let (u, v) = (0.625, 0.5);
     // Lit where 0.4 < D: texels 1 (0.9) and 2 (0.5).
     let want = 0.25 * 0.5 + 0.75 * 0.5;
-    assert!((s.sample_compare(&map, u, v, 0.4) - want).abs() < 1e-6);
+    assert!((s.compare(&map, [u, v], 0.4, Lod::Base) - want).abs() < 1e-6);
     let mut out = [0.0; 1];
-    s.sample_compare_batch(&map, &[[u, v]], &[0.4], &mut out).unwrap();
+    s.compare_batch(&map, &[[u, v]], &[0.4], Lods::Base, &mut out).unwrap();
     assert!((out[0] - want).abs() < 1e-6);
 }
 
@@ -156,24 +156,24 @@ fn bad_references_are_defined() {
     let map = Texture::<D16>::build(&depths, 2, 2, 2, &mut storage, BuildOptions::default()).unwrap();
     for op in CompareOp::ALL {
         let s = Sampler::BILINEAR.with_compare(op);
-        let nan = s.sample_compare(&map, 0.3, 0.6, f32::NAN);
+        let nan = s.compare(&map, [0.3, 0.6], f32::NAN, Lod::Base);
         // IEEE: a NaN reference passes only NotEqual and Always.
         let want = if matches!(op, CompareOp::NotEqual | CompareOp::Always) { 1.0 } else { 0.0 };
         assert_eq!(nan, want, "{op:?}");
         // Unorm depths clamp the reference: 7 compares as 1, -3 as 0.
-        assert_eq!(s.sample_compare(&map, 0.3, 0.6, 7.0), s.sample_compare(&map, 0.3, 0.6, 1.0), "{op:?}");
-        assert_eq!(s.sample_compare(&map, 0.3, 0.6, -3.0), s.sample_compare(&map, 0.3, 0.6, 0.0), "{op:?}");
-        let value = s.sample_compare(&map, f32::NAN, f32::INFINITY, 0.5);
+        assert_eq!(s.compare(&map, [0.3, 0.6], 7.0, Lod::Base), s.compare(&map, [0.3, 0.6], 1.0, Lod::Base), "{op:?}");
+        assert_eq!(s.compare(&map, [0.3, 0.6], -3.0, Lod::Base), s.compare(&map, [0.3, 0.6], 0.0, Lod::Base), "{op:?}");
+        let value = s.compare(&map, [f32::NAN, f32::INFINITY], 0.5, Lod::Base);
         assert!((0.0..=1.0).contains(&value));
         let mut out = [9.0; 2];
-        s.sample_compare_batch(&map, &[[f32::NAN, 0.5], [0.3, 0.6]], &[0.5, f32::NAN], &mut out).unwrap();
+        s.compare_batch(&map, &[[f32::NAN, 0.5], [0.3, 0.6]], &[0.5, f32::NAN], Lods::Base, &mut out).unwrap();
         assert_eq!(out[1], want, "{op:?}");
         assert!(out.iter().all(|x| (0.0..=1.0).contains(x)));
     }
     let s = Sampler::BILINEAR;
     let mut out = [0.0; 2];
     assert_eq!(
-        s.sample_compare_batch(&map, &[[0.5; 2]; 2], &[0.5], &mut out),
+        s.compare_batch(&map, &[[0.5; 2]; 2], &[0.5], Lods::Base, &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 1 })
     );
 }

@@ -38,11 +38,11 @@ fn fetch_is_the_stored_texel<T: TestTexel, L: Layout>(w: u32, h: u32, seed: u64,
             let want = stored.map_or([0.0; 4], |texel| texel.to_linear());
             let bits = |v: [f32; 4]| v.map(f32::to_bits);
             assert_eq!(bits(*got), bits(want), "{} fetch_batch ({x}, {y}) level {level}", T::NAME);
-            let single = s.fetch(&t, (x - i64::from(dx)) as i32, (y - i64::from(dy)) as i32, level);
+            let single = s.fetch(&t, [(x - i64::from(dx)) as i32, (y - i64::from(dy)) as i32], level);
             assert_eq!(bits(single), bits(want), "{} fetch ({x}, {y}) level {level}", T::NAME);
         }
     }
-    assert_eq!(s.fetch(&t, 0, 0, u32::MAX), [0.0; 4]);
+    assert_eq!(s.fetch(&t, [0, 0], u32::MAX), [0.0; 4]);
 }
 
 #[test]
@@ -114,7 +114,7 @@ fn gather_is_the_footprint<T: TestTexel, L: Layout>(
     s.gather_batch(&t, &uv, component, &mut batch).unwrap();
     let mut bits = vec![];
     for (q, got) in queries.iter().zip(&batch) {
-        let single = s.gather(&t, q.u, q.v, component);
+        let single = s.gather(&t, [q.u, q.v], component);
         prop_assert_eq!(got.map(f32::to_bits), single.map(f32::to_bits), "gather_batch vs gather at {:?}", q);
         if let Some(want) = gathered_by_hand(&t, &s, q.u, q.v, component) {
             prop_assert_eq!(single, want, "{} gather at {:?}", T::NAME, q);
@@ -187,13 +187,13 @@ proptest! {
             // On a grid of 1/16 texel: exact in f32, and so is the move.
             let (u, v) = (i as f32 / (16.0 * lw as f32), j as f32 / (16.0 * lh as f32));
             let (u2, v2) = (u + dx as f32 / lw as f32, v + dy as f32 / lh as f32);
-            prop_assert_eq!(moved.sample_lod(&t, u, v, lod), plain.sample_lod(&t, u2, v2, lod), "({}, {})", u, v);
+            prop_assert_eq!(moved.sample(&t, [u, v], Lod::At(lod)), plain.sample(&t, [u2, v2], Lod::At(lod)), "({}, {})", u, v);
             prop_assert_eq!(reference::sample_lod(&moved, &t, u, v, lod), reference::sample_lod(&plain, &t, u2, v2, lod));
             let mut out = [[0.0; 4]; 2];
-            moved.sample_batch_at_lod(&t, &[[u, v], [u, v]], lod, &mut out).unwrap();
-            prop_assert_eq!(out[1], plain.sample_lod(&t, u2, v2, lod));
+            moved.sample_batch(&t, &[[u, v], [u, v]], Lods::Uniform(lod), &mut out).unwrap();
+            prop_assert_eq!(out[1], plain.sample(&t, [u2, v2], Lod::At(lod)));
             if level == 0 {
-                prop_assert_eq!(moved.gather(&t, u, v, 1), plain.gather(&t, u2, v2, 1));
+                prop_assert_eq!(moved.gather(&t, [u, v], 1), plain.gather(&t, [u2, v2], 1));
             }
         }
     }
@@ -208,18 +208,18 @@ fn gather_and_fetch_bad_input_is_defined() {
     for wrap in WRAPS {
         let s = Sampler::BILINEAR.with_wrap(wrap, wrap).with_border([9.0; 4]);
         for (u, v) in [(f32::NAN, 0.5), (f32::INFINITY, f32::NEG_INFINITY), (1e30, -1e30), (f32::NAN, f32::NAN)] {
-            let got = s.gather(&t, u, v, 0);
+            let got = s.gather(&t, [u, v], 0);
             assert!(got.iter().all(|x| x.is_finite()), "{wrap:?} ({u}, {v}): {got:?}");
             let mut out = [[0.0; 4]; 1];
             s.gather_batch(&t, &[[u, v]], 0, &mut out).unwrap();
             assert_eq!(out[0], got);
         }
         // NaN reads as 0: texel space -0.5, i0 = -1.
-        assert_eq!(s.gather(&t, f32::NAN, f32::NAN, 0), s.gather(&t, 0.0, 0.0, 0));
+        assert_eq!(s.gather(&t, [f32::NAN, f32::NAN], 0), s.gather(&t, [0.0, 0.0], 0));
     }
     let s = Sampler::NEAREST;
-    assert_eq!(s.fetch(&t, 0, 0, 99), [0.0; 4]);
-    assert_eq!(s.fetch(&t, i32::MAX, i32::MIN, 0), [0.0; 4]);
+    assert_eq!(s.fetch(&t, [0, 0], 99), [0.0; 4]);
+    assert_eq!(s.fetch(&t, [i32::MAX, i32::MIN], 0), [0.0; 4]);
     let mut out = [[1.0; 4]; 2];
     s.fetch_batch(&t, &[[0, 0], [1, 1]], 99, &mut out).unwrap();
     assert_eq!(out, [[0.0; 4]; 2]);

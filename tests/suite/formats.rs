@@ -77,15 +77,15 @@ fn filters_at_texel_centres_return_the_decode<T: Texel>(texels: &[T], expected: 
     let mut out = vec![[0.0; 4]; uv.len()];
     let zero = vec![[0.0; 2]; uv.len()];
     for s in [clamp(Sampler::NEAREST), clamp(Sampler::BILINEAR), clamp(Sampler::TRILINEAR)] {
-        s.sample_batch(&t, &uv, &mut out).unwrap();
+        s.sample_batch(&t, &uv, Lods::Base, &mut out).unwrap();
         let batch = out.clone();
-        s.sample_batch_at_lod(&t, &uv, 0.0, &mut out).unwrap();
+        s.sample_batch(&t, &uv, Lods::Uniform(0.0), &mut out).unwrap();
         let at_lod = out.clone();
-        s.sample_grad_batch(&t, &uv, &zero, &zero, &mut out).unwrap();
+        s.sample_batch(&t, &uv, Lods::Grad(&zero, &zero), &mut out).unwrap();
         for (k, want) in expected.iter().enumerate() {
             let [u, v] = uv[k];
             let what = format!("{:?} at texel {k} ({:?}), {:?}", texels[k], want, s.mag_filter());
-            assert_eq!(bits(s.sample(&t, u, v)), bits(*want), "sample: {what}");
+            assert_eq!(bits(s.sample(&t, [u, v], Lod::Base)), bits(*want), "sample: {what}");
             assert_eq!(bits(reference::sample(&s, &t, u, v)), bits(*want), "reference: {what}");
             assert_eq!(bits(batch[k]), bits(*want), "sample_batch: {what}");
             assert_eq!(bits(at_lod[k]), bits(*want), "sample_batch_at_lod: {what}");
@@ -245,7 +245,9 @@ fn format_samples_like_the_reference<T: TestTexel>(
     let mut constant = Owned::<T>::from_fn::<Tiled>(w, h, |_, _| texel);
     let constant = constant.build::<Tiled>(BuildOptions::default());
     for q in queries {
-        for got in [s.sample_lod(&constant, q.u, q.v, q.lod), s.sample_grad(&constant, q.u, q.v, q.ddx, q.ddy)] {
+        for got in
+            [s.sample(&constant, [q.u, q.v], Lod::At(q.lod)), s.sample(&constant, [q.u, q.v], Lod::Grad(q.ddx, q.ddy))]
+        {
             for c in 0..4 {
                 prop_assert!((got[c] - expected[c]).abs() <= 1e-6, "{}: {got:?} vs {expected:?}", T::NAME);
             }

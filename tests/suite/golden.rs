@@ -121,7 +121,7 @@ fn ground_plane(sampler: &Sampler, texture: &Texture<'_, Rgba8Srgb, Tiled>) -> P
             .map(|x| [-(x as f32 + 0.5 - w as f32 / 2.0) / (below * below) * scale, -focal / (below * below) * scale])
             .collect();
         let mut out = vec![[0.0; 4]; w as usize];
-        sampler.sample_grad_batch(texture, &uv, &ddx, &ddy, &mut out).unwrap();
+        sampler.sample_batch(texture, &uv, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
         for (x, rgba) in out.into_iter().enumerate() {
             picture.set(x as u32, y, rgba);
         }
@@ -161,7 +161,7 @@ fn wrap_modes_around_a_small_texture() {
         for y in 0..panel {
             for x in 0..panel {
                 let to_uv = |p: u32| -1.25 + 3.5 * (p as f32 + 0.5) / panel as f32;
-                picture.set(k as u32 * panel + x, y, sampler.sample(&texture, to_uv(x), to_uv(y)));
+                picture.set(k as u32 * panel + x, y, sampler.sample(&texture, [to_uv(x), to_uv(y)], Lod::Base));
             }
         }
     }
@@ -180,7 +180,7 @@ fn srgb_texture_minified() {
     for y in 0..n {
         for x in 0..n {
             let (u, v) = ((x as f32 + 0.5) / n as f32, (y as f32 + 0.5) / n as f32);
-            picture.set(x, y, sampler.sample_lod(&texture, u, v, 0.5 + 2.0 * u));
+            picture.set(x, y, sampler.sample(&texture, [u, v], Lod::At(0.5 + 2.0 * u)));
         }
     }
     check("srgb-minified", &picture);

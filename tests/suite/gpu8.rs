@@ -46,13 +46,13 @@ fn gpu8_matches_reference<T: TestTexel, L: Layout>(
     let spec = s.with_border(s.border().map(|b| b.clamp(0.0, 1.0)));
     let mut results = Vec::new();
     for q in queries {
-        let got = gpu.sample_lod(&t, q.u, q.v, q.lod);
+        let got = gpu.sample(&t, [q.u, q.v], Lod::At(q.lod));
         within::<T>(got, reference::sample_lod(&spec, &t, q.u, q.v, q.lod), "sample_lod", q)?;
         results.push(got);
-        let got = gpu.sample_grad(&t, q.u, q.v, q.ddx, q.ddy);
+        let got = gpu.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy));
         // EWA ignores the precision: exactly the f32 path.
         if s.anisotropy() == Anisotropy::Ewa {
-            prop_assert_eq!(got, s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy));
+            prop_assert_eq!(got, s.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)));
         } else {
             within::<T>(got, reference::sample_grad(&spec, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad", q)?;
         }
@@ -61,31 +61,31 @@ fn gpu8_matches_reference<T: TestTexel, L: Layout>(
     let Batch { uv, lod, ddx, ddy, quads } = Batch::of(queries);
     let n = queries.len();
     let mut out = vec![[f32::NAN; 4]; n];
-    gpu.sample_lod_batch(&t, &uv, &lod, &mut out).unwrap();
+    gpu.sample_batch(&t, &uv, Lods::PerSample(&lod), &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
-        prop_assert_eq!(*got, gpu.sample_lod(&t, q.u, q.v, q.lod), "sample_lod_batch");
+        prop_assert_eq!(*got, gpu.sample(&t, [q.u, q.v], Lod::At(q.lod)), "sample_lod_batch");
     }
-    gpu.sample_batch_at_lod(&t, &uv, 0.75, &mut out).unwrap();
+    gpu.sample_batch(&t, &uv, Lods::Uniform(0.75), &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
-        prop_assert_eq!(*got, gpu.sample_lod(&t, q.u, q.v, 0.75), "sample_batch_at_lod");
+        prop_assert_eq!(*got, gpu.sample(&t, [q.u, q.v], Lod::At(0.75)), "sample_batch_at_lod");
     }
     // EWA is the f32 path, whose batches may round differently (1e-5).
     let same = |a: [f32; 4], b: [f32; 4]| {
         if s.anisotropy() == Anisotropy::Ewa { (0..4).all(|c| (a[c] - b[c]).abs() <= 1e-5) } else { a == b }
     };
-    gpu.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+    gpu.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
-        let single = gpu.sample_grad(&t, q.u, q.v, q.ddx, q.ddy);
+        let single = gpu.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy));
         prop_assert!(same(*got, single), "sample_grad_batch {:?} vs {:?}", got, single);
     }
     let mut by_quad = vec![[[f32::NAN; 4]; 4]; n];
-    gpu.sample_quad_batch(&t, &quads, &mut by_quad).unwrap();
+    gpu.quad_batch(&t, &quads, &mut by_quad).unwrap();
     for (quad, got) in quads.iter().zip(&by_quad) {
         let (qx, qy) = coarse_derivatives(quad);
-        let single = gpu.sample_quad(&t, *quad);
+        let single = gpu.quad(&t, *quad);
         for k in 0..4 {
             prop_assert!(same(got[k], single[k]), "sample_quad_batch {:?} vs {:?}", got, single);
-            let pixel = gpu.sample_grad(&t, quad[k][0], quad[k][1], qx, qy);
+            let pixel = gpu.sample(&t, [quad[k][0], quad[k][1]], Lod::Grad(qx, qy));
             prop_assert!(same(got[k], pixel), "sample_quad {:?} vs {:?}", got[k], pixel);
         }
     }
@@ -129,7 +129,7 @@ fn the_error_is_the_weight_rounding_and_constants_are_exact() {
     for i in 0..512 {
         let f = i as f32 / 512.0;
         let u = (2.5 + f) / 8.0;
-        let got = s.sample(&t, u, u)[0];
+        let got = s.sample(&t, [u, u], Lod::Base)[0];
         let want = reference::sample(&Sampler::BILINEAR, &t, u, u)[0];
         worst = worst.max((got - want).abs());
     }
@@ -139,11 +139,11 @@ fn the_error_is_the_weight_rounding_and_constants_are_exact() {
     let t = flat.build::<Tiled>(BuildOptions::default());
     let s = Sampler::anisotropic(16.0).with_precision(Precision::Gpu8);
     let want = [10.0 / 255.0, 128.0 / 255.0, 200.0 / 255.0, 1.0];
-    assert_eq!(s.sample_grad(&t, 0.3, 0.6, [0.7, 0.1], [0.0, 0.01]), want);
-    assert_eq!(s.sample_lod(&t, 0.3, 0.6, 1.37), want);
+    assert_eq!(s.sample(&t, [0.3, 0.6], Lod::Grad([0.7, 0.1], [0.0, 0.01])), want);
+    assert_eq!(s.sample(&t, [0.3, 0.6], Lod::At(1.37)), want);
     let mut r8 = Owned::<R8>::from_fn::<Tiled>(4, 4, |x, _| R8(x as u8 * 60));
     let t = r8.build::<Tiled>(BuildOptions::default());
-    let got = Sampler::TRILINEAR.with_precision(Precision::Gpu8).sample_lod(&t, 0.4, 0.4, 0.5);
+    let got = Sampler::TRILINEAR.with_precision(Precision::Gpu8).sample(&t, [0.4, 0.4], Lod::At(0.5));
     assert_eq!(&got[1..], &[0.0, 0.0, 1.0], "R8's substitutes stay exact");
 }
 
@@ -156,7 +156,10 @@ fn gpu_precision_is_never_the_default() {
     let mut owned = Owned::<R32F>::random::<Tiled>(9, 7, 3);
     let t = owned.build::<Tiled>(BuildOptions::default());
     let s = Sampler::TRILINEAR;
-    assert_eq!(s.with_precision(Precision::Gpu8).sample_lod(&t, 0.3, 0.7, 0.6), s.sample_lod(&t, 0.3, 0.7, 0.6));
+    assert_eq!(
+        s.with_precision(Precision::Gpu8).sample(&t, [0.3, 0.7], Lod::At(0.6)),
+        s.sample(&t, [0.3, 0.7], Lod::At(0.6))
+    );
 }
 
 /// The bad-input rows at GPU precision: NaN, infinite, huge, zero and
@@ -174,7 +177,7 @@ fn bad_input_at_gpu_precision_is_defined() {
         let gpu = s.with_precision(Precision::Gpu8);
         for (u, v) in [(nan, 0.3), (inf, -inf), (1e30, -3e38), (0.3, 0.3)] {
             for lod in [nan, inf, -inf, 1e30, 0.4] {
-                within::<R8>(gpu.sample_lod(&t, u, v, lod), reference::sample_lod(&s, &t, u, v, lod), "lod", &q)
+                within::<R8>(gpu.sample(&t, [u, v], Lod::At(lod)), reference::sample_lod(&s, &t, u, v, lod), "lod", &q)
                     .unwrap();
             }
             for (ddx, ddy) in [
@@ -185,7 +188,7 @@ fn bad_input_at_gpu_precision_is_defined() {
                 ([tiny, 0.0], [0.0, tiny]),
                 ([0.5, 0.0], [0.0, 0.01]),
             ] {
-                let got = gpu.sample_grad(&t, u, v, ddx, ddy);
+                let got = gpu.sample(&t, [u, v], Lod::Grad(ddx, ddy));
                 within::<R8>(got, reference::sample_grad(&s, &t, u, v, ddx, ddy), "grad", &q).unwrap();
             }
         }
@@ -196,12 +199,12 @@ fn bad_input_at_gpu_precision_is_defined() {
             [[0.3, 0.3], [0.3 + tiny, 0.3], [0.3, 0.3 + tiny], [inf, 0.3]],
         ] {
             let (ddx, ddy) = coarse_derivatives(&quad);
-            let got = gpu.sample_quad(&t, quad);
+            let got = gpu.quad(&t, quad);
             let mut batch = [[[0.0; 4]; 4]; 2];
-            gpu.sample_quad_batch(&t, &[quad, quad], &mut batch).unwrap();
+            gpu.quad_batch(&t, &[quad, quad], &mut batch).unwrap();
             assert_eq!(batch, [got; 2]);
             for k in 0..4 {
-                assert_eq!(got[k], gpu.sample_grad(&t, quad[k][0], quad[k][1], ddx, ddy));
+                assert_eq!(got[k], gpu.sample(&t, [quad[k][0], quad[k][1]], Lod::Grad(ddx, ddy)));
                 let want = reference::sample_grad(&s, &t, quad[k][0], quad[k][1], ddx, ddy);
                 within::<R8>(got[k], want, "quad", &q).unwrap();
             }

@@ -66,13 +66,13 @@ fn entry_points_agree<T: TestTexel, L: Layout>(
     let n = queries.len();
     let Batch { uv, lod: lods, ddx, ddy, quads } = Batch::of(queries);
     let name = |entry: &str| format!("{entry} on {} {w}x{h} {:?}, {s:?}", T::NAME, L::default());
-    both_paths(n, &name("sample_batch"), |out| s.sample_batch(&t, &uv, out))?;
-    both_paths(n, &name("sample_batch_at_lod"), |out| s.sample_batch_at_lod(&t, &uv, lod, out))?;
-    both_paths(n, &name("sample_lod_batch"), |out| s.sample_lod_batch(&t, &uv, &lods, out))?;
+    both_paths(n, &name("sample_batch"), |out| s.sample_batch(&t, &uv, Lods::Base, out))?;
+    both_paths(n, &name("sample_batch_at_lod"), |out| s.sample_batch(&t, &uv, Lods::Uniform(lod), out))?;
+    both_paths(n, &name("sample_lod_batch"), |out| s.sample_batch(&t, &uv, Lods::PerSample(&lods), out))?;
     // Runs of one LOD (past the uniform loop's threshold) between the
     // queries' own LODs.
     let runs: Vec<f32> = lods.iter().enumerate().map(|(k, &l)| if k / 20 % 2 == 0 { lod } else { l }).collect();
-    both_paths(n, &name("sample_lod_batch, runs"), |out| s.sample_lod_batch(&t, &uv, &runs, out))?;
+    both_paths(n, &name("sample_lod_batch, runs"), |out| s.sample_batch(&t, &uv, Lods::PerSample(&runs), out))?;
     // LODs that change at every sample but stay on one level pair for
     // stretches (a perspective row): the loop with a weight a lane. Whole
     // levels among them blend with weight 0.
@@ -80,22 +80,26 @@ fn entry_points_agree<T: TestTexel, L: Layout>(
     let one_level: Vec<f32> = (0..n)
         .map(|k| if k % 5 == 0 { base + (k / 24) as f32 } else { base + (k / 24) as f32 + (k % 24) as f32 / 25.0 })
         .collect();
-    both_paths(n, &name("sample_lod_batch, one level pair"), |out| s.sample_lod_batch(&t, &uv, &one_level, out))?;
-    both_paths(n, &name("sample_grad_batch"), |out| s.sample_grad_batch(&t, &uv, &ddx, &ddy, out))?;
+    both_paths(n, &name("sample_lod_batch, one level pair"), |out| {
+        s.sample_batch(&t, &uv, Lods::PerSample(&one_level), out)
+    })?;
+    both_paths(n, &name("sample_grad_batch"), |out| s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), out))?;
     // Derivatives that grow smoothly along the batch (a ground plane's row).
     let scale = 1.0 / (w.max(h) as f32);
     let smooth_dx: Vec<[f32; 2]> = (0..n).map(|k| [scale * (1.0 + k as f32 * 0.05), 0.0]).collect();
     let smooth_dy: Vec<[f32; 2]> = (0..n).map(|k| [0.0, scale * (1.0 + k as f32 * 0.05)]).collect();
     both_paths(n, &name("sample_grad_batch, smooth derivatives"), |out| {
-        s.sample_grad_batch(&t, &uv, &smooth_dx, &smooth_dy, out)
+        s.sample_batch(&t, &uv, Lods::Grad(&smooth_dx, &smooth_dy), out)
     })?;
     // One derivative pair for every sample: one-tap stretches.
     let (dx, dy) = (vec![ddx[0]; n], vec![ddy[0]; n]);
-    both_paths(n, &name("sample_grad_batch, shared derivatives"), |out| s.sample_grad_batch(&t, &uv, &dx, &dy, out))?;
+    both_paths(n, &name("sample_grad_batch, shared derivatives"), |out| {
+        s.sample_batch(&t, &uv, Lods::Grad(&dx, &dy), out)
+    })?;
     let mut fast = vec![[[f32::NAN; 4]; 4]; quads.len()];
     let mut safe = vec![[[0.5; 4]; 4]; quads.len()];
-    s.sample_quad_batch(&t, &quads, &mut fast).unwrap();
-    with_safe_path(|| s.sample_quad_batch(&t, &quads, &mut safe)).unwrap();
+    s.quad_batch(&t, &quads, &mut fast).unwrap();
+    with_safe_path(|| s.quad_batch(&t, &quads, &mut safe)).unwrap();
     same_bits(fast.as_flattened(), safe.as_flattened(), &name("sample_quad_batch"))?;
     Ok(())
 }
@@ -165,20 +169,22 @@ fn hw_gather_equals_the_safe_path_on_large_textures() {
                     let s = s.with_wrap(wrap_u, wrap_v).with_precision(precision);
                     let what = format!("{w}x{h} {s:?} at {lod}");
                     both_paths(uv.len(), &format!("linear {what}"), |out| {
-                        s.sample_batch_at_lod(&linear, &uv, lod, out)
+                        s.sample_batch(&linear, &uv, Lods::Uniform(lod), out)
                     })
                     .unwrap();
-                    both_paths(uv.len(), &format!("tiled {what}"), |out| s.sample_batch_at_lod(&tiled, &uv, lod, out))
-                        .unwrap();
+                    both_paths(uv.len(), &format!("tiled {what}"), |out| {
+                        s.sample_batch(&tiled, &uv, Lods::Uniform(lod), out)
+                    })
+                    .unwrap();
                     // A LOD a sample, on one level pair for stretches of 40.
                     let lods: Vec<f32> =
                         (0..uv.len()).map(|k| lod + (k / 40 % 3) as f32 + (k % 40) as f32 / 41.0).collect();
                     both_paths(uv.len(), &format!("linear {what}, LOD a sample"), |out| {
-                        s.sample_lod_batch(&linear, &uv, &lods, out)
+                        s.sample_batch(&linear, &uv, Lods::PerSample(&lods), out)
                     })
                     .unwrap();
                     both_paths(uv.len(), &format!("tiled {what}, LOD a sample"), |out| {
-                        s.sample_lod_batch(&tiled, &uv, &lods, out)
+                        s.sample_batch(&tiled, &uv, Lods::PerSample(&lods), out)
                     })
                     .unwrap();
                 }
@@ -203,7 +209,10 @@ fn hw_gather_equals_the_safe_path_on_array_layers() {
     let layer_of: Vec<f32> = (0..n).map(|k| (k / 70) as f32).collect();
     let lods: Vec<f32> = (0..n).map(|k| (k / 33) as f32 * 0.4).collect();
     let s = Sampler::TRILINEAR;
-    both_paths(n, "sample_array_batch", |out| s.sample_array_batch(&array, &uv, &layer_of, out)).unwrap();
-    both_paths(n, "sample_array_lod_batch", |out| s.sample_array_lod_batch(&array, &uv, &layer_of, &lods, out))
+    both_paths(n, "sample_array_batch", |out| s.sample_batch(&array, &layered(&uv, &layer_of), Lods::Base, out))
         .unwrap();
+    both_paths(n, "sample_array_lod_batch", |out| {
+        s.sample_batch(&array, &layered(&uv, &layer_of), Lods::PerSample(&lods), out)
+    })
+    .unwrap();
 }

@@ -33,10 +33,15 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     let t = owned.build::<L>(BuildOptions::default());
     // Single samples.
     for q in queries {
-        close(s.sample(&t, q.u, q.v), reference::sample(&s, &t, q.u, q.v), "sample", q)?;
-        close(s.sample_lod(&t, q.u, q.v, q.lod), reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod", q)?;
+        close(s.sample(&t, [q.u, q.v], Lod::Base), reference::sample(&s, &t, q.u, q.v), "sample", q)?;
         close(
-            s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy),
+            s.sample(&t, [q.u, q.v], Lod::At(q.lod)),
+            reference::sample_lod(&s, &t, q.u, q.v, q.lod),
+            "sample_lod",
+            q,
+        )?;
+        close(
+            s.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)),
             reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy),
             "sample_grad",
             q,
@@ -46,11 +51,11 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     let n = queries.len();
     let Batch { uv, lod, ddx, ddy, quads } = Batch::of(queries);
     let mut out = vec![[f32::NAN; 4]; n];
-    s.sample_batch(&t, &uv, &mut out).unwrap();
+    s.sample_batch(&t, &uv, Lods::Base, &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample(&s, &t, q.u, q.v), "sample_batch", q)?;
     }
-    s.sample_lod_batch(&t, &uv, &lod, &mut out).unwrap();
+    s.sample_batch(&t, &uv, Lods::PerSample(&lod), &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_lod(&s, &t, q.u, q.v, q.lod), "sample_lod_batch", q)?;
     }
@@ -63,25 +68,25 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     let uv2: Vec<[f32; 2]> = (0..long).map(|k| [at(k).u, at(k).v]).collect();
     let lod2: Vec<f32> = (0..long).map(run_lod).collect();
     let mut out2 = vec![[f32::NAN; 4]; long];
-    s.sample_lod_batch(&t, &uv2, &lod2, &mut out2).unwrap();
+    s.sample_batch(&t, &uv2, Lods::PerSample(&lod2), &mut out2).unwrap();
     for (k, got) in out2.iter().enumerate() {
         close(*got, reference::sample_lod(&s, &t, uv2[k][0], uv2[k][1], lod2[k]), "sample_lod_batch (runs)", at(k))?;
     }
-    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+    s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
     for (q, got) in queries.iter().zip(&out) {
         close(*got, reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), "sample_grad_batch", q)?;
     }
     // Quads: the four pixels of a quad around each query, one footprint each,
     // one at a time and as a batch.
     let mut by_quad = vec![[[f32::NAN; 4]; 4]; n];
-    s.sample_quad_batch(&t, &quads, &mut by_quad).unwrap();
+    s.quad_batch(&t, &quads, &mut by_quad).unwrap();
     for (quad, got) in quads.iter().zip(&by_quad) {
-        prop_assert_eq!(*got, s.sample_quad(&t, *quad));
+        prop_assert_eq!(*got, s.quad(&t, *quad));
     }
     for q in queries {
         let uv = q.quad();
         let (ddx, ddy) = coarse_derivatives(&uv);
-        let quad = s.sample_quad(&t, uv);
+        let quad = s.quad(&t, uv);
         for k in 0..4 {
             close(quad[k], reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx, ddy), "sample_quad", q)?;
         }
@@ -90,7 +95,12 @@ fn kernels_match_reference<T: TestTexel, L: Layout>(
     for q in queries {
         let (x, y) = (q.u * w as f32, q.v * h as f32);
         let (u, v) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
-        close(s.sample_texel_lod(&t, x, y, q.lod), reference::sample_lod(&s, &t, u, v, q.lod), "sample_texel_lod", q)?;
+        close(
+            s.sample(&t, t.to_uv([x, y]), Lod::At(q.lod)),
+            reference::sample_lod(&s, &t, u, v, q.lod),
+            "sample_texel_lod",
+            q,
+        )?;
     }
     Ok(())
 }
@@ -138,15 +148,15 @@ proptest! {
         let check = |fast: [f32; 4], spec: [f32; 4]| close(fast, spec, "anisotropic", &q);
         match format {
             0 => { let mut o = Owned::<Rgba8>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
-                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+                   check(s.sample(&t, [u, v], Lod::Grad(ddx, ddy)), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
             1 => { let mut o = Owned::<Rgba8Srgb>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
-                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+                   check(s.sample(&t, [u, v], Lod::Grad(ddx, ddy)), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
             2 => { let mut o = Owned::<R8>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
-                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+                   check(s.sample(&t, [u, v], Lod::Grad(ddx, ddy)), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
             3 => { let mut o = Owned::<Rgba32F>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
-                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+                   check(s.sample(&t, [u, v], Lod::Grad(ddx, ddy)), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
             _ => { let mut o = Owned::<R32F>::random::<Tiled>(w, h, seed); let t = o.build::<Tiled>(BuildOptions::default());
-                   check(s.sample_grad(&t, u, v, ddx, ddy), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
+                   check(s.sample(&t, [u, v], Lod::Grad(ddx, ddy)), reference::sample_grad(&s, &t, u, v, ddx, ddy))?; }
         }
     }
 }
@@ -172,23 +182,26 @@ fn batch_length_errors() {
     let t = owned.build::<Tiled>(BuildOptions::default());
     let mut out = [[0.0; 4]; 2];
     let s = Sampler::TRILINEAR;
-    assert_eq!(s.sample_batch(&t, &[[0.0; 2]; 3], &mut out), Err(Error::OutputTooShort { needed: 3, got: 2 }));
     assert_eq!(
-        s.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 1], &mut out),
+        s.sample_batch(&t, &[[0.0; 2]; 3], Lods::Base, &mut out),
+        Err(Error::OutputTooShort { needed: 3, got: 2 })
+    );
+    assert_eq!(
+        s.sample_batch(&t, &[[0.0; 2]; 2], Lods::PerSample(&[0.0; 1]), &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 1 })
     );
     assert_eq!(
-        s.sample_lod_batch(&t, &[[0.0; 2]; 2], &[0.0; 3], &mut out),
+        s.sample_batch(&t, &[[0.0; 2]; 2], Lods::PerSample(&[0.0; 3]), &mut out),
         Err(Error::LengthMismatch { expected: 2, got: 3 })
     );
     assert_eq!(
-        s.sample_grad_batch(&t, &[[0.0; 2]; 1], &[[0.0; 2]; 1], &[], &mut out),
+        s.sample_batch(&t, &[[0.0; 2]; 1], Lods::Grad(&[[0.0; 2]; 1], &[]), &mut out),
         Err(Error::LengthMismatch { expected: 1, got: 0 })
     );
     // Empty batches are fine, and a longer output keeps its tail.
-    assert_eq!(s.sample_batch(&t, &[], &mut out), Ok(()));
+    assert_eq!(s.sample_batch(&t, &[], Lods::Base, &mut out), Ok(()));
     out[1] = [9.0; 4];
-    s.sample_batch(&t, &[[0.5, 0.5]], &mut out).unwrap();
+    s.sample_batch(&t, &[[0.5, 0.5]], Lods::Base, &mut out).unwrap();
     assert_eq!(out[1], [9.0; 4]);
 }
 
@@ -202,9 +215,9 @@ fn border_colours_outside_unit_range_reach_8bit_results() {
     for border in [[-1.0e18, 2.0, -0.5, -1.0e18], [3.0, -2.0, 0.25, 7.0]] {
         let s = Sampler::BILINEAR.with_wrap(Wrap::Repeat, Wrap::ClampToBorder).with_border(border);
         for (u, v) in [(0.0f32, 0.0f32), (0.3, -0.2), (0.9, 1.1)] {
-            let (fast, spec) = (s.sample(&t, u, v), reference::sample(&s, &t, u, v));
+            let (fast, spec) = (s.sample(&t, [u, v], Lod::Base), reference::sample(&s, &t, u, v));
             let mut out = [[0.0; 4]; 1];
-            s.sample_batch(&t, &[[u, v]], &mut out).unwrap();
+            s.sample_batch(&t, &[[u, v]], Lods::Base, &mut out).unwrap();
             for c in 0..4 {
                 let tolerance = 1e-5 * spec[c].abs().max(1.0);
                 assert!((fast[c] - spec[c]).abs() <= tolerance, "{fast:?} vs {spec:?}");
@@ -260,16 +273,12 @@ fn a_long_quad_batch_over_a_plane_equals_the_reference() {
             };
             if tiled {
                 let t = owned.build::<Tiled>(BuildOptions::default());
-                s.sample_quad_batch(&t, &quads, &mut by_batch).unwrap();
-                check(&by_batch, &|q| s.sample_quad(&t, q), &|u, v, dx, dy| {
-                    reference::sample_grad(&s, &t, u, v, dx, dy)
-                });
+                s.quad_batch(&t, &quads, &mut by_batch).unwrap();
+                check(&by_batch, &|q| s.quad(&t, q), &|u, v, dx, dy| reference::sample_grad(&s, &t, u, v, dx, dy));
             } else {
                 let t = linear_owned.build::<Linear>(BuildOptions::default());
-                s.sample_quad_batch(&t, &quads, &mut by_batch).unwrap();
-                check(&by_batch, &|q| s.sample_quad(&t, q), &|u, v, dx, dy| {
-                    reference::sample_grad(&s, &t, u, v, dx, dy)
-                });
+                s.quad_batch(&t, &quads, &mut by_batch).unwrap();
+                check(&by_batch, &|q| s.quad(&t, q), &|u, v, dx, dy| reference::sample_grad(&s, &t, u, v, dx, dy));
             }
         }
     }
@@ -302,7 +311,7 @@ fn anisotropic_entry_points_agree<T: TestTexel>(precision: Precision) {
             })
             .collect();
         let mut quad_out = vec![[[0.0; 4]; 4]; quads.len()];
-        s.sample_quad_batch(&t, &quads, &mut quad_out).unwrap();
+        s.quad_batch(&t, &quads, &mut quad_out).unwrap();
         // Every pixel with its quad's derivatives, as one batch.
         let mut uv = Vec::new();
         let (mut ddx, mut ddy) = (Vec::new(), Vec::new());
@@ -315,13 +324,13 @@ fn anisotropic_entry_points_agree<T: TestTexel>(precision: Precision) {
             }
         }
         let mut batch = vec![[0.0; 4]; uv.len()];
-        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut batch).unwrap();
+        s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut batch).unwrap();
         let bits = |c: [f32; 4]| c.map(f32::to_bits);
         for (k, q) in quads.iter().enumerate() {
-            let single_quad = s.sample_quad(&t, *q);
+            let single_quad = s.quad(&t, *q);
             for p in 0..4 {
                 let i = 4 * k + p;
-                let single = s.sample_grad(&t, uv[i][0], uv[i][1], ddx[i], ddy[i]);
+                let single = s.sample(&t, [uv[i][0], uv[i][1]], Lod::Grad(ddx[i], ddy[i]));
                 let what = format!("{max_aniso}x {precision:?} {:?} {:?} {:?}", uv[i], ddx[i], ddy[i]);
                 assert_eq!(bits(batch[i]), bits(single), "sample_grad_batch vs sample_grad, {what}");
                 assert_eq!(bits(quad_out[k][p]), bits(single), "sample_quad_batch vs sample_grad, {what}");
@@ -361,9 +370,9 @@ fn long_isotropic_derivative_batches_equal_the_reference() {
         let ddx: Vec<[f32; 2]> = (0..n).map(|k| [2f32.powf((k / 40) as f32 * 0.4 - 8.0), 0.0]).collect();
         let ddy: Vec<[f32; 2]> = (0..n).map(|k| [0.0, 2f32.powf(((n - k) / 70) as f32 * 0.5 - 9.0)]).collect();
         let mut out = vec![[0.0; 4]; n];
-        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+        s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
         for k in 0..n {
-            let single = s.sample_grad(&t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+            let single = s.sample(&t, [uv[k][0], uv[k][1]], Lod::Grad(ddx[k], ddy[k]));
             let spec = reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
             assert_close(out[k], spec, TOLERANCE, &format!("batch sample {k}, case {case}"));
             assert_close(single, spec, TOLERANCE, &format!("single sample {k}, case {case}"));
@@ -417,9 +426,9 @@ fn anisotropic_batches_of_one_tap_footprints_equal_the_single_samples() {
                 }
             }
             let mut out = vec![[0.0; 4]; uv.len()];
-            s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut out).unwrap();
+            s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
             for k in 0..uv.len() {
-                let single = s.sample_grad(&t, uv[k][0], uv[k][1], ddx[k], ddy[k]);
+                let single = s.sample(&t, [uv[k][0], uv[k][1]], Lod::Grad(ddx[k], ddy[k]));
                 let what = format!("{} sample {k}, case {case}: {:?} {:?} {:?}", T::NAME, uv[k], ddx[k], ddy[k]);
                 assert_eq!(out[k].map(f32::to_bits), single.map(f32::to_bits), "batch vs single, {what}");
                 let spec = reference::sample_grad(&s, &t, uv[k][0], uv[k][1], ddx[k], ddy[k]);

@@ -27,5 +27,6 @@ mod oracles;
 mod owned;
 mod partial_chains;
 mod properties;
+mod query_model;
 mod texture_kinds;
 mod worked_examples;

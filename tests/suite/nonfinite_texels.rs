@@ -68,20 +68,20 @@ proptest! {
         let n = queries.len();
         let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(&queries);
         let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-        s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
-        s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
+        s.sample_batch(&t, &uv, Lods::PerSample(&lods), &mut by_lod).unwrap();
+        s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut by_grad).unwrap();
         for (k, q) in queries.iter().enumerate() {
             let spec = reference::sample_lod(&s, &t, q.u, q.v, q.lod);
             matches_oracle(spec, &oracle.sample_lod(q.u, q.v, q.lod), "reference::sample_lod")?;
-            same_pattern(s.sample_lod(&t, q.u, q.v, q.lod), spec, "sample_lod")?;
+            same_pattern(s.sample(&t, [q.u, q.v], Lod::At(q.lod)), spec, "sample_lod")?;
             same_pattern(by_lod[k], spec, "sample_lod_batch")?;
             let spec = reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy);
             matches_oracle(spec, &oracle.sample_grad(q.u, q.v, q.ddx, q.ddy), "reference::sample_grad")?;
-            same_pattern(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), spec, "sample_grad")?;
+            same_pattern(s.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)), spec, "sample_grad")?;
             same_pattern(by_grad[k], spec, "sample_grad_batch")?;
             let uv = q.quad();
             let (qx, qy) = coarse_derivatives(&uv);
-            let quad = s.sample_quad(&t, uv);
+            let quad = s.quad(&t, uv);
             for p in 0..4 {
                 same_pattern(quad[p], reference::sample_grad(&s, &t, uv[p][0], uv[p][1], qx, qy), "sample_quad")?;
             }
@@ -101,18 +101,18 @@ fn a_non_finite_texel_of_weight_zero_still_reaches_the_result() {
         // The centre of texel (1, 1): texel (2, 1) has weight 0 in the footprint.
         let (u, v) = (1.5 / 4.0, 1.5 / 4.0);
         let mut batch = [[0.0; 4]; 1];
-        s.sample_batch(&t, &[[u, v]], &mut batch).unwrap();
-        for got in [reference::sample(&s, &t, u, v), s.sample(&t, u, v), batch[0]] {
+        s.sample_batch(&t, &[[u, v]], Lods::Base, &mut batch).unwrap();
+        for got in [reference::sample(&s, &t, u, v), s.sample(&t, [u, v], Lod::Base), batch[0]] {
             assert!(!got[1].is_finite(), "{poison}: {got:?}");
             assert!(got[0].is_finite() && got[2].is_finite() && got[3].is_finite(), "{poison}: {got:?}");
         }
         // Away from it (texel (0, 3)'s centre), every channel is finite.
-        let far = s.sample(&t, 0.5 / 4.0, 3.5 / 4.0);
+        let far = s.sample(&t, [0.5 / 4.0, 3.5 / 4.0], Lod::Base);
         assert!(far.iter().all(|c| c.is_finite()), "{far:?}");
         // Trilinear at a LOD whose blend weight on level 1 is 0 reads level 1
         // no more than it must: exactly level 0's result.
         let trilinear = Sampler::TRILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
-        assert_eq!(trilinear.sample_lod(&t, 0.5 / 4.0, 3.5 / 4.0, 0.0), far);
+        assert_eq!(trilinear.sample(&t, [0.5 / 4.0, 3.5 / 4.0], Lod::At(0.0)), far);
     }
 }
 

@@ -78,15 +78,20 @@ fn values_match<T: TestTexel, L: Layout>(
         )?;
         // The sampler's own entry points too: EWA and some footprints run
         // the reference inside them, and must meet the model, not only it.
-        compare(s.sample_lod(&t, q.u, q.v, q.lod), &lod, VALUE_TOLERANCE, "sample_lod")?;
-        compare(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), &grad, VALUE_TOLERANCE, "sample_grad")?;
+        compare(s.sample(&t, [q.u, q.v], Lod::At(q.lod)), &lod, VALUE_TOLERANCE, "sample_lod")?;
+        compare(s.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)), &grad, VALUE_TOLERANCE, "sample_grad")?;
         // Texel space (spec section 1): x = u w - 0.5, derivatives in texels.
         let (wf, hf) = (w as f32, h as f32);
         let (x, y) = (q.u * wf - 0.5, q.v * hf - 0.5);
         let (tdx, tdy) = ([q.ddx[0] * wf, q.ddx[1] * hf], [q.ddy[0] * wf, q.ddy[1] * hf]);
         let texel =
             oracle.sample_grad((x + 0.5) / wf, (y + 0.5) / hf, [tdx[0] / wf, tdx[1] / hf], [tdy[0] / wf, tdy[1] / hf]);
-        compare(s.sample_texel_grad(&t, x, y, tdx, tdy), &texel, VALUE_TOLERANCE, "sample_texel_grad")?;
+        compare(
+            s.sample(&t, t.to_uv([x, y]), Lod::Grad(t.to_uv_derivative(tdx), t.to_uv_derivative(tdy))),
+            &texel,
+            VALUE_TOLERANCE,
+            "sample_texel_grad",
+        )?;
         // Counted where the inputs come from the generators' ordinary ranges
         // (not their NaN, infinite, huge or tie values, drawn on purpose).
         let plain = |x: f32, r: f32| x.is_finite() && x.abs() <= r;
@@ -251,13 +256,13 @@ fn nearest_mip_tie_reads_the_finer_level() {
         let tie = k as f32 + 0.5;
         let above = f32::from_bits(tie.to_bits() + 1);
         let below = f32::from_bits(tie.to_bits() - 1);
-        let level_of = |lod: f32| s.sample_lod(&t, 0.3, 0.5, lod)[0] / 10.0;
+        let level_of = |lod: f32| s.sample(&t, [0.3, 0.5], Lod::At(lod))[0] / 10.0;
         assert_eq!(level_of(tie), k as f32, "tie at {tie}");
         assert_eq!(level_of(below), k as f32, "below {tie}");
         assert_eq!(level_of(above), k as f32 + 1.0, "above {tie}");
         assert_eq!(reference::sample_lod(&s, &t, 0.3, 0.5, tie)[0], 10.0 * k as f32);
         let mut out = [[0.0; 4]; 5];
-        s.sample_lod_batch(&t, &[[0.3, 0.5]; 5], &[below, tie, above, tie, tie], &mut out).unwrap();
+        s.sample_batch(&t, &[[0.3, 0.5]; 5], Lods::PerSample(&[below, tie, above, tie, tie]), &mut out).unwrap();
         assert_eq!(out.map(|o| o[0] / 10.0), [k as f32, k as f32, k as f32 + 1.0, k as f32, k as f32]);
     }
 }
@@ -277,18 +282,18 @@ fn every_result_in_the_footprint_hull<T: TestTexel, L: Layout>(
     let n = queries.len();
     let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(queries);
     let (mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_lod_batch(&t, &uv, &lods, &mut by_lod).unwrap();
-    s.sample_grad_batch(&t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
+    s.sample_batch(&t, &uv, Lods::PerSample(&lods), &mut by_lod).unwrap();
+    s.sample_batch(&t, &uv, Lods::Grad(&ddx, &ddy), &mut by_grad).unwrap();
     for (k, q) in queries.iter().enumerate() {
         let lod = oracle.sample_lod(q.u, q.v, q.lod);
-        in_hull(s.sample_lod(&t, q.u, q.v, q.lod), &lod, "sample_lod")?;
+        in_hull(s.sample(&t, [q.u, q.v], Lod::At(q.lod)), &lod, "sample_lod")?;
         let (x, y) = (q.u * w as f32 - 0.5, q.v * h as f32 - 0.5);
-        in_hull(s.sample_texel_lod(&t, x, y, q.lod), &lod, "sample_texel_lod")?;
-        in_hull(s.sample(&t, q.u, q.v), &oracle.sample_lod(q.u, q.v, 0.0), "sample")?;
+        in_hull(s.sample(&t, t.to_uv([x, y]), Lod::At(q.lod)), &lod, "sample_texel_lod")?;
+        in_hull(s.sample(&t, [q.u, q.v], Lod::Base), &oracle.sample_lod(q.u, q.v, 0.0), "sample")?;
         in_hull(reference::sample_lod(&s, &t, q.u, q.v, q.lod), &lod, "reference::sample_lod")?;
         in_hull(by_lod[k], &lod, "sample_lod_batch")?;
         let grad = oracle.sample_grad(q.u, q.v, q.ddx, q.ddy);
-        in_hull(s.sample_grad(&t, q.u, q.v, q.ddx, q.ddy), &grad, "sample_grad")?;
+        in_hull(s.sample(&t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)), &grad, "sample_grad")?;
         in_hull(reference::sample_grad(&s, &t, q.u, q.v, q.ddx, q.ddy), &grad, "reference::sample_grad")?;
         in_hull(by_grad[k], &grad, "sample_grad_batch")?;
     }
@@ -347,13 +352,14 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
         |mag, mip| Sampler::new(mag, Filter::Linear, mip).with_max_anisotropy(4.0).with_anisotropy(Anisotropy::Ewa);
     // A footprint of 4 texels by 2 (minor axis 2: lambda 1).
     let (ddx, ddy) = ([4.0 / 64.0, 0.0], [0.0, 2.0 / 64.0]);
-    let at =
-        |s: Sampler| (s.sample_grad(&t, 0.5, 0.5, ddx, ddy)[0], reference::sample_grad(&s, &t, 0.5, 0.5, ddx, ddy)[0]);
+    let at = |s: Sampler| {
+        (s.sample(&t, [0.5, 0.5], Lod::Grad(ddx, ddy))[0], reference::sample_grad(&s, &t, 0.5, 0.5, ddx, ddy)[0])
+    };
     assert_eq!(at(ewa(Filter::Linear, MipMode::None)), (0.0, 0.0), "MipMode::None reads level 0 only");
     assert_eq!(at(ewa(Filter::Linear, MipMode::Nearest)), (10.0, 10.0), "MipMode::Nearest reads level 1");
     assert_eq!(at(ewa(Filter::Linear, MipMode::Linear)), (10.0, 10.0), "lambda 1 exactly: level 1 alone");
     let (ddx, ddy) = ([6.0 / 64.0, 0.0], [0.0, 3.0 / 64.0]); // lambda = log2(3): 1.585
-    let blended = ewa(Filter::Linear, MipMode::Linear).sample_grad(&t, 0.5, 0.5, ddx, ddy)[0];
+    let blended = ewa(Filter::Linear, MipMode::Linear).sample(&t, [0.5, 0.5], Lod::Grad(ddx, ddy))[0];
     // The crate's log2 may be 2^-12 off (spec section 5): 10 per level.
     assert!((blended - 15.849625).abs() < 10.0 / 4096.0, "MipMode::Linear blends levels 1 and 2: {blended}");
     // Magnified: the mag filter on level 0. A level-0 checker shows it: nearest
@@ -366,7 +372,7 @@ fn ewa_honours_the_mip_mode_and_the_mag_filter() {
     for (u, v) in [(10.5 / 64.0, 20.5 / 64.0), (11.2 / 64.0, 20.7 / 64.0)] {
         let want = reference::nearest(&Sampler::NEAREST, &checker, 0, u, v);
         let s = ewa(Filter::Nearest, MipMode::Linear);
-        assert_eq!(s.sample_grad(&checker, u, v, small.0, small.1), want);
+        assert_eq!(s.sample(&checker, [u, v], Lod::Grad(small.0, small.1)), want);
         assert_eq!(reference::sample_grad(&s, &checker, u, v, small.0, small.1), want);
     }
 }
@@ -423,7 +429,7 @@ fn ewa_weights_are_the_spec_table() {
                 R32F(if (i64::from(i), i64::from(j)) == (x, y) { 1.0 } else { 0.0 })
             });
             let t = owned.build::<Linear>(BuildOptions::default());
-            (s.sample_grad(&t, u, v, ddx, ddy)[0], reference::sample_grad(&s, &t, u, v, ddx, ddy)[0])
+            (s.sample(&t, [u, v], Lod::Grad(ddx, ddy))[0], reference::sample_grad(&s, &t, u, v, ddx, ddy)[0])
         };
         // The texel nearest the centre: step 0 or 1 (r^2 < 1/2 / (1 + ...)).
         let (cx, cy) = (sc.round() as i64, tc.round() as i64);
@@ -483,7 +489,7 @@ fn ewa_footprints_at_clamped_lods_match_the_model() {
         let want = Oracle::new(t, s).ewa(u, v, ddx, ddy);
         assert!(!want.sensitive, "a query the model cannot decide: {u} {v} {ddx:?} {ddy:?}");
         for (what, got) in [
-            ("sample_grad", s.sample_grad(t, u, v, ddx, ddy)),
+            ("sample_grad", s.sample(t, [u, v], Lod::Grad(ddx, ddy))),
             ("reference", reference::sample_grad(s, t, u, v, ddx, ddy)),
         ] {
             let (g, w) = (f64::from(got[0]), want.value[0]);
@@ -581,9 +587,9 @@ fn array_values_match<L: Layout>(
     let (ddx, ddy): (Vec<_>, Vec<_>) = queries.iter().map(|(q, _)| (q.ddx, q.ddy)).unzip();
     let n = queries.len();
     let (mut plain, mut at_lod, mut at_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_array_batch(&array, &uv, &layer, &mut plain).unwrap();
-    s.sample_array_lod_batch(&array, &uv, &layer, &lod, &mut at_lod).unwrap();
-    s.sample_array_grad_batch(&array, &uv, &layer, &ddx, &ddy, &mut at_grad).unwrap();
+    s.sample_batch(&array, &layered(&uv, &layer), Lods::Base, &mut plain).unwrap();
+    s.sample_batch(&array, &layered(&uv, &layer), Lods::PerSample(&lod), &mut at_lod).unwrap();
+    s.sample_batch(&array, &layered(&uv, &layer), Lods::Grad(&ddx, &ddy), &mut at_grad).unwrap();
     for (k, (q, l)) in queries.iter().enumerate() {
         let oracle = &oracles[expected_layer(*l, layers) as usize];
         let what = |name: &str| format!("{name} at layer coordinate {l}");

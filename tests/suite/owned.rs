@@ -21,17 +21,20 @@ fn an_owned_texture_samples_like_the_borrowed_one() {
     let (u, v) = ([0.1f32, 0.5, 0.93], [0.2f32, 0.7, 0.4]);
     let uv = [[u[0], v[0]], [u[1], v[1]], [u[2], v[2]]];
     for k in 0..3 {
-        assert_eq!(s.sample(&owned, u[k], v[k]), s.sample(&borrowed, u[k], v[k]));
-        assert_eq!(s.sample_lod(&owned, u[k], v[k], 1.3), s.sample_lod(&borrowed, u[k], v[k], 1.3));
+        assert_eq!(s.sample(&owned, [u[k], v[k]], Lod::Base), s.sample(&borrowed, [u[k], v[k]], Lod::Base));
+        assert_eq!(s.sample(&owned, [u[k], v[k]], Lod::At(1.3)), s.sample(&borrowed, [u[k], v[k]], Lod::At(1.3)));
         let (ddx, ddy) = ([0.05, 0.01], [0.0, 0.004]);
-        assert_eq!(s.sample_grad(&owned, u[k], v[k], ddx, ddy), s.sample_grad(&borrowed, u[k], v[k], ddx, ddy));
+        assert_eq!(
+            s.sample(&owned, [u[k], v[k]], Lod::Grad(ddx, ddy)),
+            s.sample(&borrowed, [u[k], v[k]], Lod::Grad(ddx, ddy))
+        );
     }
     let (mut a, mut b) = ([[0.0; 4]; 3], [[0.0; 4]; 3]);
-    s.sample_lod_batch(&owned, &uv, &[0.5, 1.5, 2.5], &mut a).unwrap();
-    s.sample_lod_batch(&borrowed, &uv, &[0.5, 1.5, 2.5], &mut b).unwrap();
+    s.sample_batch(&owned, &uv, Lods::PerSample(&[0.5, 1.5, 2.5]), &mut a).unwrap();
+    s.sample_batch(&borrowed, &uv, Lods::PerSample(&[0.5, 1.5, 2.5]), &mut b).unwrap();
     assert_eq!(a, b);
     let quad = [[0.1, 0.1], [0.12, 0.1], [0.1, 0.13], [0.12, 0.13]];
-    assert_eq!(s.sample_quad(&owned, quad), s.sample_quad(&borrowed, quad));
+    assert_eq!(s.quad(&owned, quad), s.quad(&borrowed, quad));
 }
 
 #[test]
@@ -119,7 +122,7 @@ fn a_chain_builds_into_storage_it_does_not_keep_borrowed() {
         Err(Error::BaseTooShort { .. })
     ));
     let truncated = chain.texture(&short);
-    assert_eq!(Sampler::TRILINEAR.sample_lod(&truncated, 0.9, 0.9, 3.0), [0.0; 4]);
+    assert_eq!(Sampler::TRILINEAR.sample(&truncated, [0.9, 0.9], Lod::At(3.0)), [0.0; 4]);
     assert_eq!(chain.texel_index(48, 0), None);
 }
 
@@ -139,4 +142,38 @@ fn debug_is_a_summary() {
         format!("{:?}", Chain::<R8, TiledN<2>>::new_with_layout(4, 4).unwrap()).starts_with("Chain<R8, TiledN<2>>")
     );
     assert!(format!("{:?}", Chain::<R8>::new(4, 4).unwrap()).starts_with("Chain<R8, Tiled>"));
+}
+
+/// The owning volume reports what `Volume::build` reports, for every bad
+/// input, before it allocates; built, it holds what `Volume::build` builds.
+#[test]
+fn owned_volume_errors_and_texels_are_the_borrowed_ones() {
+    let base: Vec<R8> = (0..4 * 3 * 2).map(|k| R8(k as u8 * 9)).collect();
+    let cases: [(u32, u32, u32, usize, BuildOptions); 6] = [
+        (4, 3, 2, 4, BuildOptions::default()),
+        (4, 3, 0, 4, BuildOptions::default()),
+        (4, 3, 2, 3, BuildOptions::default()),
+        (4, 3, 3, 4, BuildOptions::default()),
+        (4, 3, 2, 4, BuildOptions::default().with_level_count(0)),
+        (4, 3, 2, 4, BuildOptions::default().with_level_count(4)),
+    ];
+    for (w, h, d, stride, options) in cases {
+        let owned = OwnedVolume::<R8>::new(&base, w, h, d, stride, options);
+        let mut storage = vec![R8(0); Volume::<R8>::required_len(4, 3, 3)];
+        let borrowed = Volume::<R8>::build(&base, w, h, d, stride, &mut storage, options);
+        match (owned, borrowed) {
+            (Ok(owned), Ok(borrowed)) => {
+                assert_eq!(owned.volume().texels(), &borrowed.texels()[..owned.volume().texels().len()]);
+                assert_eq!(owned.volume().level_count(), borrowed.level_count());
+            }
+            (owned, borrowed) => assert_eq!(owned.err(), borrowed.err(), "{w}x{h}x{d} stride {stride}"),
+        }
+    }
+    // Editing level 0 and regenerating: level 1 is the new mean, by hand.
+    let mut owned = OwnedVolume::<R8>::new(&[R8(10); 8], 2, 2, 2, 2, BuildOptions::default()).unwrap();
+    *owned.texel_mut(1, 1, 1).unwrap() = R8(90);
+    assert!(owned.texel_mut(2, 0, 0).is_none());
+    owned.regenerate();
+    assert_eq!(owned.volume().texel(1, 0, 0, 0), Some(R8(20))); // (7 * 10 + 90) / 8
+    assert_eq!(owned.clone().into_texels().len(), 9);
 }

@@ -17,7 +17,7 @@
 //!   constructor.
 
 use crate::common::strategies::{Query, config, query, sampler};
-use crate::common::{Owned, every_entry_point_matches_reference};
+use crate::common::{Owned, every_entry_point_matches_reference, layered};
 use mipfilter::*;
 use proptest::prelude::*;
 
@@ -143,11 +143,11 @@ fn a_single_level_texture_has_no_level_one() {
     let mut out = vec![Rgba8::default(); 4];
     assert_eq!(texture.read_level(1, &mut out), Err(Error::LevelOutOfRange { level: 1, levels: 1 }));
     // Fetch at a level it does not have reads zero (spec section 11).
-    assert_eq!(Sampler::NEAREST.fetch(&texture, 1, 1, 1), [0.0; 4]);
+    assert_eq!(Sampler::NEAREST.fetch(&texture, [1, 1], 1), [0.0; 4]);
     // Every LOD reads level 0: a trilinear sample at LOD 5 is level 0's bilinear.
     let (u, v) = (0.3, 0.7);
-    let at_zero = Sampler::BILINEAR.sample(&texture, u, v);
-    close(Sampler::TRILINEAR.sample_lod(&texture, u, v, 5.0), at_zero, "LOD 5");
+    let at_zero = Sampler::BILINEAR.sample(&texture, [u, v], Lod::Base);
+    close(Sampler::TRILINEAR.sample(&texture, [u, v], Lod::At(5.0)), at_zero, "LOD 5");
 }
 
 /// One 2D case: the partial chain built, generated in place, wrapped and
@@ -191,16 +191,16 @@ fn check_2d<L: Layout>(width: u32, height: u32, levels: usize, seed: u64, querie
         let s = isotropic(choice, Wrap::Repeat);
         let on_full = clamped(s, levels);
         for q in queries.iter().filter(|q| q.u.is_finite() && q.v.is_finite() && q.lod.is_finite()) {
-            let want = on_full.sample_lod(&full, q.u, q.v, q.lod);
-            close(s.sample_lod(&wrapped, q.u, q.v, q.lod), want, "sample_lod");
-            close(s.sample_lod(&owned, q.u, q.v, q.lod), want, "owned sample_lod");
-            let want = on_full.sample_grad(&full, q.u, q.v, q.ddx, q.ddy);
-            close(s.sample_grad(&wrapped, q.u, q.v, q.ddx, q.ddy), want, "sample_grad");
+            let want = on_full.sample(&full, [q.u, q.v], Lod::At(q.lod));
+            close(s.sample(&wrapped, [q.u, q.v], Lod::At(q.lod)), want, "sample_lod");
+            close(s.sample(&owned, [q.u, q.v], Lod::At(q.lod)), want, "owned sample_lod");
+            let want = on_full.sample(&full, [q.u, q.v], Lod::Grad(q.ddx, q.ddy));
+            close(s.sample(&wrapped, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)), want, "sample_grad");
         }
         let uv: Vec<[f32; 2]> = queries.iter().map(|q| [q.u, q.v]).collect();
         let (mut got, mut want) = (vec![[0.0; 4]; uv.len()], vec![[0.0; 4]; uv.len()]);
-        s.sample_batch_at_lod(&wrapped, &uv, 2.5, &mut got).unwrap();
-        on_full.sample_batch_at_lod(&full, &uv, 2.5, &mut want).unwrap();
+        s.sample_batch(&wrapped, &uv, Lods::Uniform(2.5), &mut got).unwrap();
+        on_full.sample_batch(&full, &uv, Lods::Uniform(2.5), &mut want).unwrap();
         for k in 0..uv.len() {
             if uv[k].iter().all(|c| c.is_finite()) {
                 close(got[k], want[k], "sample_batch_at_lod");
@@ -276,8 +276,8 @@ proptest! {
         let layers: Vec<f32> = (0..uv.len()).map(|k| (k % 3) as f32).collect();
         let lods: Vec<f32> = queries.iter().map(|q| q.lod).collect();
         let (mut got, mut want) = (vec![[0.0; 4]; uv.len()], vec![[0.0; 4]; uv.len()]);
-        s.sample_array_lod_batch(&part, &uv, &layers, &lods, &mut got).unwrap();
-        on_full.sample_array_lod_batch(&full, &uv, &layers, &lods, &mut want).unwrap();
+        s.sample_batch(&part, &layered(&uv, &layers), Lods::PerSample(&lods), &mut got).unwrap();
+        on_full.sample_batch(&full, &layered(&uv, &layers), Lods::PerSample(&lods), &mut want).unwrap();
         for k in 0..uv.len() {
             close(got[k], want[k], "array lod batch");
         }
@@ -291,13 +291,13 @@ proptest! {
         let owned = OwnedCubeTexture::new(&base, size, 2, stride, options).unwrap();
         for q in &queries {
             let direction = [q.u - 0.5, q.v - 0.5, 1.0 - q.u];
-            let want = on_full.sample_cube_lod(&full, direction, q.lod);
-            close(s.sample_cube_lod(&part, direction, q.lod), want, "cube lod");
-            close(s.sample_cube_lod(&owned.cube(), direction, q.lod), want, "owned cube lod");
-            close(s.sample_cube_lod(&part, direction, q.lod), reference::sample_cube_lod(&s, &part, direction, q.lod), "cube reference");
+            let want = on_full.sample(&full, direction, Lod::At(q.lod));
+            close(s.sample(&part, direction, Lod::At(q.lod)), want, "cube lod");
+            close(s.sample(&owned.cube(), direction, Lod::At(q.lod)), want, "owned cube lod");
+            close(s.sample(&part, direction, Lod::At(q.lod)), reference::sample_cube_lod(&s, &part, direction, q.lod), "cube reference");
             let (ddx, ddy) = ([q.ddx[0], q.ddx[1], 0.0], [0.0, q.ddy[0], q.ddy[1]]);
-            let want = on_full.sample_cube_grad(&full, direction, ddx, ddy);
-            close(s.sample_cube_grad(&part, direction, ddx, ddy), want, "cube grad");
+            let want = on_full.sample(&full, direction, Lod::Grad(ddx, ddy));
+            close(s.sample(&part, direction, Lod::Grad(ddx, ddy)), want, "cube grad");
         }
 
         // 3D: size x size/2 x depth.
@@ -313,9 +313,9 @@ proptest! {
         prop_assert_eq!(part.texels(), &full.texels()[..part.geometry().len()]);
         for q in &queries {
             let uvw = [q.u, q.v, 1.0 - q.u];
-            let want = on_full.sample_volume_lod(&full, uvw, q.lod);
-            close(s.sample_volume_lod(&part, uvw, q.lod), want, "volume lod");
-            close(s.sample_volume_lod(&part, uvw, q.lod), reference::sample_volume_lod(&s, &part, uvw, q.lod), "volume reference");
+            let want = on_full.sample(&full, uvw, Lod::At(q.lod));
+            close(s.sample(&part, uvw, Lod::At(q.lod)), want, "volume lod");
+            close(s.sample(&part, uvw, Lod::At(q.lod)), reference::sample_volume_lod(&s, &part, uvw, q.lod), "volume reference");
         }
     }
 }

@@ -13,12 +13,12 @@ use proptest::test_runner::TestCaseError;
 /// Every public sampling entry point for one query.
 fn all_entry_points<T: Texel, L: Layout>(s: &Sampler, t: &Texture<'_, T, L>, q: &Query) -> [[f32; 4]; 6] {
     [
-        s.sample(t, q.u, q.v),
-        s.sample_lod(t, q.u, q.v, q.lod),
-        s.sample_grad(t, q.u, q.v, q.ddx, q.ddy),
-        s.sample_texel(t, q.u * 7.0, q.v * 5.0),
-        s.sample_texel_lod(t, q.u * 7.0, q.v * 5.0, q.lod),
-        s.sample_texel_grad(t, q.u, q.v, q.ddx, q.ddy),
+        s.sample(t, [q.u, q.v], Lod::Base),
+        s.sample(t, [q.u, q.v], Lod::At(q.lod)),
+        s.sample(t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy)),
+        s.sample(t, (t).to_uv([q.u * 7.0, q.v * 5.0]), Lod::Base),
+        s.sample(t, (t).to_uv([q.u * 7.0, q.v * 5.0]), Lod::At(q.lod)),
+        s.sample(t, (t).to_uv([q.u, q.v]), Lod::Grad((t).to_uv_derivative(q.ddx), (t).to_uv_derivative(q.ddy))),
     ]
 }
 
@@ -113,7 +113,7 @@ fn centre_returns_texel<T: TestTexel>(
         let exact = reference::bilinear_texel_space(&s, &texture, 0, i as f32, j as f32);
         prop_assert_eq!(exact, expected);
         // Normalised coordinates: the centre (i + 0.5) / W, within its rounding.
-        let got = s.sample(&texture, (i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32);
+        let got = s.sample(&texture, [(i as f32 + 0.5) / w as f32, (j as f32 + 0.5) / h as f32], Lod::Base);
         for c in 0..4 {
             prop_assert!((got[c] - expected[c]).abs() <= 1e-5, "{got:?} vs {expected:?}");
         }
@@ -153,7 +153,7 @@ proptest! {
             // An interior point: x in [0, W-1], y in [0, H-1] in texel space.
             let (x, y) = (px * (w - 1) as f32, py * (h - 1) as f32);
             let expected = f(x, y);
-            let got = s.sample_texel(&texture, x, y);
+            let got = s.sample(&texture, texture.to_uv([x, y]), Lod::Base);
             prop_assert!((got[0] - expected).abs() <= 1e-5, "{got:?} vs {expected} at ({x}, {y})");
             prop_assert!((got[1] + expected).abs() <= 1e-5);
             prop_assert!((got[2] - 2.0 * expected).abs() <= 2e-5);
@@ -178,8 +178,8 @@ fn repeat_shift_invariant<T: TestTexel>(
         let (shifted_u, shifted_v) = (u + ku as f32, v + kv as f32);
         // The shift is exact back to u (Sterbenz), so only x = u W - 0.5 rounds differently.
         let (back_u, back_v) = (shifted_u - ku as f32, shifted_v - kv as f32);
-        let a = s.sample_lod(&texture, back_u, back_v, lod);
-        let b = s.sample_lod(&texture, shifted_u, shifted_v, lod);
+        let a = s.sample(&texture, [back_u, back_v], Lod::At(lod));
+        let b = s.sample(&texture, [shifted_u, shifted_v], Lod::At(lod));
         // Rounding of the texel coordinate: a few ulps of |u| W.
         let scale = (shifted_u.abs() * w as f32).max(shifted_v.abs() * h as f32).max(1.0);
         let tolerance = 8.0 * f32::EPSILON * scale + 1e-6;
@@ -285,7 +285,7 @@ fn integer_lod_and_isotropic<T: TestTexel>(
             let bilinear = reference::bilinear(&trilinear, &texture, level, u, v);
             // The spec exactly, and the fast path within the kernel tolerance.
             prop_assert_eq!(reference::sample_lod(&trilinear, &texture, u, v, level as f32), bilinear);
-            let fast = trilinear.sample_lod(&texture, u, v, level as f32);
+            let fast = trilinear.sample(&texture, [u, v], Lod::At(level as f32));
             for c in 0..4 {
                 prop_assert!((fast[c] - bilinear[c]).abs() <= 1e-5, "{fast:?} vs {bilinear:?}");
             }
@@ -300,8 +300,8 @@ fn integer_lod_and_isotropic<T: TestTexel>(
             let plan = lod::anisotropic_plan(&aniso, ddx, ddy, w, h, texture.level_count());
             prop_assert_eq!(plan.taps, 1);
             prop_assert_eq!(
-                aniso.sample_grad(&texture, u, v, ddx, ddy),
-                trilinear.sample_grad(&texture, u, v, ddx, ddy)
+                aniso.sample(&texture, [u, v], Lod::Grad(ddx, ddy)),
+                trilinear.sample(&texture, [u, v], Lod::Grad(ddx, ddy))
             );
         }
     }
@@ -415,16 +415,28 @@ fn tile_sizes_sample_alike<T: TestTexel>(
         t(&mut out);
         bits(&out)
     };
-    let want = batch(&|out| s.sample_grad_batch(&linear, &uv, &ddx, &ddy, out).unwrap());
+    let want = batch(&|out| s.sample_batch(&linear, &uv, Lods::Grad(&ddx, &ddy), out).unwrap());
     for q in queries {
         let want = bits(&all_entry_points(&s, &linear, q));
         prop_assert_eq!(&bits(&all_entry_points(&s, &t1, q)), &want, "TiledN<1> {:?}", q);
         prop_assert_eq!(&bits(&all_entry_points(&s, &t2, q)), &want, "TiledN<2> {:?}", q);
         prop_assert_eq!(&bits(&all_entry_points(&s, &t3, q)), &want, "TiledN<3> {:?}", q);
     }
-    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t1, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<1> batch");
-    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t2, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<2> batch");
-    prop_assert_eq!(&batch(&|out| s.sample_grad_batch(&t3, &uv, &ddx, &ddy, out).unwrap()), &want, "TiledN<3> batch");
+    prop_assert_eq!(
+        &batch(&|out| s.sample_batch(&t1, &uv, Lods::Grad(&ddx, &ddy), out).unwrap()),
+        &want,
+        "TiledN<1> batch"
+    );
+    prop_assert_eq!(
+        &batch(&|out| s.sample_batch(&t2, &uv, Lods::Grad(&ddx, &ddy), out).unwrap()),
+        &want,
+        "TiledN<2> batch"
+    );
+    prop_assert_eq!(
+        &batch(&|out| s.sample_batch(&t3, &uv, Lods::Grad(&ddx, &ddy), out).unwrap()),
+        &want,
+        "TiledN<3> batch"
+    );
     Ok(())
 }
 
@@ -458,7 +470,11 @@ fn with_filters_sets_mag_and_min() {
             let new =
                 Sampler::new(mag, min, MipMode::Linear).with_wrap(Wrap::ClampToEdge, Wrap::Repeat).with_lod_bias(0.25);
             for (u, v, lod) in [(0.31, 0.72, -1.0), (0.43, 0.18, 1.6), (0.9, 0.05, 2.3)] {
-                assert_eq!(s.sample_lod(&t, u, v, lod), new.sample_lod(&t, u, v, lod), "{mag:?}/{min:?} at lod {lod}");
+                assert_eq!(
+                    s.sample(&t, [u, v], Lod::At(lod)),
+                    new.sample(&t, [u, v], Lod::At(lod)),
+                    "{mag:?}/{min:?} at lod {lod}"
+                );
             }
         }
     }
@@ -471,15 +487,15 @@ fn bad_input_defined<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, u: f32
     let texture = owned.build::<Tiled>(BuildOptions::default());
     let bits = |c: [f32; 4]| c.map(f32::to_bits);
     // A NaN coordinate reads as 0.
-    prop_assert_eq!(bits(s.sample(&texture, f32::NAN, v)), bits(s.sample(&texture, 0.0, v)));
-    prop_assert_eq!(bits(s.sample(&texture, u, f32::NAN)), bits(s.sample(&texture, u, 0.0)));
+    prop_assert_eq!(bits(s.sample(&texture, [f32::NAN, v], Lod::Base)), bits(s.sample(&texture, [0.0, v], Lod::Base)));
+    prop_assert_eq!(bits(s.sample(&texture, [u, f32::NAN], Lod::Base)), bits(s.sample(&texture, [u, 0.0], Lod::Base)));
     // A NaN or infinite derivative reads the coarsest allowed level; so does a NaN LOD.
-    let coarsest = s.sample_lod(&texture, u, v, f32::INFINITY);
+    let coarsest = s.sample(&texture, [u, v], Lod::At(f32::INFINITY));
     for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
-        prop_assert_eq!(bits(s.sample_grad(&texture, u, v, [bad, 0.0], [0.0, 0.01])), bits(coarsest));
-        prop_assert_eq!(bits(s.sample_grad(&texture, u, v, [0.01, 0.0], [0.0, bad])), bits(coarsest));
+        prop_assert_eq!(bits(s.sample(&texture, [u, v], Lod::Grad([bad, 0.0], [0.0, 0.01]))), bits(coarsest));
+        prop_assert_eq!(bits(s.sample(&texture, [u, v], Lod::Grad([0.01, 0.0], [0.0, bad]))), bits(coarsest));
     }
-    prop_assert_eq!(bits(s.sample_lod(&texture, u, v, f32::NAN)), bits(coarsest));
+    prop_assert_eq!(bits(s.sample(&texture, [u, v], Lod::At(f32::NAN))), bits(coarsest));
     Ok(())
 }
 

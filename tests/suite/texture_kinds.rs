@@ -4,7 +4,7 @@
 
 use crate::common;
 use crate::common::oracle::{EwaFootprint, Oracle, expected_layer};
-use crate::common::{SplitMix, assert_close};
+use crate::common::{SplitMix, assert_close, layered};
 use mipfilter::*;
 
 // ---------------------------------------------------------------- arrays
@@ -115,17 +115,17 @@ fn array_batches_match_reference<L: Layout>(sampler: Sampler) {
     let ddx: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.3, rng.unit() * 0.05]).collect();
     let ddy: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.05, rng.unit() * 0.3]).collect();
     let mut out = vec![[0.0; 4]; n];
-    sampler.sample_array_batch(&array, &uv, &coords, &mut out).unwrap();
+    sampler.sample_batch(&array, &layered(&uv, &coords), Lods::Base, &mut out).unwrap();
     for k in 0..n {
         let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
         assert_close(out[k], reference::sample(&sampler, &layer, uv[k][0], uv[k][1]), 1e-5, "array batch");
     }
-    sampler.sample_array_lod_batch(&array, &uv, &coords, &lod, &mut out).unwrap();
+    sampler.sample_batch(&array, &layered(&uv, &coords), Lods::PerSample(&lod), &mut out).unwrap();
     for k in 0..n {
         let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
         assert_close(out[k], reference::sample_lod(&sampler, &layer, uv[k][0], uv[k][1], lod[k]), 1e-5, "array lod");
     }
-    sampler.sample_array_grad_batch(&array, &uv, &coords, &ddx, &ddy, &mut out).unwrap();
+    sampler.sample_batch(&array, &layered(&uv, &coords), Lods::Grad(&ddx, &ddy), &mut out).unwrap();
     for k in 0..n {
         let layer = array.layer(expected_layer(coords[k], layers)).unwrap();
         let expected = reference::sample_grad(&sampler, &layer, uv[k][0], uv[k][1], ddx[k], ddy[k]);
@@ -170,12 +170,12 @@ fn a_constant_array_reads_its_constant_and_layouts_agree() {
     let ddy: Vec<[f32; 2]> = (0..n).map(|_| [rng.unit() * 0.1, rng.unit() * 0.5]).collect();
     let (mut a, mut b) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
     for sampler in [Sampler::NEAREST, Sampler::TRILINEAR, Sampler::anisotropic(16.0)] {
-        sampler.sample_array_grad_batch(&array, &uv, &layers, &ddx, &ddy, &mut a).unwrap();
+        sampler.sample_batch(&array, &layered(&uv, &layers), Lods::Grad(&ddx, &ddy), &mut a).unwrap();
         for value in &a {
             assert_close(*value, expected, 1e-6, "constant array");
         }
-        sampler.sample_array_grad_batch(&tiled, &uv, &layers, &ddx, &ddy, &mut a).unwrap();
-        sampler.sample_array_grad_batch(&linear, &uv, &layers, &ddx, &ddy, &mut b).unwrap();
+        sampler.sample_batch(&tiled, &layered(&uv, &layers), Lods::Grad(&ddx, &ddy), &mut a).unwrap();
+        sampler.sample_batch(&linear, &layered(&uv, &layers), Lods::Grad(&ddx, &ddy), &mut b).unwrap();
         assert_eq!(a, b, "array Tiled == Linear");
     }
 }
@@ -201,9 +201,9 @@ fn array_bad_input_is_a_typed_error() {
     // Batch lengths.
     let array = TextureArray::<R8, Linear>::from_levels_with_layout(&storage, 2, 2, 2).unwrap();
     let mut out = [[0.0; 4]; 2];
-    let err = Sampler::BILINEAR.sample_array_batch(&array, &[[0.5; 2]; 2], &[0.0], &mut out);
+    let err = Sampler::BILINEAR.sample_batch(&array, &[[0.5, 0.5, 0.0]; 2], Lods::PerSample(&[0.0]), &mut out);
     assert_eq!(err, Err(Error::LengthMismatch { expected: 2, got: 1 }));
-    let err = Sampler::BILINEAR.sample_array_batch(&array, &[[0.5; 2]; 3], &[0.0; 3], &mut out);
+    let err = Sampler::BILINEAR.sample_batch(&array, &[[0.5, 0.5, 0.0]; 3], Lods::Base, &mut out);
     assert_eq!(err, Err(Error::OutputTooShort { needed: 3, got: 2 }));
 }
 
@@ -282,12 +282,12 @@ fn the_zero_direction_reads_the_centre_of_positive_x_at_the_coarsest_level() {
     for sampler in [Sampler::TRILINEAR, Sampler::anisotropic(8.0)] {
         let coarsest = reference::sample_cube_lod(&sampler, &cube, [1.0, 0.0, 0.0], 1000.0);
         for (ddx, ddy) in [([0.0; 3], [0.0; 3]), ([0.1, 0.0, 0.0], [0.0, 0.1, 0.0])] {
-            assert_eq!(sampler.sample_cube_grad(&cube, [0.0; 3], ddx, ddy), coarsest);
+            assert_eq!(sampler.sample(&cube, [0.0; 3], Lod::Grad(ddx, ddy)), coarsest);
             assert_eq!(reference::sample_cube_grad(&sampler, &cube, [0.0; 3], ddx, ddy), coarsest);
         }
         // Without derivatives: LOD 0 at +X's centre.
-        assert_eq!(sampler.sample_cube(&cube, [0.0; 3]), sampler.sample_cube(&cube, [1.0, 0.0, 0.0]));
-        let nan = sampler.sample_cube_grad(&cube, [f32::NAN; 3], [f32::NAN; 3], [f32::INFINITY; 3]);
+        assert_eq!(sampler.sample(&cube, [0.0; 3], Lod::Base), sampler.sample(&cube, [1.0, 0.0, 0.0], Lod::Base));
+        let nan = sampler.sample(&cube, [f32::NAN; 3], Lod::Grad([f32::NAN; 3], [f32::INFINITY; 3]));
         assert!(nan.iter().all(|c| c.is_finite()));
     }
 }
@@ -308,10 +308,10 @@ fn a_corner_reads_the_average_of_its_three_texels() {
     // edge (4) and the corner, (0 + 2 + 4) / 3, a quarter each.
     let texels: Vec<R32F> = (0..6).map(|k| R32F(k as f32)).collect();
     let cube = CubeTexture::<R32F, Linear>::from_levels_with_layout(&texels, 1, 1).unwrap();
-    let c = Sampler::BILINEAR.sample_cube(&cube, [1.0, 1.0, 1.0]);
+    let c = Sampler::BILINEAR.sample(&cube, [1.0, 1.0, 1.0], Lod::Base);
     assert_eq!(c[0], 0.25 * (0.0 + 2.0 + 4.0 + 2.0));
     // The opposite corner, -X/-Y/-Z: faces 1, 3 and 5, from -X's side.
-    let c = Sampler::BILINEAR.sample_cube(&cube, [-1.0, -1.0, -1.0]);
+    let c = Sampler::BILINEAR.sample(&cube, [-1.0, -1.0, -1.0], Lod::Base);
     assert!((c[0] - 0.25 * (1.0 + 3.0 + 5.0 + 3.0)).abs() < 1e-6, "{c:?}");
 }
 
@@ -348,7 +348,7 @@ fn a_footprint_on_an_edge_equals_the_one_from_the_adjacent_face() {
         let from_other = reference::sample_lod(&sampler, &reference::CubeFaceSource::new(&cube, other), s, t, lod);
         assert_close(picked, from_other, 1e-5, "edge from both sides");
         // The sampler's fast path agrees.
-        assert_close(sampler.sample_cube_lod(&cube, d, lod), picked, 1e-5, "edge, sampler");
+        assert_close(sampler.sample(&cube, d, Lod::At(lod)), picked, 1e-5, "edge, sampler");
     }
 }
 
@@ -370,9 +370,9 @@ fn a_constant_cube_reads_its_constant_everywhere() {
             let dd = [random_direction(&mut rng).map(|c| c * 0.3), random_direction(&mut rng).map(|c| c * 0.01)];
             let one = cube.cube_at(rng.unit() * 2.0);
             for value in [
-                sampler.sample_cube(&one, d),
-                sampler.sample_cube_lod(&one, d, rng.unit() * 5.0),
-                sampler.sample_cube_grad(&one, d, dd[0], dd[1]),
+                sampler.sample(&one, d, Lod::Base),
+                sampler.sample(&one, d, Lod::At(rng.unit() * 5.0)),
+                sampler.sample(&one, d, Lod::Grad(dd[0], dd[1])),
             ] {
                 assert_close(value, expected, 1e-6, "constant cube");
             }
@@ -387,15 +387,15 @@ fn a_direction_scaled_by_a_positive_factor_samples_the_same_texel() {
     let mut rng = SplitMix(6);
     for _ in 0..20_000 {
         let d = random_direction(&mut rng);
-        let base = Sampler::NEAREST.sample_cube(&cube, d);
+        let base = Sampler::NEAREST.sample(&cube, d, Lod::Base);
         // Powers of two scale exactly: the very same result, any filter.
         for k in [-100i32, -3, 1, 7, 100] {
             let f = 2f32.powi(k);
-            assert_eq!(Sampler::NEAREST.sample_cube(&cube, d.map(|c| c * f)), base);
+            assert_eq!(Sampler::NEAREST.sample(&cube, d.map(|c| c * f), Lod::Base), base);
             let scaled = d.map(|c| c * f);
             assert_eq!(
-                Sampler::TRILINEAR.sample_cube_lod(&cube, scaled, 0.7),
-                Sampler::TRILINEAR.sample_cube_lod(&cube, d, 0.7)
+                Sampler::TRILINEAR.sample(&cube, scaled, Lod::At(0.7)),
+                Sampler::TRILINEAR.sample(&cube, d, Lod::At(0.7))
             );
         }
         // Any other factor: the same texel unless the point is within
@@ -405,11 +405,11 @@ fn a_direction_scaled_by_a_positive_factor_samples_the_same_texel() {
         let (x, y) = (c.s * size as f32, c.t * size as f32);
         let near_boundary = |v: f32| (v - v.round()).abs() < 1e-3;
         if !near_boundary(x) && !near_boundary(y) {
-            assert_eq!(Sampler::NEAREST.sample_cube(&cube, d.map(|c| c * f)), base, "{d:?} x {f}");
+            assert_eq!(Sampler::NEAREST.sample(&cube, d.map(|c| c * f), Lod::Base), base, "{d:?} x {f}");
         }
         assert_close(
-            Sampler::BILINEAR.sample_cube(&cube, d.map(|c| c * f)),
-            Sampler::BILINEAR.sample_cube(&cube, d),
+            Sampler::BILINEAR.sample(&cube, d.map(|c| c * f), Lod::Base),
+            Sampler::BILINEAR.sample(&cube, d, Lod::Base),
             1e-4,
             "bilinear, scaled",
         );
@@ -442,23 +442,23 @@ fn cube_kernels_match_reference<L: Layout>(sampler: Sampler) {
     let ddx: Vec<[f32; 3]> = (0..n).map(|_| random_direction(&mut rng).map(|c| c * 0.2)).collect();
     let ddy: Vec<[f32; 3]> = (0..n).map(|_| random_direction(&mut rng).map(|c| c * 0.02)).collect();
     let mut out = vec![[0.0; 4]; n];
-    sampler.sample_cube_batch(&cube, &dirs, &mut out).unwrap();
+    sampler.sample_batch(&cube, &dirs, Lods::Base, &mut out).unwrap();
     for k in 0..n {
         let expected = reference::sample_cube(&sampler, &cube, dirs[k]);
         assert_close(out[k], expected, 1e-5, "cube batch");
-        assert_close(sampler.sample_cube(&cube, dirs[k]), expected, 1e-5, "sample_cube");
+        assert_close(sampler.sample(&cube, dirs[k], Lod::Base), expected, 1e-5, "sample_cube");
     }
-    sampler.sample_cube_lod_batch(&cube, &dirs, &lods, &mut out).unwrap();
+    sampler.sample_batch(&cube, &dirs, Lods::PerSample(&lods), &mut out).unwrap();
     for k in 0..n {
         let expected = reference::sample_cube_lod(&sampler, &cube, dirs[k], lods[k]);
         assert_close(out[k], expected, 1e-5, "cube lod batch");
-        assert_close(sampler.sample_cube_lod(&cube, dirs[k], lods[k]), expected, 1e-5, "sample_cube_lod");
+        assert_close(sampler.sample(&cube, dirs[k], Lod::At(lods[k])), expected, 1e-5, "sample_cube_lod");
     }
-    sampler.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+    sampler.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
     for k in 0..n {
         let expected = reference::sample_cube_grad(&sampler, &cube, dirs[k], ddx[k], ddy[k]);
         assert_close(out[k], expected, 1e-5, "cube grad batch");
-        assert_close(sampler.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), expected, 1e-5, "sample_cube_grad");
+        assert_close(sampler.sample(&cube, dirs[k], Lod::Grad(ddx[k], ddy[k])), expected, 1e-5, "sample_cube_grad");
         assert!(out[k].iter().all(|c| c.is_finite()));
     }
 }
@@ -483,20 +483,18 @@ fn cube_layouts_give_identical_results() {
     let (mut a, mut b) = (vec![[0.0; 4]; 500], vec![[0.0; 4]; 500]);
     for sampler in [Sampler::BILINEAR, Sampler::anisotropic(4.0)] {
         sampler
-            .sample_cube_grad_batch(
+            .sample_batch(
                 &tiled,
                 &dirs,
-                &ddx,
-                &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>(),
+                Lods::Grad(&ddx, &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>()),
                 &mut a,
             )
             .unwrap();
         sampler
-            .sample_cube_grad_batch(
+            .sample_batch(
                 &linear,
                 &dirs,
-                &ddx,
-                &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>(),
+                Lods::Grad(&ddx, &dirs.iter().map(|d| d.map(|c| c * 0.01)).collect::<Vec<_>>()),
                 &mut b,
             )
             .unwrap();
@@ -681,25 +679,25 @@ fn volume_kernels_match_reference<T: Texel>(sampler: Sampler, texel: impl Fn(&mu
     let ddx: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 0.3)).collect();
     let ddy: Vec<[f32; 3]> = (0..n).map(|_| [0; 3].map(|_| rng.unit() * 0.05)).collect();
     let (mut a, mut b) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    sampler.sample_volume_batch(&tiled, &uvw, &mut a).unwrap();
-    sampler.sample_volume_batch(&linear, &uvw, &mut b).unwrap();
+    sampler.sample_batch(&tiled, &uvw, Lods::Base, &mut a).unwrap();
+    sampler.sample_batch(&linear, &uvw, Lods::Base, &mut b).unwrap();
     assert_eq!(a, b, "Tiled == Linear");
     for k in 0..n {
         let expected = reference::sample_volume(&sampler, &linear, uvw[k]);
         assert_close(a[k], expected, 1e-5, "volume batch");
-        assert_close(sampler.sample_volume(&tiled, uvw[k]), expected, 1e-5, "sample_volume");
+        assert_close(sampler.sample(&tiled, uvw[k], Lod::Base), expected, 1e-5, "sample_volume");
     }
-    sampler.sample_volume_lod_batch(&tiled, &uvw, &lod, &mut a).unwrap();
-    sampler.sample_volume_lod_batch(&linear, &uvw, &lod, &mut b).unwrap();
+    sampler.sample_batch(&tiled, &uvw, Lods::PerSample(&lod), &mut a).unwrap();
+    sampler.sample_batch(&linear, &uvw, Lods::PerSample(&lod), &mut b).unwrap();
     assert_eq!(a, b, "Tiled == Linear, lod");
     for k in 0..n {
         assert_close(a[k], reference::sample_volume_lod(&sampler, &linear, uvw[k], lod[k]), 1e-5, "volume lod");
     }
-    sampler.sample_volume_grad_batch(&tiled, &uvw, &ddx, &ddy, &mut a).unwrap();
+    sampler.sample_batch(&tiled, &uvw, Lods::Grad(&ddx, &ddy), &mut a).unwrap();
     for k in 0..n {
         let expected = reference::sample_volume_grad(&sampler, &linear, uvw[k], ddx[k], ddy[k]);
         assert_close(a[k], expected, 1e-5, "volume grad");
-        assert_close(sampler.sample_volume_grad(&linear, uvw[k], ddx[k], ddy[k]), expected, 1e-5, "sample_volume_grad");
+        assert_close(sampler.sample(&linear, uvw[k], Lod::Grad(ddx[k], ddy[k])), expected, 1e-5, "sample_volume_grad");
     }
 }
 
@@ -725,7 +723,7 @@ fn a_constant_volume_reads_its_constant() {
     for sampler in [Sampler::NEAREST, Sampler::TRILINEAR] {
         for _ in 0..2000 {
             let p = [0; 3].map(|_| rng.unit() * 4.0 - 2.0);
-            assert_close(sampler.sample_volume_lod(&v, p, rng.unit() * 4.0), expected, 1e-6, "constant volume");
+            assert_close(sampler.sample(&v, p, Lod::At(rng.unit() * 4.0)), expected, 1e-6, "constant volume");
         }
     }
 }
@@ -760,13 +758,13 @@ fn volume_bad_input_is_a_typed_error() {
     let v = Volume::<R8, Linear>::from_levels_with_layout(&storage, 2, 2, 2).unwrap();
     for p in [[f32::NAN; 3], [f32::INFINITY, f32::NEG_INFINITY, 1e38], [-1e-45, 0.0, 1.0]] {
         for s in [Sampler::NEAREST, Sampler::TRILINEAR] {
-            assert!(s.sample_volume_lod(&v, p, f32::NAN).iter().all(|c| c.is_finite()));
-            assert!(s.sample_volume_grad(&v, p, [f32::NAN; 3], [f32::INFINITY; 3]).iter().all(|c| c.is_finite()));
+            assert!(s.sample(&v, p, Lod::At(f32::NAN)).iter().all(|c| c.is_finite()));
+            assert!(s.sample(&v, p, Lod::Grad([f32::NAN; 3], [f32::INFINITY; 3])).iter().all(|c| c.is_finite()));
         }
     }
     let mut out = [[0.0; 4]; 1];
     assert_eq!(
-        Sampler::NEAREST.sample_volume_batch(&v, &[[0.0; 3]; 2], &mut out),
+        Sampler::NEAREST.sample_batch(&v, &[[0.0; 3]; 2], Lods::Base, &mut out),
         Err(Error::OutputTooShort { needed: 2, got: 1 })
     );
 }
@@ -1076,19 +1074,19 @@ fn cube_edges_and_ties_match_the_model() {
         let mut lod_batch = vec![[0.0; 4]; n];
         let mut base_batch = vec![[0.0; 4]; n];
         let mut grad_batch = vec![[0.0; 4]; n];
-        s.sample_cube_lod_batch(&cube, &dirs, &lods, &mut lod_batch).unwrap();
-        s.sample_cube_batch(&cube, &dirs, &mut base_batch).unwrap();
-        s.sample_cube_grad_batch(&cube, &dirs, &zero, &zero, &mut grad_batch).unwrap();
+        s.sample_batch(&cube, &dirs, Lods::PerSample(&lods), &mut lod_batch).unwrap();
+        s.sample_batch(&cube, &dirs, Lods::Base, &mut base_batch).unwrap();
+        s.sample_batch(&cube, &dirs, Lods::Grad(&zero, &zero), &mut grad_batch).unwrap();
         for k in 0..n {
             let d = dirs[k];
             let at_lod = model.sample_lod(&s, d, lods[k]);
             let magnified = model.sample_lod(&s, d, -1.0);
-            check(s.sample_cube_lod(&cube, d, lods[k]), at_lod, "sample_cube_lod", d);
+            check(s.sample(&cube, d, Lod::At(lods[k])), at_lod, "sample_cube_lod", d);
             check(reference::sample_cube_lod(&s, &cube, d, lods[k]), at_lod, "reference", d);
             check(lod_batch[k], at_lod, "sample_cube_lod_batch", d);
-            check(s.sample_cube(&cube, d), magnified, "sample_cube", d);
+            check(s.sample(&cube, d, Lod::Base), magnified, "sample_cube", d);
             check(base_batch[k], magnified, "sample_cube_batch", d);
-            check(s.sample_cube_grad(&cube, d, [0.0; 3], [0.0; 3]), magnified, "sample_cube_grad", d);
+            check(s.sample(&cube, d, Lod::Grad([0.0; 3], [0.0; 3])), magnified, "sample_cube_grad", d);
             check(grad_batch[k], magnified, "sample_cube_grad_batch", d);
         }
     }
@@ -1135,13 +1133,13 @@ fn cube_derivatives_and_their_lods_match_the_model() {
     }
     let s = Sampler::TRILINEAR;
     let mut out = vec![[0.0; 4]; n];
-    s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+    s.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
     for k in 0..n {
         let want = model.sample_grad(&s, dirs[k], ddx[k], ddy[k]);
         let what = format!("{:?} {:?} {:?}", dirs[k], ddx[k], ddy[k]);
         for (got, name) in [
             (out[k], "batch"),
-            (s.sample_cube_grad(&cube, dirs[k], ddx[k], ddy[k]), "single"),
+            (s.sample(&cube, dirs[k], Lod::Grad(ddx[k], ddy[k])), "single"),
             (reference::sample_cube_grad(&s, &cube, dirs[k], ddx[k], ddy[k]), "reference"),
         ] {
             assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want} at {what}", got[0]);
@@ -1299,8 +1297,8 @@ fn volume_case<L: Layout>(volume: &Volume<'_, R32F, L>, size: [u32; 3], combo: u
     let ddy: Vec<[f32; 3]> = (0..n).map(|_| deriv(rng)).collect();
     let mut lod_out = vec![[0.0; 4]; n];
     let mut grad_out = vec![[0.0; 4]; n];
-    sampler.sample_volume_lod_batch(volume, &uvw, &lod, &mut lod_out).unwrap();
-    sampler.sample_volume_grad_batch(volume, &uvw, &ddx, &ddy, &mut grad_out).unwrap();
+    sampler.sample_batch(volume, &uvw, Lods::PerSample(&lod), &mut lod_out).unwrap();
+    sampler.sample_batch(volume, &uvw, Lods::Grad(&ddx, &ddy), &mut grad_out).unwrap();
     let what = |k: usize| {
         format!(
             "{:?}/{:?}/{:?} wraps {:?} {:?} bias {} range {}..{} offset {:?} {}; {:?} lod {} size {size:?}",
@@ -1334,7 +1332,7 @@ fn volume_case<L: Layout>(volume: &Volume<'_, R32F, L>, size: [u32; 3], combo: u
             compared += 1;
             for (got, name) in [
                 (lod_out[k], "sample_volume_lod_batch"),
-                (sampler.sample_volume_lod(volume, uvw[k], lod[k]), "sample_volume_lod"),
+                (sampler.sample(volume, uvw[k], Lod::At(lod[k])), "sample_volume_lod"),
                 (reference::sample_volume_lod(&sampler, volume, uvw[k], lod[k]), "reference"),
             ] {
                 assert!((f64::from(got[0]) - want).abs() <= 1e-5, "{name}: {} vs model {want}: {}", got[0], what(k));
@@ -1348,7 +1346,7 @@ fn volume_case<L: Layout>(volume: &Volume<'_, R32F, L>, size: [u32; 3], combo: u
         if continuous {
             for (got, name) in [
                 (grad_out[k], "sample_volume_grad_batch"),
-                (sampler.sample_volume_grad(volume, uvw[k], ddx[k], ddy[k]), "sample_volume_grad"),
+                (sampler.sample(volume, uvw[k], Lod::Grad(ddx[k], ddy[k])), "sample_volume_grad"),
             ] {
                 assert!((f64::from(got[0]) - want).abs() <= 5e-4, "{name}: {} vs model {want}: {}", got[0], what(k));
             }
@@ -1416,7 +1414,7 @@ fn anisotropic_cube_footprints_across_edges_match_the_model() {
     for s in [Sampler::anisotropic(16.0), Sampler::anisotropic(4.0).with_lod_bias(0.5)] {
         let oracle = Oracle::new(&cube.face(0, CubeFace::PositiveX).unwrap(), &s);
         let mut out = vec![[0.0; 4]; n];
-        s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+        s.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
         for k in 0..n {
             total += 1;
             let Some(want) = model.sample_anisotropic(&oracle, &s, dirs[k], ddx[k], ddy[k]) else {
@@ -1444,7 +1442,7 @@ fn grad_entry_points(
 ) -> [([f32; 4], &'static str); 3] {
     [
         (batch, "batch"),
-        (s.sample_cube_grad(cube, d, ddx, ddy), "single"),
+        (s.sample(cube, d, Lod::Grad(ddx, ddy)), "single"),
         (reference::sample_cube_grad(s, cube, d, ddx, ddy), "reference"),
     ]
 }
@@ -1486,7 +1484,7 @@ fn ewa_cube_footprints_across_edges_match_the_model() {
     ] {
         let oracle = Oracle::new(&cube.face(0, CubeFace::PositiveX).unwrap(), &s);
         let mut out = vec![[0.0; 4]; n];
-        s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut out).unwrap();
+        s.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut out).unwrap();
         for k in 0..n {
             total += 1;
             let Some((low, high)) = model.sample_ewa(&oracle, dirs[k], ddx[k], ddy[k]) else {
@@ -1598,8 +1596,8 @@ fn cube_arrays_and_owned_cubes<L: Layout>() {
             let d = random_direction(&mut rng);
             let lod = rng.unit() * 3.0;
             assert_eq!(
-                Sampler::TRILINEAR.sample_cube_lod(&got, d, lod),
-                Sampler::TRILINEAR.sample_cube_lod(&single, d, lod),
+                Sampler::TRILINEAR.sample(&got, d, Lod::At(lod)),
+                Sampler::TRILINEAR.sample(&single, d, Lod::At(lod)),
                 "cube_at({l}) at {d:?}"
             );
         }
@@ -1688,7 +1686,7 @@ fn random_cube_matches<L: Layout>(
     let dirs: Vec<[f32; 3]> = queries.iter().map(|q| q.0).collect();
     let lods: Vec<f32> = queries.iter().map(|q| q.1).collect();
     let mut batch = vec![[0.0; 4]; queries.len()];
-    s.sample_cube_lod_batch(&cube, &dirs, &lods, &mut batch).unwrap();
+    s.sample_batch(&cube, &dirs, Lods::PerSample(&lods), &mut batch).unwrap();
     for (k, &(d, lod, _, _)) in queries.iter().enumerate() {
         // lambda = lod + bias (one f32 addition), clamped to [0, inf).
         let lambda = f64::from(lod + bias).max(0.0);
@@ -1715,7 +1713,7 @@ fn random_cube_matches<L: Layout>(
         let want = model.on_face(&s, face, f64::from(fs), f64::from(ft), lambda);
         for (got, name) in [
             (batch[k], "sample_cube_lod_batch"),
-            (s.sample_cube_lod(&cube, d, lod), "sample_cube_lod"),
+            (s.sample(&cube, d, Lod::At(lod)), "sample_cube_lod"),
             (reference::sample_cube_lod(&s, &cube, d, lod), "reference"),
         ] {
             proptest::prop_assert!(
@@ -1735,12 +1733,12 @@ fn random_cube_matches<L: Layout>(
     }
     let t = Sampler::TRILINEAR;
     let (ddx, ddy): (Vec<_>, Vec<_>) = queries.iter().map(|q| (q.2, q.3)).unzip();
-    s.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut batch).unwrap();
-    t.sample_cube_grad_batch(&cube, &dirs, &ddx, &ddy, &mut batch).unwrap();
+    s.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut batch).unwrap();
+    t.sample_batch(&cube, &dirs, Lods::Grad(&ddx, &ddy), &mut batch).unwrap();
     for (k, &(d, _, dx, dy)) in queries.iter().enumerate() {
         let want = model.sample_grad(&t, d, dx, dy);
         for (got, name) in
-            [(batch[k], "sample_cube_grad_batch"), (t.sample_cube_grad(&cube, d, dx, dy), "sample_cube_grad")]
+            [(batch[k], "sample_cube_grad_batch"), (t.sample(&cube, d, Lod::Grad(dx, dy)), "sample_cube_grad")]
         {
             proptest::prop_assert!(
                 (f64::from(got[0]) - want).abs() <= 5e-4,
@@ -1810,19 +1808,19 @@ fn cube_samples_inside_a_face_are_the_faces_2d_samples() {
             let texture = cube.face(0, coords.face).unwrap();
             let lod = rng.unit() * 2.0;
             let bits = |p: [f32; 4]| p.map(f32::to_bits);
-            let want = bits(s.sample_lod(&texture, coords.s, coords.t, lod));
-            assert_eq!(bits(s.sample_cube_lod(&cube, d, lod)), want, "sample_cube_lod {d:?} {s:?}");
+            let want = bits(s.sample(&texture, [coords.s, coords.t], Lod::At(lod)));
+            assert_eq!(bits(s.sample(&cube, d, Lod::At(lod))), want, "sample_cube_lod {d:?} {s:?}");
             let mut out = [[0.0f32; 4]; 20];
-            s.sample_cube_lod_batch(&cube, &[d; 20], &[lod; 20], &mut out).unwrap();
+            s.sample_batch(&cube, &[d; 20], Lods::PerSample(&[lod; 20]), &mut out).unwrap();
             assert!(out.iter().all(|&p| bits(p) == want), "sample_cube_lod_batch {d:?} {s:?}");
             // Derivatives of up to a texel at level 0 along random directions,
             // so that anisotropic footprints stay well inside.
             let small = |rng: &mut SplitMix| [0, 1, 2].map(|_| (rng.unit() - 0.5) * 2.0 / size as f32);
             let (ddx, ddy) = (small(&mut rng), small(&mut rng));
             let (face_ddx, face_ddy) = (cube_derivative(d, &coords, ddx), cube_derivative(d, &coords, ddy));
-            let want = bits(s.sample_grad(&texture, coords.s, coords.t, face_ddx, face_ddy));
-            assert_eq!(bits(s.sample_cube_grad(&cube, d, ddx, ddy)), want, "sample_cube_grad {d:?} {s:?}");
-            s.sample_cube_grad_batch(&cube, &[d; 20], &[ddx; 20], &[ddy; 20], &mut out).unwrap();
+            let want = bits(s.sample(&texture, [coords.s, coords.t], Lod::Grad(face_ddx, face_ddy)));
+            assert_eq!(bits(s.sample(&cube, d, Lod::Grad(ddx, ddy))), want, "sample_cube_grad {d:?} {s:?}");
+            s.sample_batch(&cube, &[d; 20], Lods::Grad(&[ddx; 20], &[ddy; 20]), &mut out).unwrap();
             assert!(out.iter().all(|&p| bits(p) == want), "sample_cube_grad_batch {d:?} {s:?}");
             compared += 1;
         }

@@ -72,7 +72,11 @@ fn seed_bilinear_example_with_corrected_weights() {
     };
     let mut owned = Owned::<R32F>::from_fn::<Linear>(4, 4, |x, y| R32F(value(x, y)));
     let texture = owned.build::<Linear>(BuildOptions::default());
-    let got = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge).sample_texel(&texture, 2.65, 2.23)[0];
+    let got = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge).sample(
+        &texture,
+        texture.to_uv([2.65, 2.23]),
+        Lod::Base,
+    )[0];
     let expected = 0.35 * 0.77 * 1.0 + 0.65 * 0.77 * 10.0 + 0.35 * 0.23 * 100.0 + 0.65 * 0.23 * 1000.0;
     assert!((got - expected).abs() < 1e-3, "got {got}, expected {expected}");
     // The textbook's (uncorrected) assignment would give this instead:
@@ -108,13 +112,13 @@ fn wrap_modes_at_both_edges_of_a_4x4() {
         let check = |got: f32, want: f32, what: &str| {
             assert!((got - (want + 10.0)).abs() < 1e-5, "{mode:?} {what}: got {got}, want {}", want + 10.0)
         };
-        check(bilinear.sample(&texture, 0.0, v)[0], at0, "bilinear u=0");
-        check(bilinear.sample(&texture, 1.0, v)[0], at1, "bilinear u=1");
-        check(nearest.sample(&texture, -0.3, v)[0], below, "nearest u=-0.3");
-        check(nearest.sample(&texture, 1.3, v)[0], above, "nearest u=1.3");
+        check(bilinear.sample(&texture, [0.0, v], Lod::Base)[0], at0, "bilinear u=0");
+        check(bilinear.sample(&texture, [1.0, v], Lod::Base)[0], at1, "bilinear u=1");
+        check(nearest.sample(&texture, [-0.3, v], Lod::Base)[0], below, "nearest u=-0.3");
+        check(nearest.sample(&texture, [1.3, v], Lod::Base)[0], above, "nearest u=1.3");
         // The v axis behaves the same: column i = 1, rows -1/0 and 3/4.
         let vertical = Sampler::BILINEAR.with_wrap(Wrap::ClampToEdge, mode).with_border([border; 4]);
-        let at_top = vertical.sample(&texture, 0.375, 0.0)[0];
+        let at_top = vertical.sample(&texture, [0.375, 0.0], Lod::Base)[0];
         let want_top = match mode {
             Wrap::Repeat => (31.0 + 1.0) / 2.0,
             Wrap::ClampToBorder => (border + 1.0) / 2.0,
@@ -229,8 +233,9 @@ fn anisotropic_tap_count_and_positions() {
     let s = Sampler::anisotropic(16.0).with_wrap(Wrap::ClampToEdge, Wrap::ClampToEdge);
     let ddx = [8.0 / 64.0, 0.0];
     let ddy = [0.0, 2.0 / 64.0];
-    let got = s.sample_grad(&texture, 0.5, 0.5, ddx, ddy)[0];
-    let taps: f32 = (0..4).map(|k| s.sample_lod(&texture, 0.5 + lod::tap_fraction(k, 4) * ddx[0], 0.5, 1.0)[0]).sum();
+    let got = s.sample(&texture, [0.5, 0.5], Lod::Grad(ddx, ddy))[0];
+    let taps: f32 =
+        (0..4).map(|k| s.sample(&texture, [0.5 + lod::tap_fraction(k, 4) * ddx[0], 0.5], Lod::At(1.0))[0]).sum();
     assert!((got - taps / 4.0).abs() < 1e-5, "{got} vs {}", taps / 4.0);
 }
 

@@ -29,9 +29,9 @@ pub fn every_entry_point_matches_reference<T: Texel, L: Layout>(
     let n = queries.len();
     let Batch { uv, lod: lods, ddx, ddy, .. } = Batch::of(queries);
     let (mut plain, mut by_lod, mut by_grad) = (vec![[0.0; 4]; n], vec![[0.0; 4]; n], vec![[0.0; 4]; n]);
-    s.sample_batch(t, &uv, &mut plain).unwrap();
-    s.sample_lod_batch(t, &uv, &lods, &mut by_lod).unwrap();
-    s.sample_grad_batch(t, &uv, &ddx, &ddy, &mut by_grad).unwrap();
+    s.sample_batch(t, &uv, Lods::Base, &mut plain).unwrap();
+    s.sample_batch(t, &uv, Lods::PerSample(&lods), &mut by_lod).unwrap();
+    s.sample_batch(t, &uv, Lods::Grad(&ddx, &ddy), &mut by_grad).unwrap();
     let mut results = Vec::new();
     let mut keep = |value: [f32; 4]| {
         results.push(value);
@@ -39,10 +39,10 @@ pub fn every_entry_point_matches_reference<T: Texel, L: Layout>(
     };
     for (k, q) in queries.iter().enumerate() {
         let spec = reference::sample(&s, t, q.u, q.v);
-        close(keep(s.sample(t, q.u, q.v)), spec, "sample")?;
+        close(keep(s.sample(t, [q.u, q.v], Lod::Base)), spec, "sample")?;
         close(keep(plain[k]), spec, "sample_batch")?;
         let spec = reference::sample_lod(&s, t, q.u, q.v, q.lod);
-        close(keep(s.sample_lod(t, q.u, q.v, q.lod)), spec, "sample_lod")?;
+        close(keep(s.sample(t, [q.u, q.v], Lod::At(q.lod))), spec, "sample_lod")?;
         close(keep(by_lod[k]), spec, "sample_lod_batch")?;
         let want = oracle.sample_lod(q.u, q.v, q.lod);
         if !want.sensitive && q.u.abs() < 10.0 && q.v.abs() < 10.0 {
@@ -51,16 +51,16 @@ pub fn every_entry_point_matches_reference<T: Texel, L: Layout>(
             }
         }
         let spec = reference::sample_grad(&s, t, q.u, q.v, q.ddx, q.ddy);
-        close(keep(s.sample_grad(t, q.u, q.v, q.ddx, q.ddy)), spec, "sample_grad")?;
+        close(keep(s.sample(t, [q.u, q.v], Lod::Grad(q.ddx, q.ddy))), spec, "sample_grad")?;
         close(keep(by_grad[k]), spec, "sample_grad_batch")?;
         let (x, y) = (q.u * w as f32 - 0.5, q.v * h as f32 - 0.5);
         let (un, vn) = ((x + 0.5) / w as f32, (y + 0.5) / h as f32);
         let spec = reference::sample_lod(&s, t, un, vn, q.lod);
-        close(keep(s.sample_texel_lod(t, x, y, q.lod)), spec, "sample_texel_lod")?;
-        close(keep(s.sample_texel(t, x, y)), reference::sample(&s, t, un, vn), "sample_texel")?;
+        close(keep(s.sample(t, (t).to_uv([x, y]), Lod::At(q.lod))), spec, "sample_texel_lod")?;
+        close(keep(s.sample(t, (t).to_uv([x, y]), Lod::Base)), reference::sample(&s, t, un, vn), "sample_texel")?;
         let uv = q.quad();
         let (qx, qy) = coarse_derivatives(&uv);
-        let quad = s.sample_quad(t, uv);
+        let quad = s.quad(t, uv);
         for p in 0..4 {
             close(keep(quad[p]), reference::sample_grad(&s, t, uv[p][0], uv[p][1], qx, qy), "sample_quad")?;
         }

@@ -11,6 +11,12 @@ pub mod strategies;
 #[allow(unused_imports)]
 pub use entry_points::every_entry_point_matches_reference;
 
+/// An array batch's coordinates `[u, v, layer]` from `uv` and `layers`
+/// (as long as the shorter).
+pub fn layered(uv: &[[f32; 2]], layers: &[f32]) -> Vec<[f32; 3]> {
+    uv.iter().zip(layers).map(|(&[u, v], &layer)| [u, v, layer]).collect()
+}
+
 /// A format the tests can fill from unit-range values.
 pub trait TestTexel: Texel + Default {
     const NAME: &'static str;
