@@ -12,7 +12,7 @@ use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
 /// Vulkan's table, written out: does `reference OP depth` hold?
-fn holds(op: CompareOp, reference: f32, depth: f32) -> bool {
+pub(crate) fn holds(op: CompareOp, reference: f32, depth: f32) -> bool {
     let (r, d) = (f64::from(reference), f64::from(depth));
     match op {
         CompareOp::Never => false,

@@ -12,6 +12,7 @@
 #![allow(clippy::needless_range_loop)] // the tests index several slices by one sample number
 
 use crate::common::SplitMix;
+use crate::depth_compare::holds;
 use mipfilter::*;
 
 const TOLERANCE: f32 = 1e-5;
@@ -33,26 +34,11 @@ fn depths(len: usize, seed: u64) -> Vec<D32F> {
 }
 
 /// Every stored texel (all levels) of a depth buffer as its comparison with
-/// `reference` by `op`: 1 or 0 (Vulkan's rule, by hand), in an `R32F`
+/// `reference` by `op`: 1 or 0 (Vulkan's table, written out in
+/// `depth_compare.rs`), in an `R32F`
 /// buffer of the same shape.
 fn compared(storage: &[D32F], op: CompareOp, reference: f32) -> Vec<R32F> {
-    storage
-        .iter()
-        .map(|d| {
-            let (r, d) = (reference, d.0);
-            let passes = match op {
-                CompareOp::Never => false,
-                CompareOp::Less => r < d,
-                CompareOp::Equal => r == d,
-                CompareOp::LessOrEqual => r <= d,
-                CompareOp::Greater => r > d,
-                CompareOp::NotEqual => r != d,
-                CompareOp::GreaterOrEqual => r >= d,
-                CompareOp::Always => true,
-            };
-            R32F(if passes { 1.0 } else { 0.0 })
-        })
-        .collect()
+    storage.iter().map(|d| R32F(if holds(op, reference, d.0) { 1.0 } else { 0.0 })).collect()
 }
 
 /// The samplers the comparisons are checked under.
