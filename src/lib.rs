@@ -118,6 +118,7 @@ extern crate std;
 
 // The stages, top to bottom: each module reads only the stages below it
 // (README, "How the code is laid out").
+mod arrays; // small fixed arrays mapped and built element by element
 mod error;
 mod format; // texel formats: decode, encode, how each averages
 mod kernel; // the fast paths

@@ -3,6 +3,7 @@
 //! and the level average round once, to nearest with ties to even, through
 //! one rounding function on an exact ratio of integers.
 
+use crate::arrays::Each;
 use crate::format::texel::Texel;
 use crate::mipgen::area::{AreaTaps, AxisWeights};
 use crate::mipgen::average::AlphaMode;
@@ -183,7 +184,7 @@ impl Texel for Rgba16F {
     const CHANNELS: usize = 4;
     #[inline]
     fn to_linear(self) -> [f32; 4] {
-        decode4(i32x4::from(self.0.map(i32::from))).to_array()
+        decode4(i32x4::from(self.0.each(i32::from))).to_array()
     }
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
@@ -195,10 +196,10 @@ impl Texel for Rgba16F {
             bytemuck::cast(i32x8::from_u16x8(halves))
         };
         let ([ra, rb], [rc, rd]) = (widen(a, b), widen(c, d));
-        f32x4::transpose([decode4(ra), decode4(rb), decode4(rc), decode4(rd)]).map(|channel| channel.to_array())
+        f32x4::transpose([decode4(ra), decode4(rb), decode4(rc), decode4(rd)]).each(|channel| channel.to_array())
     }
     fn from_linear(linear: [f32; 4]) -> Self {
-        Rgba16F(linear.map(from_f32))
+        Rgba16F(linear.each(from_f32))
     }
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
         let area = |j: usize, i: usize| i128::from(wx.weights[i % 3]) * i128::from(wy.weights[j % 3]);

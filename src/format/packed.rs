@@ -8,6 +8,7 @@
 //! Missing channels read as Vulkan substitutes them: green and blue 0,
 //! alpha 1.
 
+use crate::arrays::{Each, build4};
 use crate::format::texel::{Texel, unorm_from_f32, unorm_to_f32};
 use crate::mipgen::area::{AreaTaps, AxisWeights};
 use crate::mipgen::average::{AlphaMode, area_average_codes};
@@ -72,7 +73,7 @@ macro_rules! packed_unorm {
             #[inline(always)]
             fn codes(self) -> [u32; 4] {
                 let word = self.word();
-                [0, 1, 2, 3].map(|c| match Self::FIELDS[c] {
+                build4(|c| match Self::FIELDS[c] {
                     Some(field) => field.code(word),
                     None => u32::from(c == 3),
                 })
@@ -110,7 +111,7 @@ macro_rules! packed_unorm {
             #[inline]
             fn to_linear(self) -> [f32; 4] {
                 let word = self.word();
-                [0, 1, 2, 3].map(|c| match Self::FIELDS[c] {
+                build4(|c| match Self::FIELDS[c] {
                     Some(field) => unorm_to_f32(field.code(word), field.max()),
                     None => substitute(c),
                 })
@@ -129,7 +130,7 @@ macro_rules! packed_unorm {
             fn to_raw(self) -> [f32; 4] {
                 let word = self.word();
                 // Codes are below 2^16: exact in f32.
-                [0, 1, 2, 3].map(|c| match Self::FIELDS[c] {
+                build4(|c| match Self::FIELDS[c] {
                     Some(field) => field.code(word) as f32,
                     None => substitute(c),
                 })
@@ -154,7 +155,7 @@ macro_rules! packed_unorm {
                 raw
             }
             fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
-                Self::from_codes(area_average_codes(&taps.map(|row| row.map(Self::codes)), wx, wy, alpha))
+                Self::from_codes(area_average_codes(&taps.each(|row| row.each(Self::codes)), wx, wy, alpha))
             }
         }
     };

@@ -4,6 +4,7 @@
 //! Missing channels decode as Vulkan substitutes them: `R8` and `R32F` read as
 //! `[r, 0, 0, 1]`.
 
+use crate::arrays::{Each, build4};
 use crate::format::srgb;
 use crate::mipgen::area::{AreaTaps, AxisWeights, div_round_ties_even};
 use crate::mipgen::average::{
@@ -84,7 +85,7 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     #[doc(hidden)]
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        f32x4::transpose(texels.map(|t| f32x4::from(t.to_raw()))).map(|channel| channel.to_array())
+        f32x4::transpose(texels.each(|t| f32x4::from(t.to_raw()))).each(|channel| channel.to_array())
     }
 
     /// From [`Texel::to_raw`] units to linear light: [`Texel::to_linear`]
@@ -144,11 +145,11 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     ) -> Self {
         if Self::RAW_IS_CODES {
             // Codes are below 2^24: exact in f32 and back.
-            let codes = planes.map(|plane| plane.map(|row| row.map(|t| t.to_raw().map(|c| c as u32))));
+            let codes = planes.each(|plane| plane.each(|row| row.each(|t| t.to_raw().each(|c| c as u32))));
             let mean = volume_average_codes(&codes, wx, wy, wz, alpha);
-            Self::from_linear(core::array::from_fn(|c| unorm_to_f32(mean[c], Self::RAW_DIVISOR[c] as u32)))
+            Self::from_linear(build4(|c| unorm_to_f32(mean[c], Self::RAW_DIVISOR[c] as u32)))
         } else {
-            let linear = planes.map(|plane| plane.map(|row| row.map(Texel::to_linear)));
+            let linear = planes.each(|plane| plane.each(|row| row.each(Texel::to_linear)));
             Self::from_linear(volume_average_linear(&linear, wx, wy, wz, alpha))
         }
     }
@@ -162,7 +163,7 @@ pub trait Texel: Pod + PartialEq + Debug + Send + Sync + 'static {
     #[doc(hidden)]
     #[must_use]
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
-        let linear = taps.map(|row| row.map(Texel::to_linear));
+        let linear = taps.each(|row| row.each(Texel::to_linear));
         Self::from_linear(average_linear(&linear, wx, wy, alpha))
     }
 }
@@ -272,7 +273,7 @@ impl Texel for Rgba8 {
     const GPU8_MAX: Option<[u32; 4]> = Some([255; 4]);
     #[inline]
     fn gpu8_codes(self) -> [u32; 4] {
-        self.0.map(u32::from)
+        self.0.each(u32::from)
     }
     #[inline]
     fn to_raw(self) -> [f32; 4] {
@@ -281,7 +282,7 @@ impl Texel for Rgba8 {
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
         // One 32-bit word per texel, channels separated with shifts and masks.
-        let words = i32x4::from(texels.map(|t| i32::from_le_bytes(t.0)));
+        let words = i32x4::from(texels.each(|t| i32::from_le_bytes(t.0)));
         let byte = i32x4::splat(0xff);
         [
             (words & byte).round_float().to_array(),
@@ -292,15 +293,15 @@ impl Texel for Rgba8 {
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
-        self.0.map(|c| unorm_to_f32(u32::from(c), 255))
+        self.0.each(|c| unorm_to_f32(u32::from(c), 255))
     }
     #[inline]
     fn from_linear(linear: [f32; 4]) -> Self {
-        Rgba8(linear.map(unorm8_from_f32))
+        Rgba8(linear.each(unorm8_from_f32))
     }
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
         // Bytes are at most 255: the casts back are exact.
-        Rgba8(area_average_codes(&taps.map(|row| row.map(|t| t.0.map(u32::from))), wx, wy, alpha).map(|c| c as u8))
+        Rgba8(area_average_codes(&taps.each(|row| row.each(|t| t.0.each(u32::from))), wx, wy, alpha).each(|c| c as u8))
     }
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         match alpha {
@@ -328,8 +329,8 @@ impl Texel for Rgba8Srgb {
     }
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        let channel = |c: usize| texels.map(|t| srgb::decode(t.0[c]));
-        let alpha = i32x4::from(texels.map(|t| i32::from(t.0[3]))).round_float().to_array();
+        let channel = |c: usize| texels.each(|t| srgb::decode(t.0[c]));
+        let alpha = i32x4::from(texels.each(|t| i32::from(t.0[3]))).round_float().to_array();
         [channel(0), channel(1), channel(2), alpha]
     }
     #[inline]
@@ -345,8 +346,8 @@ impl Texel for Rgba8Srgb {
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
         // Colour in linear light (f32), weighted by the alpha byte when straight;
         // alpha is linear already, so it is averaged exactly in integers.
-        let bytes = taps.map(|row| row.map(|t| t.0));
-        let codes = bytes.map(|row| row.map(|t| t.map(u32::from)));
+        let bytes = taps.each(|row| row.each(|t| t.0));
+        let codes = bytes.each(|row| row.each(|t| t.each(u32::from)));
         // At most 255: the cast is exact.
         let alpha_byte = area_average_codes(&codes, wx, wy, AlphaMode::Premultiplied)[3] as u8;
         let alpha_weight = weighted_mean_f32(|j, i| f32::from(bytes[j][i][3]), wx, wy);
@@ -387,7 +388,7 @@ impl Texel for R8 {
     }
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        let red = i32x4::from(texels.map(|t| i32::from(t.0))).round_float().to_array();
+        let red = i32x4::from(texels.each(|t| i32::from(t.0))).round_float().to_array();
         [red, [0.0; 4], [0.0; 4], [1.0; 4]]
     }
     #[inline]
@@ -430,7 +431,7 @@ impl Texel for R32F {
     const CHANNELS: usize = 1;
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        [texels.map(|t| t.0), [0.0; 4], [0.0; 4], [1.0; 4]]
+        [texels.each(|t| t.0), [0.0; 4], [0.0; 4], [1.0; 4]]
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
@@ -499,7 +500,7 @@ macro_rules! bgra_as_rgba {
             }
             #[inline]
             fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-                let [b, g, r, a] = $rgba::to_raw_lanes(texels.map(|t| $rgba(t.0)));
+                let [b, g, r, a] = $rgba::to_raw_lanes(texels.each(|t| $rgba(t.0)));
                 [r, g, b, a]
             }
             #[inline]
@@ -511,7 +512,7 @@ macro_rules! bgra_as_rgba {
                 $bgra(swap_red_blue($rgba::from_linear(linear).0))
             }
             fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
-                $bgra($rgba::area_average(&taps.map(|row| row.map(|t| $rgba(t.0))), wx, wy, alpha).0)
+                $bgra($rgba::area_average(&taps.each(|row| row.each(|t| $rgba(t.0))), wx, wy, alpha).0)
             }
             fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
                 $rgba::box_2x2(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst), alpha);
@@ -538,7 +539,7 @@ impl Texel for D32F {
     const CHANNELS: usize = 1;
     #[inline]
     fn to_raw_lanes(texels: [Self; 4]) -> [[f32; 4]; 4] {
-        R32F::to_raw_lanes(texels.map(|t| R32F(t.0)))
+        R32F::to_raw_lanes(texels.each(|t| R32F(t.0)))
     }
     #[inline]
     fn to_linear(self) -> [f32; 4] {
@@ -549,7 +550,7 @@ impl Texel for D32F {
         D32F(R32F::from_linear(linear).0)
     }
     fn area_average(taps: &AreaTaps<Self>, wx: &AxisWeights, wy: &AxisWeights, alpha: AlphaMode) -> Self {
-        D32F(R32F::area_average(&taps.map(|row| row.map(|t| R32F(t.0))), wx, wy, alpha).0)
+        D32F(R32F::area_average(&taps.each(|row| row.each(|t| R32F(t.0))), wx, wy, alpha).0)
     }
     fn box_2x2(src: &[Self], dst: &mut [Self], alpha: AlphaMode) {
         R32F::box_2x2(bytemuck::cast_slice(src), bytemuck::cast_slice_mut(dst), alpha);

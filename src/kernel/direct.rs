@@ -8,6 +8,7 @@ use super::LanePlan;
 use super::lanes::{LevelLanes, deinterleave};
 use super::taps::{OneLevel, Source, border_of, footprint4, nearest_tap4, texel_offsets4};
 use super::{lanes_of, pairs4, store4};
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::reference::compare_reference;
 use crate::sampler::lod::LevelChoice;
@@ -122,7 +123,7 @@ fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
         let (u, v) = pairs4(uv, chunk * 4);
         let footprint = footprint4::<L>(s, &levels, u, v, f32x4::ZERO);
         let reference = if COMPARED {
-            f32x4::from(lanes_of(references, chunk * 4, 0.0).map(compare_reference::<T>))
+            f32x4::from(lanes_of(references, chunk * 4, 0.0).each(compare_reference::<T>))
         } else {
             f32x4::ZERO
         };
@@ -132,7 +133,7 @@ fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
         // Loops, not `array::map` of closures: those are not always inlined.
         let mut components = [f32x4::ZERO; 4];
         for (lanes, (local, outside)) in components.iter_mut().zip(taps) {
-            let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
+            let [t0, t1, t2, t3] = build4(|k| source.texel(k, local[k & 3]));
             let value = decoded_channel::<T>([t0, t1, t2, t3], c);
             let value = match border {
                 Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
@@ -167,7 +168,7 @@ pub(crate) fn compare_batch<T: Texel, L: Layout>(
     for (chunk, results) in out.chunks_mut(4).enumerate() {
         let start = chunk * 4;
         let (u, v) = pairs4(uv, start);
-        let reference = f32x4::from(lanes_of(references, start, 0.0).map(compare_reference::<T>));
+        let reference = f32x4::from(lanes_of(references, start, 0.0).each(compare_reference::<T>));
         let level = |levels: &LevelLanes, source: &OneLevel<'_, T>| {
             compared_level4::<T, L>(s, source, levels, plan.all_nearest, u, v, reference, &compare)
         };
@@ -204,7 +205,7 @@ fn compared_level4<T: Texel, L: Layout>(
     compare: &Comparison,
 ) -> f32x4 {
     let passes = |(local, outside): ([u32; 4], [i32; 4])| {
-        let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
+        let [t0, t1, t2, t3] = build4(|k| source.texel(k, local[k & 3]));
         let depth = decoded_channel::<T>([t0, t1, t2, t3], 0);
         let depth = match compare.border {
             Some(border) => cast::<[i32; 4], f32x4>(outside).select(border, depth),

@@ -34,6 +34,7 @@
 //! bits: codes are at most 4095, a level's value at most `4095 * 2^16`, and
 //! 16 of them less than 2^32. EWA stays `f32`.
 
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::sampler::lod::{LevelChoice, anisotropic_plan, tap_fraction};
 use crate::sampler::wrap::texel_space;
@@ -156,7 +157,7 @@ pub(crate) fn border_codes<T: Texel>(s: &Sampler) -> u32x4 {
     let max = T::GPU8_MAX.unwrap_or([255; 4]);
     let border = s.border();
     // In [0, max + 0.5): the cast truncates, so + 0.5 rounds to nearest.
-    u32x4::from([0, 1, 2, 3].map(|c| (border[c].clamp(0.0, 1.0) * max[c] as f32 + 0.5) as u32))
+    u32x4::from(build4(|c| (border[c].clamp(0.0, 1.0) * max[c] as f32 + 0.5) as u32))
 }
 
 /// One level of one sample, as codes times 2^16.
@@ -224,7 +225,7 @@ pub(crate) fn finish<T: Texel>(value: u32x4, taps: u32) -> [f32; 4] {
     let float = half(value >> 16) * f32x4::splat(65_536.0) + half(value & u32x4::splat(0xffff));
     // Every denominator is exact in f32 (a code of at most 12 bits times a
     // power of two times at most 16), so a constant channel is exactly 1.
-    let scale = f32x4::from(max.map(|m| m as f32 * 65_536.0 * taps as f32));
+    let scale = f32x4::from(max.each(|m| m as f32 * 65_536.0 * taps as f32));
     (float / scale).to_array()
 }
 

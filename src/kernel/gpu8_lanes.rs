@@ -10,6 +10,7 @@ use super::lanes::LevelLanes;
 use super::plan::anisotropic_plans;
 use super::taps::{Source, footprint4, nearest_tap4, with_source};
 use super::{Blend, Lambdas, LanePlan, Lods, RunFilter, hardware_prefix, lanes_of, lod_runs, pairs4, store4};
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::sampler::Sampler;
 use crate::sampler::lod::{AnisotropicPlan, LevelChoice, tap_fraction};
@@ -110,8 +111,8 @@ fn anisotropic_sum<T: Texel, L: Layout>(
             let f = tap_fraction((first_tap + lane).min(taps - 1), taps);
             start + f * axis
         };
-        let us = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, u, plan.major[0])));
-        let vs = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, v, plan.major[1])));
+        let us = f32x4::from(build4(|lane| position(lane as u32, u, plan.major[0])));
+        let vs = f32x4::from(build4(|lane| position(lane as u32, v, plan.major[1])));
         let values = filter4(s, t, lanes, us, vs, border);
         for value in values.iter().take((taps - first_tap) as usize) {
             sum += *value;
@@ -134,13 +135,13 @@ fn grad4<T: Texel, L: Layout>(
 ) -> [[f32; 4]; 4] {
     let count = t.level_count();
     let plans = anisotropic_plans(s, ddx, ddy, t.width(), t.height(), count);
-    let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
+    let choices = plans.each(|p| LevelChoice::new(s, p.lambda, count));
     if plans.iter().all(|p| p.taps <= 1) {
         let values = filter4(s, t, &LanePlan::new(s, t, &choices), u, v, border);
         return finish::<T>(values);
     }
     let (us, vs) = (u.to_array(), v.to_array());
-    [0, 1, 2, 3].map(|k| {
+    build4(|k| {
         let k = k & 3;
         let lanes = LanePlan::uniform(s, t, &choices[k]);
         let taps = plans[k].taps.max(1);

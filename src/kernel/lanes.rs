@@ -4,6 +4,7 @@
 //! IEEE operations in the same order), so coordinates and tap indices are
 //! bit-identical to the reference; only blending may round differently.
 
+use crate::arrays::Each;
 use crate::sampler::wrap::{COORD_LIMIT, Wrap};
 use crate::storage::layout::{Geometry, Level};
 use bytemuck::cast;
@@ -103,9 +104,9 @@ impl Axis4 {
     #[inline(always)]
     pub(crate) fn new(sizes: [u32; 4]) -> Self {
         // Level sizes are at most 2^16: exact as i32 and f32.
-        let size_f = f32x4::from(sizes.map(|n| n as f32));
+        let size_f = f32x4::from(sizes.each(|n| n as f32));
         Axis4 {
-            size: i32x4::from(sizes.map(|n| n as i32)),
+            size: i32x4::from(sizes.each(|n| n as i32)),
             size_f,
             last_f: size_f - f32x4::ONE,
             inv_size: f32x4::ONE / size_f,
@@ -216,12 +217,12 @@ impl LevelLanes {
     #[inline(always)]
     pub(crate) fn new(levels: [&Level; 4], shared: bool) -> Self {
         LevelLanes {
-            columns: Axis4::new(levels.map(|l| l.width)),
-            rows: Axis4::new(levels.map(|l| l.height)),
+            columns: Axis4::new(levels.each(|l| l.width)),
+            rows: Axis4::new(levels.each(|l| l.height)),
             // Pitches are at most 2^16: exact as i32.
-            pitch: i32x4::from(levels.map(|l| l.pitch as i32)),
-            offset: levels.map(|l| l.offset),
-            row_major: i32x4::from(levels.map(|l| -i32::from(l.row_major))),
+            pitch: i32x4::from(levels.each(|l| l.pitch as i32)),
+            offset: levels.each(|l| l.offset),
+            row_major: i32x4::from(levels.each(|l| -i32::from(l.row_major))),
             any_row_major: levels.iter().any(|l| l.row_major),
             shared,
         }
@@ -248,7 +249,7 @@ impl LevelLanes {
         if indices[1..].iter().all(|&i| i == indices[0]) {
             return Self::splat(geometry, indices[0]);
         }
-        Self::new(indices.map(|i| geometry.level_clamped(i)), false)
+        Self::new(indices.each(|i| geometry.level_clamped(i)), false)
     }
 }
 

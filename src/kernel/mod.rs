@@ -59,6 +59,7 @@ mod volume;
 pub use direct::Gathered;
 pub(crate) use direct::{compare_batch, fetch_batch, gather_batch};
 
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::reference;
 use crate::sampler::lod::{AnisotropicPlan, Footprint, LevelChoice, anisotropic_plan, isotropic_lambda, tap_fraction};
@@ -177,7 +178,7 @@ impl LanePlan {
         }
         let geometry = t.geometry();
         let [c0, c1, c2, c3] = choices;
-        let nearest = [c0, c1, c2, c3].map(|c| c.filter == Filter::Nearest);
+        let nearest = [c0, c1, c2, c3].each(|c| c.filter == Filter::Nearest);
         let mask = |n: bool| if n { f32::from_bits(!0) } else { 0.0 };
         let levels = [c0.level, c1.level, c2.level, c3.level];
         let weights = [c0.next_weight, c1.next_weight, c2.next_weight, c3.next_weight];
@@ -185,14 +186,14 @@ impl LanePlan {
             // A lane that reads one level "blends" with that level again, so
             // a level it does not read cannot reach it (a NaN there times a
             // weight of 0 would, spec section 8, item 11).
-            let next = [0, 1, 2, 3].map(|k| levels[k] + usize::from(weights[k] != 0.0));
+            let next = build4(|k| levels[k] + usize::from(weights[k] != 0.0));
             (LevelLanes::gather(geometry, next), f32x4::from(weights))
         });
         LanePlan {
             first: LevelLanes::gather(geometry, levels),
             second,
             all_nearest: nearest == [true; 4],
-            nearest_lanes: f32x4::from(nearest.map(mask)),
+            nearest_lanes: f32x4::from(nearest.each(mask)),
             border: border_of::<T>(s),
         }
     }
@@ -228,9 +229,9 @@ impl LaneKey {
     #[inline(always)]
     fn of(choices: &[LevelChoice; 4]) -> Self {
         LaneKey {
-            levels: choices.map(|c| c.level),
-            nearest: choices.map(|c| c.filter == Filter::Nearest),
-            blends: choices.map(|c| c.next_weight != 0.0),
+            levels: choices.each(|c| c.level),
+            nearest: choices.each(|c| c.filter == Filter::Nearest),
+            blends: choices.each(|c| c.next_weight != 0.0),
         }
     }
 }
@@ -256,7 +257,7 @@ impl LanePlanCache {
         let reused = self.0.is_some();
         let (_, plan) = self.0.get_or_insert_with(|| (key, LanePlan::new(s, t, choices)));
         if reused && let Some((_, weights)) = &mut plan.second {
-            *weights = f32x4::from(choices.map(|c| c.next_weight));
+            *weights = f32x4::from(choices.each(|c| c.next_weight));
         }
         plan
     }
@@ -304,9 +305,9 @@ fn anisotropic_gather<T: Texel, L: Layout>(
             let k = (first_tap + lane).min(taps - 1);
             start + tap_fraction(k, taps) * axis
         };
-        let us = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, u, plan.major[0])));
-        let vs = f32x4::from([0, 1, 2, 3].map(|lane| position(lane, v, plan.major[1])));
-        let raw = filter4(s, t, lanes, us, vs).map(|channel| channel.to_array());
+        let us = f32x4::from(build4(|lane| position(lane as u32, u, plan.major[0])));
+        let vs = f32x4::from(build4(|lane| position(lane as u32, v, plan.major[1])));
+        let raw = filter4(s, t, lanes, us, vs).each(|channel| channel.to_array());
         let live = (taps - first_tap).min(4) as usize; // lanes 0..live hold taps
         for lane in 0..live {
             for c in 0..4 {
@@ -431,7 +432,7 @@ fn gradient_blocks<T: Texel, L: Layout>(
                 one_tap(pending, at, &lambdas, out);
                 let plans = plans_of_lanes(&lanes, lanes_of(ddx, at, [0.0; 2]), lanes_of(ddy, at, [0.0; 2]));
                 let (us, vs) = pairs4(uv, at);
-                let choices = plans.map(|p| LevelChoice::new(s, p.lambda, count));
+                let choices = plans.each(|p| LevelChoice::new(s, p.lambda, count));
                 let raw = tap_stream4(s, t, us.to_array(), vs.to_array(), &plans, TapLevels::PerSample(&choices));
                 store4(&mut out[at..end], bytemuck::cast(finish4::<T>(raw, bounds)));
                 (pending, at) = (end, end);
@@ -612,7 +613,7 @@ fn lod_runs<T: Texel, L: Layout>(
         let four = lanes_of(lods, start, 0.0);
         // One LOD for the four (a quad's pixels): one choice.
         let shared = four[1..].iter().all(|l| l.to_bits() == four[0].to_bits());
-        let choices = if shared { [choice(four[0]); 4] } else { four.map(choice) };
+        let choices = if shared { [choice(four[0]); 4] } else { four.each(choice) };
         store4(&mut out[start..end], filter.chunk(cache.plan(s, t, &choices), us, vs));
         start = end;
     }
@@ -848,14 +849,14 @@ fn tap_stream4<T: Texel, L: Layout>(
     let mut lanes = [(0usize, 0.0f32, 0.0f32); 4];
     let mut filled = 0;
     let flush = |lanes: &[(usize, f32, f32); 4], filled: usize, sums: &mut [[f32; 4]; 4]| {
-        let (us, vs) = (f32x4::from(lanes.map(|l| l.1)), f32x4::from(lanes.map(|l| l.2)));
+        let (us, vs) = (f32x4::from(lanes.each(|l| l.1)), f32x4::from(lanes.each(|l| l.2)));
         let raw = match levels {
             TapLevels::PerSample(choices) => {
-                filter4(s, t, &LanePlan::new(s, t, &lanes.map(|(k, _, _)| choices[k & 3])), us, vs)
+                filter4(s, t, &LanePlan::new(s, t, &lanes.each(|(k, _, _)| choices[k & 3])), us, vs)
             }
             TapLevels::Shared(plan) => filter4(s, t, plan, us, vs),
         };
-        let raw = raw.map(|c| c.to_array());
+        let raw = raw.each(|c| c.to_array());
         for (lane, &(k, _, _)) in lanes.iter().enumerate().take(filled) {
             for c in 0..4 {
                 sums[k & 3][c] += raw[c][lane];
@@ -935,9 +936,8 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
         for (block, results) in quads.chunks(QUADS).zip(out.chunks_mut(QUADS)) {
             let mut lambdas = [0.0f32; 4 * QUADS];
             for (group, slots) in block.chunks(4).zip(lambdas.chunks_mut(16)) {
-                let derivatives =
-                    [0, 1, 2, 3].map(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
-                let (ddx, ddy) = (derivatives4(derivatives.map(|d| d.0)), derivatives4(derivatives.map(|d| d.1)));
+                let derivatives = build4(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
+                let (ddx, ddy) = (derivatives4(derivatives.each(|d| d.0)), derivatives4(derivatives.each(|d| d.1)));
                 let four = canonical_lambdas(s, isotropic_lambdas(s, ddx, ddy, w, h), last).to_array();
                 for (pixels, lambda) in slots.chunks_mut(4).zip(four) {
                     pixels.fill(lambda);
@@ -952,9 +952,8 @@ pub(crate) fn sample_quad_batch<T: Texel, L: Layout>(
     }
     let mut cache = LanePlanCache::default();
     for (group, results) in quads.chunks(4).zip(out.chunks_mut(4)) {
-        let derivatives =
-            [0, 1, 2, 3].map(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
-        let (ddx, ddy) = (derivatives.map(|d| d.0), derivatives.map(|d| d.1));
+        let derivatives = build4(|k| quad_derivatives(group.get(k).or(group.last()).unwrap_or(&[[0.0; 2]; 4])));
+        let (ddx, ddy) = (derivatives.each(|d| d.0), derivatives.each(|d| d.1));
         let plans = (!ewa).then(|| anisotropic_plans(s, ddx, ddy, w, h, count));
         for (k, (quad, result)) in group.iter().zip(results.iter_mut()).enumerate() {
             let k = k & 3;
@@ -976,7 +975,7 @@ fn quad_with_plan<T: Texel, L: Layout>(
     cache: Option<&mut LanePlanCache>,
 ) -> [[f32; 4]; 4] {
     let Some(plan) = plan else {
-        return uv.map(|p| ewa1(s, t, p[0], p[1], ddx, ddy));
+        return uv.each(|p| ewa1(s, t, p[0], p[1], ddx, ddy));
     };
     let choice = LevelChoice::new(s, plan.lambda, t.level_count());
     let fresh;
@@ -994,11 +993,11 @@ fn quad_with_plan<T: Texel, L: Layout>(
             &fresh
         }
     };
-    let (ua, va) = (uv.map(|p| p[0]), uv.map(|p| p[1]));
+    let (ua, va) = (uv.each(|p| p[0]), uv.each(|p| p[1]));
     let raw = if plan.taps <= 1 {
         filter4(s, t, lanes, f32x4::from(ua), f32x4::from(va))
     } else {
         tap_stream4(s, t, ua, va, &[*plan; 4], TapLevels::Shared(lanes))
     };
-    finish4::<T>(raw, Bounds::of::<T>(s)).map(|sample| sample.to_array())
+    finish4::<T>(raw, Bounds::of::<T>(s)).each(|sample| sample.to_array())
 }

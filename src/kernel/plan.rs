@@ -3,6 +3,7 @@
 //! the scalar instance `sampler/lod.rs` runs, so tap counts, LODs and axes are the
 //! reference's bit for bit.
 
+use crate::arrays::{Each, build4};
 use crate::sampler::Sampler;
 use crate::sampler::lod::{AnisotropicPlan, plan_of_lanes};
 use crate::sampler::lod_math::{self, Plan};
@@ -14,7 +15,7 @@ pub(crate) type Derivatives4 = (f32x4, f32x4);
 /// Four derivative vectors given as pairs, as lanes.
 #[inline(always)]
 pub(crate) fn derivatives4(d: [[f32; 2]; 4]) -> Derivatives4 {
-    (f32x4::from(d.map(|v| v[0])), f32x4::from(d.map(|v| v[1])))
+    (f32x4::from(d.each(|v| v[0])), f32x4::from(d.each(|v| v[1])))
 }
 
 /// The squared footprint lengths of four samples (`rho_x^2`, `rho_y^2`).
@@ -95,7 +96,7 @@ fn plan_lanes(s: &Sampler, rho_x2: f32x4, rho_y2: f32x4, levels: usize) -> Plan<
 pub(crate) fn plans_of_lanes(plans: &Plan<f32x4>, ddx: [[f32; 2]; 4], ddy: [[f32; 2]; 4]) -> [AnisotropicPlan; 4] {
     let (taps, lambda) = (plans.taps.to_array(), plans.lambda.to_array());
     let (x_major, finite) = (plans.x_major.to_array(), plans.finite.to_array());
-    [0, 1, 2, 3].map(|k: usize| {
+    build4(|k: usize| {
         let k = k & 3;
         let lane = Plan::<f32> {
             taps: taps[k],

@@ -7,6 +7,7 @@
 //! clamps the 8-bit formats to [0, 1], and transposes to one RGBA per sample.
 
 use super::lanes::{LevelLanes, Wrapped, floor4, texel_space4, wrap_pair4, wrap4};
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::sampler::Sampler;
 use crate::sampler::wrap::Wrap;
@@ -246,12 +247,12 @@ fn fetch4<T: Texel, const BORDER: bool>(
     // Local offsets are u32 values (a level holds at most 2^32 texels).
     let local = (x.offset + y.offset).to_array();
     let texel = |k: usize| source.texel(k, local[k] as u32);
-    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]).map(f32x4::from);
+    let raw = T::to_raw_lanes([texel(0), texel(1), texel(2), texel(3)]).each(f32x4::from);
     match border {
         Some(border) if BORDER => {
             let outside: f32x4 = cast(x.outside | y.outside);
             let colour = border.to_array();
-            [0, 1, 2, 3].map(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
+            build4(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
         }
         _ => raw,
     }
@@ -289,7 +290,7 @@ fn footprint_taps<L: Layout, const MIXED: bool>(
     x_pair: [Wrapped; 2],
     y_pair: [Wrapped; 2],
 ) -> ([AxisTaps; 2], [AxisTaps; 2]) {
-    (x_pair.map(|w| columns::<L, MIXED>(levels, w)), y_pair.map(|w| rows::<L, MIXED>(levels, w)))
+    (x_pair.each(|w| columns::<L, MIXED>(levels, w)), y_pair.each(|w| rows::<L, MIXED>(levels, w)))
 }
 
 /// The column and row offsets of texels `(x, y)` (in range) of the lanes' levels.

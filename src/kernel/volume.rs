@@ -11,6 +11,7 @@ use super::taps::{
     Bounds, Footprint4, LaneLevels, OneLevel, Raw4, Source, blend_footprint4, border_of, finish4, footprint4, nearest4,
     raw_border,
 };
+use crate::arrays::{Each, build4};
 use crate::format::texel::Texel;
 use crate::sampler::lod::LevelChoice;
 use crate::sampler::wrap::Wrap;
@@ -51,7 +52,7 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
             f32x4::from([p0[2], p1[2], p2[2], p3[2]]),
         ];
         // One choice per distinct lambda (a batch at one LOD makes one).
-        let choices: [LevelChoice; 4] = core::array::from_fn(|k| {
+        let choices: [LevelChoice; 4] = build4(|k| {
             let lambda = lambda(index(k));
             match last_choice {
                 Some((bits, choice)) if bits == lambda.to_bits() => choice,
@@ -62,16 +63,16 @@ pub(crate) fn sample_volume_batch<T: Texel, L: Layout>(
                 }
             }
         });
-        let first = LevelsOf4::cached(&mut first_levels, volume, choices.map(|c| c.level));
+        let first = LevelsOf4::cached(&mut first_levels, volume, choices.each(|c| c.level));
         let first = first.filter(sampler, volume, &choices, uvw4, borders);
         let raw = if choices.iter().any(|c| c.next_weight > 0.0) {
-            let second = LevelsOf4::cached(&mut next_levels, volume, choices.map(|c| c.level + 1));
+            let second = LevelsOf4::cached(&mut next_levels, volume, choices.each(|c| c.level + 1));
             let second = second.filter(sampler, volume, &choices, uvw4, borders);
-            let weights = f32x4::from(choices.map(|c| c.next_weight));
+            let weights = f32x4::from(choices.each(|c| c.next_weight));
             // A lane that blends nothing does not read the next level (its
             // texels could be non-finite: spec section 8, item 11).
             let blends = weights.simd_gt(f32x4::ZERO);
-            core::array::from_fn(|c| blends.select(weights.mul_add(second[c] - first[c], first[c]), first[c]))
+            build4(|c| blends.select(weights.mul_add(second[c] - first[c], first[c]), first[c]))
         } else {
             first
         };
@@ -110,10 +111,10 @@ impl LevelsOf4 {
     }
 
     fn new<T: Texel, L: Layout>(volume: &Volume<'_, T, L>, levels: [usize; 4]) -> Self {
-        let infos: [VolumeLevel; 4] = levels.map(|k| *volume.geometry().level_clamped(k));
+        let infos: [VolumeLevel; 4] = levels.each(|k| *volume.geometry().level_clamped(k));
         let shared = levels[1..].iter().all(|&k| k == levels[0]);
         let slices = LevelLanes::new([&infos[0].slice, &infos[1].slice, &infos[2].slice, &infos[3].slice], shared);
-        let depth = Axis4::new(infos.map(|i| i.depth));
+        let depth = Axis4::new(infos.each(|i| i.depth));
         LevelsOf4 { levels, infos, slices, depth }
     }
 
@@ -129,7 +130,7 @@ impl LevelsOf4 {
     ) -> Raw4 {
         let depth = &self.depth;
         let lanes = Lanes { sampler, texels: volume.texels(), infos: &self.infos, slices: &self.slices, u, v, borders };
-        let nearest = choices.map(|c| c.filter == Filter::Nearest);
+        let nearest = choices.each(|c| c.filter == Filter::Nearest);
         let nearest_taps = || wrap4(sampler.wrap_w(), slice_tap(sampler, w, depth, 0.0).0, depth);
         if nearest.iter().all(|&n| n) {
             return lanes.nearest::<L>(nearest_taps());
@@ -138,14 +139,14 @@ impl LevelsOf4 {
         let [z0, z1] = wrap_pair4(sampler.wrap_w(), tap, depth);
         let footprint = footprint4::<L>(sampler, &self.slices, u, v, f32x4::ZERO);
         let (front, back) = (lanes.bilinear(&footprint, z0), lanes.bilinear(&footprint, z1));
-        let linear: Raw4 = core::array::from_fn(|c| fraction.mul_add(back[c] - front[c], front[c]));
+        let linear: Raw4 = build4(|c| fraction.mul_add(back[c] - front[c], front[c]));
         if nearest.iter().all(|&n| !n) {
             return linear;
         }
         // Mixed filters (magnified and minified lanes): each lane its own.
         let nearest_raw = lanes.nearest::<L>(nearest_taps());
-        let mask: f32x4 = cast(wide::i32x4::from(nearest.map(|n| -i32::from(n))));
-        core::array::from_fn(|c| mask.select(nearest_raw[c], linear[c]))
+        let mask: f32x4 = cast(wide::i32x4::from(nearest.each(|n| -i32::from(n))));
+        build4(|c| mask.select(nearest_raw[c], linear[c]))
     }
 }
 
@@ -175,8 +176,7 @@ impl<T: Texel> Lanes<'_, T> {
     fn slice(&self, z: &Wrapped) -> LaneLevels<'_, T> {
         let index = z.index.to_array();
         // Wrapped slice indices are in range (at most 2048): the casts are exact.
-        let offsets =
-            core::array::from_fn(|k| self.infos[k].slice.offset + index[k] as usize * self.infos[k].slice_len);
+        let offsets = build4(|k| self.infos[k].slice.offset + index[k] as usize * self.infos[k].slice_len);
         LaneLevels { texels: self.texels, offsets }
     }
 
@@ -187,7 +187,7 @@ impl<T: Texel> Lanes<'_, T> {
             Some(border) => {
                 let outside: f32x4 = cast(z.outside);
                 let colour = border.to_array();
-                core::array::from_fn(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
+                build4(|c| outside.select(f32x4::splat(colour[c]), raw[c]))
             }
             None => raw,
         }

@@ -4,6 +4,7 @@
 //! (8-bit: one rounding, to nearest, ties to even; floats:
 //! `((a + b) + (c + d)) / 4`), only many texels at a time.
 
+use crate::arrays::Each;
 use wide::{f32x4, u32x4};
 
 /// `s / 4` rounded to nearest, ties to even, in each 16-bit half of each lane
@@ -19,7 +20,7 @@ fn quarter_ties_even_u16_pairs(s: u32x4) -> u32x4 {
 #[inline(always)]
 fn rgba8_groups(groups: [u32x4; 4]) -> u32x4 {
     // After the transpose, vector k holds texel k of every group.
-    let [t0, t1, t2, t3] = f32x4::transpose(groups.map(f32x4::from_bits)).map(f32x4::to_bits);
+    let [t0, t1, t2, t3] = f32x4::transpose(groups.each(f32x4::from_bits)).each(f32x4::to_bits);
     let even = u32x4::splat(0x00ff_00ff);
     // Red and blue (even bytes) and green and alpha (odd bytes) in 16-bit halves.
     let low = (t0 & even) + (t1 & even) + (t2 & even) + (t3 & even);
@@ -96,7 +97,7 @@ pub(crate) fn r8(src: &[u8], dst: &mut [u8]) {
         let pairs = (v & even) + ((v >> 8_u32) & even); // two partial sums per lane
         let sums = (pairs & u32x4::splat(0xffff)) + (pairs >> 16_u32);
         let q: u32x4 = (sums + u32x4::ONE + ((sums >> 2_u32) & u32x4::ONE)) >> 2_u32;
-        q.to_array().map(|b| b as u8) // each at most 255
+        q.to_array().each(|b| b as u8) // each at most 255
     };
     let mut dst_chunks = dst.chunks_exact_mut(4);
     let mut src_chunks = src.chunks_exact(16);

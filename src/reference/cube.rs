@@ -3,6 +3,7 @@
 //! through [`CubeFaceSource`], whose texels cross the face's edges.
 
 use super::{Source, compare_reference, gather, sample_grad, sample_lod, source};
+use crate::arrays::build4;
 use crate::format::texel::Texel;
 use crate::sampler::CompareOp;
 use crate::sampler::Sampler;
@@ -71,7 +72,7 @@ fn seamless(face: CubeFace, level: &Level, i: i32, j: i32, texel: impl Fn(CubeFa
             let (ci, cj) = (i.clamp(0, last), j.clamp(0, last));
             let corner = texel(face, ci as u32, cj as u32);
             let (a, b) = (across(i, cj), across(ci, j));
-            core::array::from_fn(|c| (corner[c] + a[c] + b[c]) / 3.0)
+            build4(|c| (corner[c] + a[c] + b[c]) / 3.0)
         }
     }
 }

@@ -4,6 +4,7 @@
 //! levels around the LOD of the ellipse's minor axis, blended linearly.
 
 use super::{Source, bilinear, clamp_keeping_nan, height_of, lerp4, width_of, wrapped_texel};
+use crate::arrays::build4;
 use crate::sampler::Sampler;
 use crate::sampler::lod::LevelChoice;
 use crate::sampler::wrap::texel_space;
@@ -189,5 +190,5 @@ fn ewa_level<S: Source + ?Sized>(
     if weight_sum <= 0.0 || weight_sum.is_nan() {
         return bilinear(sampler, texture, level, u, v);
     }
-    core::array::from_fn(|c| clamp_keeping_nan(sum[c] / weight_sum, low[c], high[c]))
+    build4(|c| clamp_keeping_nan(sum[c] / weight_sum, low[c], high[c]))
 }

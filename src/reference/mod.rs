@@ -52,6 +52,7 @@ fn height_of<S: Source + ?Sized>(texture: &S) -> u32 {
 }
 pub use ewa::ewa;
 
+use crate::arrays::build4;
 use crate::error::Error;
 use crate::format::texel::Texel;
 use crate::sampler::lod::{AnisotropicPlan, LevelChoice, anisotropic_plan, tap_fraction};
@@ -455,7 +456,7 @@ pub fn anisotropic_taps<S: Source + ?Sized>(
         }
     }
     let inv = 1.0 / plan.taps as f32;
-    core::array::from_fn(|c| clamp_keeping_nan(sum[c] * inv, low[c], high[c]))
+    build4(|c| clamp_keeping_nan(sum[c] * inv, low[c], high[c]))
 }
 
 /// Filter with LOD (and anisotropy) from the screen-space derivatives

@@ -3,6 +3,7 @@
 //! wrapped on its own, and the isotropic LOD of three-component derivatives.
 
 use super::lerp4;
+use crate::arrays::Each;
 use crate::format::texel::Texel;
 use crate::sampler::lod::LevelChoice;
 use crate::sampler::lod_math::isotropic_lambda;
@@ -196,7 +197,7 @@ pub fn volume_lambda<T: Texel, L: Layout>(
     ddx: [f32; 3],
     ddy: [f32; 3],
 ) -> f32 {
-    let size = [volume.width(), volume.height(), volume.depth()].map(|n| n as f32);
+    let size = [volume.width(), volume.height(), volume.depth()].each(|n| n as f32);
     let squared = |d: [f32; 3]| (0..3).map(|c| (d[c] * size[c]) * (d[c] * size[c])).sum::<f32>();
     isotropic_lambda(&sampler.lod_range(), squared(ddx), squared(ddy))
 }

@@ -4,6 +4,7 @@
 //! and every run of batch samples on one layer goes through the 2D batch on
 //! it, so runs cost what 2D batches cost.
 
+use crate::arrays::Each;
 use crate::format::texel::Texel;
 use crate::kernel::Gathered;
 use crate::sample::query::{CompareKind, FetchKind, GatherKind, GatherOne, Many, One, Sealed, TextureKind};
@@ -90,7 +91,7 @@ impl<T: Texel, L: Layout> TextureKind for TextureArray<'_, T, L> {
 
     #[inline]
     fn quad_derivatives(quad: &[[f32; 3]; 4]) -> ([f32; 2], [f32; 2]) {
-        let [a, b, c, _] = quad.map(|[u, v, _]| [u, v]);
+        let [a, b, c, _] = quad.each(|[u, v, _]| [u, v]);
         ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]])
     }
 }

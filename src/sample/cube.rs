@@ -8,6 +8,7 @@
 //! relatives). Batches send each run of consecutive samples on one face
 //! through the 2D batch kernels.
 
+use crate::arrays::Each;
 use crate::format::texel::Texel;
 use crate::kernel::Gathered;
 use crate::reference;
@@ -122,7 +123,7 @@ fn grad_inside_face<T: Texel, L: Layout>(
     let n = cube.size();
     let plan: AnisotropicPlan = anisotropic_plan(sampler, ddx, ddy, n, n, cube.level_count());
     // The taps sit within half the major axis either side.
-    let reach = if plan.taps > 1 { plan.major.map(|m| 0.5 * m.abs()) } else { [0.0; 2] };
+    let reach = if plan.taps > 1 { plan.major.each(|m| 0.5 * m.abs()) } else { [0.0; 2] };
     inside_face(sampler, cube.geometry(), coords.s, coords.t, reach, plan.lambda)
 }
 
@@ -313,7 +314,7 @@ impl<T: Texel, L: Layout> TextureKind for CubeArray<'_, T, L> {
 
     #[inline]
     fn quad_derivatives(quad: &[[f32; 4]; 4]) -> ([f32; 3], [f32; 3]) {
-        let [a, b, c, _] = quad.map(|[x, y, z, _]| [x, y, z]);
+        let [a, b, c, _] = quad.each(|[x, y, z, _]| [x, y, z]);
         (difference(a, b), difference(a, c))
     }
 }

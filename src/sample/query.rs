@@ -8,6 +8,7 @@
 //! reference; this file checks the arguments and turns the public LOD
 //! controls into the few forms the kinds implement ([`One`], [`Many`]).
 
+use crate::arrays::Each;
 use crate::error::Error;
 use crate::kernel::Gathered;
 use crate::sampler::Sampler;
@@ -120,7 +121,7 @@ pub trait TextureKind: Sealed {
     #[doc(hidden)]
     fn quad_one(&self, sampler: &Sampler, quad: [Self::Coord; 4]) -> [[f32; 4]; 4] {
         let (ddx, ddy) = Self::quad_derivatives(&quad);
-        quad.map(|coord| self.sample_one(sampler, coord, One::Grad(ddx, ddy)))
+        quad.each(|coord| self.sample_one(sampler, coord, One::Grad(ddx, ddy)))
     }
 
     #[doc(hidden)]

@@ -3,6 +3,7 @@
 //! like the 2D level of its size (so [`Tiled`] volumes are tiled slice by
 //! slice), and the exact area average of eight to twenty-seven texels.
 
+use crate::arrays::build3;
 use crate::error::Error;
 use crate::format::texel::Texel;
 use crate::mipgen::area::AxisWeights;
@@ -518,9 +519,7 @@ pub(crate) fn generate_volume<T: Texel, L: Layout>(storage: &mut [T], geometry: 
                         let index = src.index::<L>(at(&wx, dx), at(&wy, dy), at(&wz, dz));
                         storage.get(index).copied().unwrap_or_else(T::zeroed)
                     };
-                    let planes = core::array::from_fn(|dz| {
-                        core::array::from_fn(|dy| core::array::from_fn(|dx| tap(dz, dy, dx)))
-                    });
+                    let planes = build3(|dz| build3(|dy| build3(|dx| tap(dz, dy, dx))));
                     let value = T::volume_average(&planes, &wx, &wy, &wz, alpha);
                     if let Some(slot) = storage.get_mut(dst.index::<L>(x, y, z)) {
                         *slot = value;

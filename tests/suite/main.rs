@@ -1,7 +1,7 @@
 //! The integration tests, one binary (one build of the shared fixtures in
 //! `common/` and of the crate's generic code they instantiate): each module
-//! one subject. What must stay separate is beside this folder:
-//! `tests/no_alloc.rs` (a counting global allocator),
+//! one subject; `no_alloc` also holds the binary's global allocator (it
+//! counts per thread). What must stay separate is beside this folder:
 //! `tests/image_interop.rs` (behind the `image` feature, so that the
 //! default build does not compile the suite twice) and
 //! `tests/fuzz_corpus.rs` (the fuzz checks, behind a feature).
@@ -22,6 +22,7 @@ mod hw_gather;
 mod kernels;
 mod log2;
 mod mip_generation;
+mod no_alloc;
 mod nonfinite_texels;
 mod oracles;
 mod owned;

@@ -348,19 +348,21 @@ fn same_texels_as<T: TestTexel, L: Layout>(
     Ok(())
 }
 
+/// The texels of every level of a `Tiled` build equal a `Linear` build's.
+fn layouts_hold_the_same_texels<T: TestTexel>(w: u32, h: u32, seed: u64) -> Result<(), TestCaseError> {
+    let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
+    let linear = linear.build::<Linear>(BuildOptions::default());
+    same_texels_as::<T, Tiled>(&linear, w, h, seed)
+}
+
+/// The same on the other tile sizes, and sampling through `Tiled` and
+/// `Linear` bit-identical.
 fn layouts_agree<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, queries: &[Query]) -> Result<(), TestCaseError> {
     let mut tiled = Owned::<T>::random::<Tiled>(w, h, seed);
     let mut linear = Owned::<T>::random::<Linear>(w, h, seed);
     let tiled = tiled.build::<Tiled>(BuildOptions::default());
     let linear = linear.build::<Linear>(BuildOptions::default());
-    for level in 0..tiled.level_count() {
-        let info = tiled.geometry().level(level).unwrap();
-        for y in 0..info.height {
-            for x in 0..info.width {
-                prop_assert_eq!(tiled.texel(level, x, y), linear.texel(level, x, y));
-            }
-        }
-    }
+    same_texels_as::<T, Tiled>(&linear, w, h, seed)?;
     // The other tile sizes lay out (and generate) the same texels too.
     same_texels_as::<T, TiledN<1>>(&linear, w, h, seed)?;
     same_texels_as::<T, TiledN<2>>(&linear, w, h, seed)?;
@@ -373,14 +375,49 @@ fn layouts_agree<T: TestTexel>(w: u32, h: u32, seed: u64, s: Sampler, queries: &
     Ok(())
 }
 
+/// How many formats `for_layout_format!` numbers.
+const LAYOUT_FORMATS: u8 = 8;
+
+/// Run `check::<T>` for the format numbered `format` of those that differ
+/// in what a layout can change: where a texel is read, an index into a
+/// `[T]`, which depends on the format only through its size. Every size
+/// (1, 2, 4, 8 and 16 bytes) and every way the kernels read a texel (one
+/// and two channels, packed codes, the 8-bit and AVX2 paths of `Rgba8`,
+/// swapped sRGB channels, half and full floats). The texels every layout
+/// holds are checked on all sixteen formats (`p9_tiled_and_linear_hold_the_same_texels`);
+/// sampling and the other tile sizes on these eight, which halves what the
+/// property instantiates (each format and layout instantiates the sampling
+/// kernels and the mip generation once more).
+macro_rules! for_layout_format {
+    ($format:expr, $check:ident ( $($arg:expr),* )) => {
+        match $format {
+            0 => $check::<R8>($($arg),*),
+            1 => $check::<Rg8>($($arg),*),
+            2 => $check::<Rgb565>($($arg),*),
+            3 => $check::<Rgba8>($($arg),*),
+            4 => $check::<Bgra8Srgb>($($arg),*),
+            5 => $check::<R32F>($($arg),*),
+            6 => $check::<Rgba16F>($($arg),*),
+            _ => $check::<Rgba32F>($($arg),*),
+        }
+    };
+}
+
 proptest! {
     #![proptest_config(config(256))]
     #[test]
-    fn p9_tiled_and_linear_are_bit_identical(
+    fn p9_tiled_and_linear_hold_the_same_texels(
         w in dimension(), h in dimension(), format in 0u8..FORMATS, seed in any::<u64>(),
+    ) {
+        for_format!(format, layouts_hold_the_same_texels(w, h, seed))?;
+    }
+
+    #[test]
+    fn p9_tiled_and_linear_are_bit_identical(
+        w in dimension(), h in dimension(), format in 0u8..LAYOUT_FORMATS, seed in any::<u64>(),
         s in sampler(), queries in prop::collection::vec(query(), 8)
     ) {
-        for_format!(format, layouts_agree(w, h, seed, s, &queries))?;
+        for_layout_format!(format, layouts_agree(w, h, seed, s, &queries))?;
     }
 }
 

@@ -1,31 +1,47 @@
-//! Nothing allocates: a counting global allocator around `System`, and every
-//! constructor and sampling entry point run between two readings of it.
-//! (Its own test binary: the count is global, so this is its only test.)
+//! Nothing allocates: every constructor and sampling entry point run
+//! between two readings of an allocation counter. The counter is the
+//! suite's global allocator, `System` counted per thread, so that the tests
+//! running beside this one on other threads do not count; what this test's
+//! thread allocates between the readings is what the crate allocated.
 
 use mipfilter::*;
 use std::alloc::{GlobalAlloc, Layout as AllocLayout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
-struct Counting;
+struct CountingPerThread;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Const-initialised and without a destructor: reading it allocates
+    // nothing and registers nothing, so the allocator may use it.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
 
-unsafe impl GlobalAlloc for Counting {
+fn count_one() {
+    // `try_with`: a thread being torn down has no counter left to bump.
+    let _ = ALLOCATIONS.try_with(|count| count.set(count.get() + 1));
+}
+
+/// This thread's allocations so far.
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+unsafe impl GlobalAlloc for CountingPerThread {
     unsafe fn alloc(&self, layout: AllocLayout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count_one();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: AllocLayout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: AllocLayout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count_one();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingPerThread = CountingPerThread;
 
 fn exercise<T: Texel>(base: &[T], storage: &mut [T], scratch: &mut [T], out: &mut [[f32; 4]]) -> f32 {
     let (w, h) = (37, 21);
@@ -94,18 +110,18 @@ fn building_and_sampling_allocate_nothing() {
     let (mut storage_rf, mut scratch_rf) = (vec![R32F::default(); len], vec![R32F::default(); len]);
     let mut out = vec![[0.0f32; 4]; 5];
 
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     let mut sum = exercise(&rgba, &mut storage, &mut scratch, &mut out);
     sum += exercise(&srgb, &mut storage_s, &mut scratch_s, &mut out);
     sum += exercise(&r8, &mut storage_r, &mut scratch_r, &mut out);
     sum += exercise(&f, &mut storage_f, &mut scratch_f, &mut out);
     sum += exercise(&rf, &mut storage_rf, &mut scratch_rf, &mut out);
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
 
     assert!(sum.is_finite());
     assert_eq!(after - before, 0, "{} allocations while building and sampling", after - before);
     // The counter works: an allocation between two readings is seen.
-    let probe = ALLOCATIONS.load(Ordering::SeqCst);
+    let probe = allocations();
     let boxed = std::hint::black_box(Box::new(7u64));
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > probe && *boxed == 7);
+    assert!(allocations() > probe && *boxed == 7);
 }

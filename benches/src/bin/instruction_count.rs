@@ -1,5 +1,6 @@
 //! A fixed sampling workload for instruction counting:
-//! `valgrind --tool=callgrind target/release/examples/instruction_count FILTER N`
+//! `valgrind --tool=callgrind target/release/instruction_count FILTER N`
+//! (`cargo build --release -p mipfilter-benches --bin instruction_count`)
 //! runs N (at most 81920) samples of the rotated-minified pattern on a 1024x1024 RGBA8
 //! texture (FILTER: nearest, bilinear, trilinear, bilinear-single, reference-bilinear,
 //! gpu8-bilinear: the bilinear batch at GPU precision), or of
