@@ -8,7 +8,7 @@ use super::LanePlan;
 use super::lanes::{LevelLanes, deinterleave};
 use super::taps::{OneLevel, Source, border_of, footprint4, nearest_tap4, texel_offsets4};
 use super::{lanes_of, pairs4, store4};
-use crate::arrays::{Each, build4};
+use crate::arrays::Each;
 use crate::format::texel::Texel;
 use crate::reference::compare_reference;
 use crate::sampler::lod::LevelChoice;
@@ -133,7 +133,9 @@ fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
         // Loops, not `array::map` of closures: those are not always inlined.
         let mut components = [f32x4::ZERO; 4];
         for (lanes, (local, outside)) in components.iter_mut().zip(taps) {
-            let [t0, t1, t2, t3] = build4(|k| source.texel(k, local[k & 3]));
+            // `array::map`, not `arrays::build4`: here it measured three
+            // instructions a sample fewer on the gather batch (callgrind).
+            let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
             let value = decoded_channel::<T>([t0, t1, t2, t3], c);
             let value = match border {
                 Some(colour) => cast::<[i32; 4], f32x4>(outside).select(colour, value),
@@ -205,7 +207,7 @@ fn compared_level4<T: Texel, L: Layout>(
     compare: &Comparison,
 ) -> f32x4 {
     let passes = |(local, outside): ([u32; 4], [i32; 4])| {
-        let [t0, t1, t2, t3] = build4(|k| source.texel(k, local[k & 3]));
+        let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
         let depth = decoded_channel::<T>([t0, t1, t2, t3], 0);
         let depth = match compare.border {
             Some(border) => cast::<[i32; 4], f32x4>(outside).select(border, depth),

@@ -118,7 +118,7 @@ impl LodFloat for f32x4 {
             all(target_arch = "aarch64", target_feature = "neon"),
             target_feature = "simd128"
         )))]
-        return f32x4::from(self.to_array().each(libm::sqrtf));
+        return f32x4::from(self.to_array().map(libm::sqrtf));
     }
     #[inline(always)]
     fn min(self, other: Self) -> Self {
