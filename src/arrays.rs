@@ -4,10 +4,10 @@
 //! `[T; N]::map` and `core::array::from_fn` are correct and, optimised,
 //! as fast; but each call instantiates their general machinery (a drain
 //! guard, a `Try` wrapper, a loop) for its closure, and the kernels are
-//! generic over format and layout, so those copies were about a sixth of
-//! the LLVM input of the test suite, slowing every build that
-//! instantiates the kernels and every unoptimised one. Written out as
-//! `[f(a), f(b), f(c), f(d)]` they are only the calls.
+//! generic over format and layout: that machinery was a sixth of the test
+//! suite's LLVM input (most of it for closures in the kernels), slowing
+//! every build that instantiates the kernels and every unoptimised one.
+//! Written out as `[f(a), f(b), f(c), f(d)]` they are only the calls.
 
 /// `map` for the crate's arrays of two, three and four elements:
 /// `[1, 2, 3, 4].each(|x| x * 10)` is `[10, 20, 30, 40]`.
