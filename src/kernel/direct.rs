@@ -130,11 +130,11 @@ fn gather_loop<T: Texel, L: Layout, const COMPARED: bool>(
         // Vulkan's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0); each the
         // component of four samples.
         let taps = [footprint.tap(0, 1), footprint.tap(1, 1), footprint.tap(1, 0), footprint.tap(0, 0)];
-        // Loops, not `array::map` of closures: those are not always inlined.
+        // A loop over the taps (closures over them were not always
+        // inlined); the four texels by `array::map`, not `arrays::build4`:
+        // here it measured three instructions a sample fewer (callgrind).
         let mut components = [f32x4::ZERO; 4];
         for (lanes, (local, outside)) in components.iter_mut().zip(taps) {
-            // `array::map`, not `arrays::build4`: here it measured three
-            // instructions a sample fewer on the gather batch (callgrind).
             let [t0, t1, t2, t3] = [0, 1, 2, 3].map(|k| source.texel(k, local[k & 3]));
             let value = decoded_channel::<T>([t0, t1, t2, t3], c);
             let value = match border {
